@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(dualpick VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(DUALPICK_WERROR "Treat warnings as errors" OFF)
+option(DUALPICK_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Warnings for the project's own targets only (not for third-party headers).
+add_library(dualpick_warnings INTERFACE)
+target_compile_options(dualpick_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                                                   $<$<BOOL:${DUALPICK_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(mujoco REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the project's models live; the binaries also accept --models to override.
+set(DUALPICK_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+# Reference data outside the project (tests that use it skip when it is absent).
+get_filename_component(DUALPICK_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/assets" ABSOLUTE)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(eval)
+
+if(DUALPICK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

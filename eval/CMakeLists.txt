@@ -1,0 +1,11 @@
+add_executable(dualpick
+  main.cc
+  commands/demo.cc
+  commands/bench_sim.cc
+  commands/model.cc
+  commands/common.cc
+)
+target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
+                                       spdlog::spdlog dualpick_warnings)
+target_compile_definitions(dualpick PRIVATE DUALPICK_ASSETS_DIR="${DUALPICK_ASSETS_DIR}")

@@ -1,0 +1,36 @@
+// The subcommands of the dualpick program. Each registers its options on a CLI11 app and
+// returns the function that runs it (exit code).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace dualpick::eval {
+
+using Runner = std::function<int()>;
+
+struct Command {
+  const char* name;
+  const char* help;
+  // Adds the command's options to `app`; the returned runner uses them.
+  Runner (*setup)(CLI::App& app);
+};
+
+Runner setupDemo(CLI::App& app);
+Runner setupBench(CLI::App& app);
+Runner setupModel(CLI::App& app);
+
+// The registry: names come from here, nowhere else.
+inline const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"demo", "Load the robot, render a Kinect frame, run a dual-arm motion; write PNGs, an mp4 and JSON",
+       &setupDemo},
+      {"bench", "Benchmarks (sim)", &setupBench},
+      {"model", "Model tools: write the generated MJCF", &setupModel},
+  };
+  return list;
+}
+
+}  // namespace dualpick::eval

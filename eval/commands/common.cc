@@ -1,0 +1,32 @@
+#include "commands/common.h"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace dualpick::eval {
+
+sim::SimOptions simOptionsFrom(const std::string& path) {
+  return path.empty() ? sim::SimOptions{} : sim::loadSimOptions(path);
+}
+
+void writeJson(const std::string& path, const nlohmann::json& value) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+    out << value.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+}
+
+void makeDirectories(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create directory '" + dir + "': " + ec.message());
+}
+
+}  // namespace dualpick::eval

@@ -1,0 +1,18 @@
+// Helpers shared by the subcommands: options loading and result files.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dualpick/sim/sim_options.h"
+
+namespace dualpick::eval {
+
+// Defaults, or the YAML file at `path` when it is not empty.
+sim::SimOptions simOptionsFrom(const std::string& path);
+// Writes JSON atomically (temp file + rename); throws naming the path on failure.
+void writeJson(const std::string& path, const nlohmann::json& value);
+// Creates the directory (and parents); throws naming it on failure.
+void makeDirectories(const std::string& dir);
+
+}  // namespace dualpick::eval

@@ -1,0 +1,129 @@
+// dualpick demo: the foundation end to end. Loads the robot at the table, captures a Kinect
+// frame, runs a dual-arm motion (below the table -> hands in front of the chest -> lifted ->
+// back) with both hands closing and opening, and writes PNGs, an mp4 and a JSON summary.
+#include <spdlog/spdlog.h>
+
+#include <memory>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "dualpick/sim/image_io.h"
+#include "dualpick/sim/mujoco_robot.h"
+#include "dualpick/sim/sim_kinect.h"
+#include "dualpick/sim/video_recorder.h"
+
+namespace dualpick::eval {
+namespace {
+
+// DESIGN.md's table1 problem: both hands 0.40 m apart in front of the chest, then 0.30 m higher.
+Eigen::VectorXd table1(bool goal) {
+  Eigen::VectorXd q(14);
+  if (goal)
+    q << -0.9931, -1.3829, 0.5018, -1.9095, -0.3108, 1.2286, -1.0901, -0.7034, 1.9506, 0.8905, 1.8602, 0.3885, -0.9870,
+        1.5166;
+  else
+    q << -0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841, 0.6598, 0.0445, 1.7198, -0.5771, -0.6331,
+        1.1797;
+  return q;
+}
+
+nlohmann::json toJson(const robot::ExecutionResult& r) {
+  return {{"ok", r.ok()},
+          {"reason", r.reason},
+          {"duration_s", r.duration},
+          {"max_tracking_error_rad", r.max_tracking_error},
+          {"rms_tracking_error_rad", r.rms_tracking_error},
+          {"final_error_rad", r.final_error}};
+}
+
+}  // namespace
+
+Runner setupDemo(CLI::App& app) {
+  struct Args {
+    std::string options, out = "results/demo";
+    bool video = true;
+    int width = 640, height = 480;
+    double fps = 30.0, speed = 0.35;
+  };
+  auto a = std::make_shared<Args>();
+  app.add_option("--options", a->options, "Simulation options YAML")->check(CLI::ExistingFile);
+  app.add_option("--out", a->out, "Output directory");
+  app.add_flag("!--no-video", a->video, "Skip the mp4");
+  app.add_option("--fps", a->fps, "Video frame rate")->check(CLI::PositiveNumber);
+  app.add_option("--speed", a->speed, "Fraction of the joint velocity limits")->check(CLI::Range(0.01, 1.0));
+  return [a]() {
+    makeDirectories(a->out);
+    sim::MujocoRobot robot(simOptionsFrom(a->options));
+    nlohmann::json summary;
+
+    // 1. One Kinect frame from the start pose.
+    const auto frame = robot.captureRgbd();
+    if (!frame.ok) throw std::runtime_error("Kinect frame failed: " + frame.reason);
+    const auto& f = frame.frame;
+    const int w = f.intrinsics.width, h = f.intrinsics.height;
+    sim::writePngRgb(a->out + "/kinect_rgb.png", w, h, f.rgb);
+    sim::writePngRgb(a->out + "/kinect_depth.png", w, h, sim::colourizeDepth(f.depth, f.intrinsics.min_depth, 2.5));
+    sim::writePngDepth16(a->out + "/kinect_depth16.png", f);
+    size_t valid = 0;
+    for (const float z : f.depth) valid += z > 0 ? 1 : 0;
+    const Eigen::Vector3d p = f.T_base_camera.translation();
+    summary["kinect"] = {{"width", w},
+                         {"height", h},
+                         {"valid_fraction", static_cast<double>(valid) / f.depth.size()},
+                         {"T_base_camera_translation", {p.x(), p.y(), p.z()}}};
+    spdlog::info("Kinect frame {}x{}, {:.1f}% valid depth, camera at ({:.3f}, {:.3f}, {:.3f}) in the base frame", w, h,
+                 100.0 * valid / f.depth.size(), p.x(), p.y(), p.z());
+
+    // 2. The dual-arm motion, filmed.
+    std::unique_ptr<sim::VideoRecorder> video;
+    if (a->video) {
+      video = std::make_unique<sim::VideoRecorder>(a->out + "/demo.mp4", a->width, a->height, a->fps);
+      sim::ViewCamera view;
+      view.fixed_camera = "overview";
+      robot.setObserver(1.0 / a->fps, [&robot, &video, a, view](const mjModel*, const mjData*) {
+        video->addFrame(robot.renderView(a->width, a->height, view));
+      });
+    }
+    const auto state = robot.jointState();
+    const std::vector<std::string> arms(state.names.begin() + 1, state.names.end());
+    const Eigen::VectorXd vmax = state.velocity_limit.tail(14);
+    const Eigen::VectorXd home = state.position.tail(14);
+    Eigen::VectorXd raised = 0.5 * (home + table1(false));
+    raised[1] = -0.3;  // shoulders forward first: the hands clear the table edge
+    raised[8] = 0.3;
+    nlohmann::json motions = nlohmann::json::array();
+    auto move = [&](const std::string& name, const std::vector<Eigen::VectorXd>& waypoints) {
+      const auto r = robot.execute(robot::JointTrajectory::timeParametrised(arms, waypoints, vmax, a->speed));
+      spdlog::info("{}: {} in {:.2f} s, tracking max {:.4f} rad rms {:.4f} rad, final {:.4f} rad", name, r.reason,
+                   r.duration, r.max_tracking_error, r.rms_tracking_error, r.final_error);
+      nlohmann::json j = toJson(r);
+      j["name"] = name;
+      motions.push_back(j);
+      return r.ok();
+    };
+    auto hands = [&](const std::string& posture) {
+      for (const auto arm : {robot::Arm::kLeft, robot::Arm::kRight}) {
+        const auto r = posture == "open" ? robot.openHand(arm) : robot.closeHand(arm, posture, 1.0);
+        spdlog::info("{} hand {}: {}", arm == robot::Arm::kLeft ? "left" : "right", posture, r.reason);
+      }
+    };
+    bool ok = move("reach above the table", {home, raised, table1(false)});
+    if (ok) ok = move("lift both hands 0.30 m", {table1(false), table1(true)});
+    if (ok) hands("power");
+    if (ok) hands("open");
+    if (ok) ok = move("return below the table", {table1(true), table1(false), raised, home});
+    robot.setObserver(0.0, nullptr);
+    summary["motions"] = motions;
+    if (video) {
+      video->finish();
+      summary["video"] = {{"path", video->path()}, {"frames", video->frames()}};
+      spdlog::info("wrote {} ({} frames)", video->path(), video->frames());
+    }
+    summary["ok"] = ok;
+    writeJson(a->out + "/summary.json", summary);
+    spdlog::info("wrote {}/summary.json", a->out);
+    return ok ? 0 : 2;
+  };
+}
+
+}  // namespace dualpick::eval

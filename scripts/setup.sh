@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package dualpick needs. Idempotent and non-interactive;
+# re-running it on a machine that has everything installs nothing.
+set -euo pipefail
+
+PACKAGES=(
+  cmake g++ make pkg-config
+  libeigen3-dev
+  liburdfdom-dev liburdfdom-headers-dev
+  libmujoco-dev libqhull-dev libosmesa6-dev  # mujoco's CMake config names libqhull_r headers
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
+  libpng-dev ffmpeg
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+echo "setup: installing ${missing[*]}"
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

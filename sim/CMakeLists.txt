@@ -1,0 +1,17 @@
+add_library(dualpick_sim
+  mujoco_handles.cc
+  robot_layout.cc
+  mjcf_writer.cc
+  sim_options.cc
+  mujoco_robot.cc
+  offscreen_context.cc
+  kinect_noise.cc
+  sim_kinect.cc
+  image_io.cc
+  video_recorder.cc
+)
+add_library(dualpick::sim ALIAS dualpick_sim)
+target_include_directories(dualpick_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(dualpick_sim
+  PUBLIC dualpick::core mujoco::mujoco
+  PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp dualpick_warnings)

@@ -1,0 +1,423 @@
+#include "dualpick/sim/mujoco_robot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "dualpick/sim/mjcf_writer.h"
+#include "dualpick/sim/sim_kinect.h"
+
+namespace dualpick::sim {
+
+using robot::Arm;
+using robot::ExecutionResult;
+using robot::ExecutionStatus;
+using robot::HandResult;
+using robot::HandStatus;
+
+namespace {
+int armIndex(Arm arm) { return arm == Arm::kLeft ? 0 : 1; }
+const char* armName(Arm arm) { return arm == Arm::kLeft ? "left" : "right"; }
+}  // namespace
+
+MujocoRobot::MujocoRobot(const SimOptions& options, const std::string& extra_worldbody,
+                         const std::string& extra_assets)
+    : options_(options),
+      robot_(kinematics::RobotModel::fromUrdfFile(resolveModelPath(options.urdf))),
+      layout_(RobotLayout::make(robot_, options_)),
+      mjcf_(writeMjcf(robot_, layout_, options_, extra_worldbody, extra_assets)),
+      model_(loadModelFromXmlString(mjcf_, "generated from " + robot_.source())),
+      data_(makeData(model_.get())) {
+  const mjModel* m = model_.get();
+  base_body_ = requireId(m, mjOBJ_BODY, robot_.links()[robot_.joints()[0].child_link].name);
+
+  auto addServo = [&](int joint_index, bool feedforward) {
+    const auto& joint = robot_.joints()[joint_index];
+    Servo s;
+    s.joint = joint_index;
+    s.actuator = requireId(m, mjOBJ_ACTUATOR, joint.name);
+    const int jid = requireId(m, mjOBJ_JOINT, joint.name);
+    s.qpos = m->jnt_qposadr[jid];
+    s.dof = m->jnt_dofadr[jid];
+    s.kp = m->actuator_gainprm[s.actuator * mjNGAIN];
+    s.kv = m->dof_damping[s.dof];
+    s.feedforward = feedforward && options_.actuators.gravity_feedforward;
+    servos_.push_back(s);
+  };
+  for (const int j : layout_.bodyJoints()) addServo(j, true);
+  for (const int j : layout_.left_hand) addServo(j, false);
+  for (const int j : layout_.right_hand) addServo(j, false);
+
+  body_is_robot_.assign(m->nbody, false);
+  body_hand_.assign(m->nbody, -1);
+  for (size_t l = 1; l < robot_.links().size(); ++l) {
+    const int b = requireId(m, mjOBJ_BODY, robot_.links()[l].name);
+    body_is_robot_[b] = true;
+    if (layout_.link_in_hand[l])
+      body_hand_[b] = layout_.link_group[l] == LinkGroup::kLeftArm ? armIndex(Arm::kLeft) : armIndex(Arm::kRight);
+  }
+  for (const auto* postures : {&options_.hands.left, &options_.hands.right})
+    for (const auto& [name, fractions] : *postures)
+      for (const auto& [joint, fraction] : fractions) {
+        if (!robot_.hasJoint(joint))
+          throw std::runtime_error("hand posture '" + name + "': robot has no joint '" + joint + "'");
+        if (fraction < 0 || fraction > 1)
+          throw std::runtime_error("hand posture '" + name + "': fraction for '" + joint + "' must be in [0, 1]");
+      }
+  reset();
+}
+
+MujocoRobot::~MujocoRobot() = default;
+
+void MujocoRobot::reset() {
+  mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(robot_.dof());
+  for (const auto& [name, value] : options_.home) {
+    if (!robot_.hasJoint(name)) throw std::runtime_error("option 'home': robot has no joint '" + name + "'");
+    const auto& joint = robot_.joints()[robot_.jointIndex(name)];
+    if (!joint.movable() || value < joint.lower || value > joint.upper)
+      throw std::runtime_error("option 'home': " + name + " = " + std::to_string(value) + " is outside [" +
+                               std::to_string(joint.lower) + ", " + std::to_string(joint.upper) + "]");
+    q[joint.q_index] = value;
+  }
+  for (int k = 0; k < robot_.dof(); ++k) {
+    const auto& joint = robot_.joints()[robot_.movableJoints()[k]];
+    q[k] = std::clamp(q[k], joint.lower, joint.upper);
+  }
+  robot_.applyMimic(q);
+  for (int k = 0; k < robot_.dof(); ++k)
+    d->qpos[m->jnt_qposadr[requireId(m, mjOBJ_JOINT, robot_.joints()[robot_.movableJoints()[k]].name)]] = q[k];
+  for (auto& s : servos_) {
+    s.target = d->qpos[s.qpos];
+    s.target_velocity = 0.0;
+  }
+  mj_forward(m, d);
+  next_observation_ = 0.0;
+}
+
+void MujocoRobot::setObserver(double period, std::function<void(const mjModel*, const mjData*)> observer) {
+  if (observer && !(period > 0)) throw std::invalid_argument("setObserver: period must be positive");
+  observer_period_ = period;
+  observer_ = std::move(observer);
+  next_observation_ = data_->time;
+}
+
+void MujocoRobot::applyControls() {
+  mjData* d = data_.get();
+  for (const auto& s : servos_) {
+    // force = kp (ctrl - q) - kv qd (joint damping): shifting ctrl adds the velocity and
+    // bias feed-forward, still clamped by the actuator's force range.
+    double ff = s.kv * s.target_velocity;
+    if (s.feedforward) ff += d->qfrc_bias[s.dof];
+    d->ctrl[s.actuator] = s.target + ff / s.kp;
+  }
+}
+
+void MujocoRobot::stepOnce() {
+  applyControls();
+  mj_step(model_.get(), data_.get());
+  if (observer_ && data_->time + 1e-9 >= next_observation_) {
+    observer_(model_.get(), data_.get());
+    next_observation_ += observer_period_;
+  }
+}
+
+void MujocoRobot::step(int steps) {
+  for (int i = 0; i < steps; ++i) stepOnce();
+}
+
+double MujocoRobot::now() const { return data_->time; }
+
+Eigen::Isometry3d MujocoRobot::T_world_base() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  const mjtNum* p = data_->xpos + 3 * base_body_;
+  const mjtNum* q = data_->xquat + 4 * base_body_;
+  T.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
+  return T;
+}
+
+robot::JointState MujocoRobot::jointState() const {
+  const mjModel* m = model_.get();
+  const mjData* d = data_.get();
+  const std::vector<int> joints = layout_.bodyJoints();
+  robot::JointState state;
+  state.stamp = d->time;
+  const auto n = static_cast<Eigen::Index>(joints.size());
+  state.position.resize(n);
+  state.velocity.resize(n);
+  state.effort.resize(n);
+  state.lower.resize(n);
+  state.upper.resize(n);
+  state.velocity_limit.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Servo& s = servos_[static_cast<size_t>(i)];  // body joints come first in servos_
+    const auto& joint = robot_.joints()[s.joint];
+    state.names.push_back(joint.name);
+    state.position[i] = d->qpos[s.qpos];
+    state.velocity[i] = d->qvel[s.dof];
+    state.effort[i] = d->actuator_force[s.actuator];
+    state.lower[i] = joint.lower;
+    state.upper[i] = joint.upper;
+    state.velocity_limit[i] = joint.velocity;
+  }
+  (void)m;
+  return state;
+}
+
+ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
+  ExecutionResult result;
+  try {
+    trajectory.validate();
+  } catch (const std::invalid_argument& e) {
+    result.status = ExecutionStatus::kRejected;
+    result.reason = e.what();
+    return result;
+  }
+  const mjData* d = data_.get();
+  const size_t body_servos = layout_.bodyJoints().size();
+  std::vector<size_t> index;  // servo of each trajectory joint
+  for (const auto& name : trajectory.joint_names) {
+    size_t k = 0;
+    while (k < body_servos && robot_.joints()[servos_[k].joint].name != name) ++k;
+    if (k == body_servos) {
+      result.status = ExecutionStatus::kRejected;
+      result.reason = "joint '" + name + "' is not a torso or arm joint of this robot";
+      return result;
+    }
+    index.push_back(k);
+  }
+  // Reject before moving: a start far from the current state, positions or velocities beyond limits.
+  const double dt_check = std::max(0.005, trajectory.duration() / 400.0);
+  Eigen::VectorXd q, qd;
+  for (double t = 0.0;; t = std::min(t + dt_check, trajectory.duration())) {
+    trajectory.sample(t, q, qd);
+    for (size_t i = 0; i < index.size(); ++i) {
+      const auto& joint = robot_.joints()[servos_[index[i]].joint];
+      const auto e = static_cast<Eigen::Index>(i);
+      if (q[e] < joint.lower - 1e-6 || q[e] > joint.upper + 1e-6) {
+        result.status = ExecutionStatus::kRejected;
+        result.reason = "joint '" + joint.name + "' leaves its limits at t = " + std::to_string(t) + " s";
+        return result;
+      }
+      if (std::abs(qd[e]) > joint.velocity * options_.execution.velocity_margin) {
+        result.status = ExecutionStatus::kRejected;
+        result.reason = "joint '" + joint.name + "' exceeds its velocity limit (" + std::to_string(std::abs(qd[e])) +
+                        " > " + std::to_string(joint.velocity) + " rad/s) at t = " + std::to_string(t) + " s";
+        return result;
+      }
+    }
+    if (t >= trajectory.duration()) break;
+  }
+  trajectory.sample(0.0, q, qd);
+  for (size_t i = 0; i < index.size(); ++i) {
+    const double start_error = std::abs(q[static_cast<Eigen::Index>(i)] - d->qpos[servos_[index[i]].qpos]);
+    if (start_error > options_.execution.start_tolerance) {
+      result.status = ExecutionStatus::kRejected;
+      result.reason = "trajectory starts " + std::to_string(start_error) + " rad away from joint '" +
+                      trajectory.joint_names[i] + "'";
+      return result;
+    }
+  }
+
+  const double dt = model_->opt.timestep;
+  const double t0 = d->time;
+  double sum_sq = 0.0;
+  long samples = 0;
+  const int steps = static_cast<int>(std::ceil(trajectory.duration() / dt));
+  for (int k = 1; k <= steps + static_cast<int>(std::ceil(options_.execution.settle_time / dt)); ++k) {
+    trajectory.sample(k * dt, q, qd);
+    for (size_t i = 0; i < index.size(); ++i) {
+      servos_[index[i]].target = q[static_cast<Eigen::Index>(i)];
+      servos_[index[i]].target_velocity = qd[static_cast<Eigen::Index>(i)];
+    }
+    stepOnce();
+    for (size_t i = 0; i < index.size(); ++i) {
+      const double e = std::abs(q[static_cast<Eigen::Index>(i)] - d->qpos[servos_[index[i]].qpos]);
+      result.max_tracking_error = std::max(result.max_tracking_error, e);
+      sum_sq += e * e;
+      ++samples;
+    }
+    if (result.max_tracking_error > options_.execution.abort_error) {
+      for (const size_t i : index) {  // hold where the arm is instead of pushing on
+        servos_[i].target = d->qpos[servos_[i].qpos];
+        servos_[i].target_velocity = 0.0;
+      }
+      result.status = ExecutionStatus::kTrackingError;
+      result.reason = "tracking error " + std::to_string(result.max_tracking_error) + " rad exceeds " +
+                      std::to_string(options_.execution.abort_error) + " rad at t = " +
+                      std::to_string(d->time - t0) + " s (collision?)";
+      break;
+    }
+  }
+  for (const size_t i : index) servos_[i].target_velocity = 0.0;
+  result.duration = d->time - t0;
+  result.rms_tracking_error = samples ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
+  const Eigen::VectorXd& goal = trajectory.positions.back();
+  for (size_t i = 0; i < index.size(); ++i)
+    result.final_error =
+        std::max(result.final_error, std::abs(goal[static_cast<Eigen::Index>(i)] - d->qpos[servos_[index[i]].qpos]));
+  if (result.status != ExecutionStatus::kTrackingError) {
+    result.status = ExecutionStatus::kSucceeded;
+    result.reason = "reached the goal";
+  }
+  return result;
+}
+
+std::vector<int> MujocoRobot::handServos(Arm arm) const {
+  const size_t first = layout_.bodyJoints().size() + (arm == Arm::kLeft ? 0 : layout_.left_hand.size());
+  const size_t count = arm == Arm::kLeft ? layout_.left_hand.size() : layout_.right_hand.size();
+  std::vector<int> idx;
+  for (size_t k = 0; k < count; ++k) idx.push_back(static_cast<int>(first + k));
+  return idx;
+}
+
+std::vector<std::string> MujocoRobot::handPostures(Arm arm) const {
+  std::vector<std::string> names;
+  for (const auto& entry : arm == Arm::kLeft ? options_.hands.left : options_.hands.right) names.push_back(entry.first);
+  return names;
+}
+
+HandResult MujocoRobot::openHand(Arm arm) {
+  const auto& postures = arm == Arm::kLeft ? options_.hands.left : options_.hands.right;
+  return moveHand(arm, postures.at("open"), 1.0);
+}
+
+HandResult MujocoRobot::closeHand(Arm arm, const std::string& posture, double force_limit) {
+  const auto& postures = arm == Arm::kLeft ? options_.hands.left : options_.hands.right;
+  const auto it = postures.find(posture);
+  if (it == postures.end())
+    return {HandStatus::kRejected, std::string(armName(arm)) + " hand has no posture '" + posture + "'"};
+  if (!(force_limit > 0 && force_limit <= 1))
+    return {HandStatus::kRejected, "force_limit must be in (0, 1], got " + std::to_string(force_limit)};
+  return moveHand(arm, it->second, force_limit);
+}
+
+HandResult MujocoRobot::moveHand(Arm arm, const std::map<std::string, double>& fractions, double force_limit) {
+  mjModel* m = model_.get();
+  const std::vector<int> idx = handServos(arm);
+  std::vector<double> start, goal;
+  for (const int k : idx) {
+    Servo& s = servos_[static_cast<size_t>(k)];
+    const auto& joint = robot_.joints()[s.joint];
+    const auto it = fractions.find(joint.name);
+    const double f = it == fractions.end() ? 0.0 : it->second;
+    start.push_back(s.target);
+    goal.push_back(joint.lower + f * (joint.upper - joint.lower));
+    const double limit = options_.actuators.hand_effort * options_.actuators.hand.effort_scale * force_limit;
+    m->actuator_forcerange[2 * s.actuator] = -limit;
+    m->actuator_forcerange[2 * s.actuator + 1] = limit;
+  }
+  const double dt = m->opt.timestep;
+  const int ramp = std::max(1, static_cast<int>(std::ceil(options_.hands.close_time / dt)));
+  for (int k = 1; k <= ramp; ++k) {
+    const double s = static_cast<double>(k) / ramp;
+    const double blend = s * s * (3 - 2 * s);  // smoothstep: no jerk at either end
+    for (size_t i = 0; i < idx.size(); ++i) servos_[static_cast<size_t>(idx[i])].target = start[i] + blend * (goal[i] - start[i]);
+    stepOnce();
+  }
+  step(static_cast<int>(std::ceil(options_.hands.settle_time / dt)));
+  double worst = 0.0;
+  std::string worst_joint;
+  for (size_t i = 0; i < idx.size(); ++i) {
+    const Servo& s = servos_[static_cast<size_t>(idx[i])];
+    const double e = std::abs(goal[i] - data_->qpos[s.qpos]);
+    if (e > worst) {
+      worst = e;
+      worst_joint = robot_.joints()[s.joint].name;
+    }
+  }
+  if (worst > options_.hands.blocked_error)
+    return {HandStatus::kBlocked, "'" + worst_joint + "' stopped " + std::to_string(worst) + " rad short of its target"};
+  return {HandStatus::kSucceeded, "reached the posture"};
+}
+
+robot::HandState MujocoRobot::handState(Arm arm) const {
+  robot::HandState state;
+  const std::vector<int> idx = handServos(arm);
+  state.position.resize(static_cast<Eigen::Index>(idx.size()));
+  state.effort.resize(static_cast<Eigen::Index>(idx.size()));
+  for (size_t i = 0; i < idx.size(); ++i) {
+    const Servo& s = servos_[static_cast<size_t>(idx[i])];
+    state.names.push_back(robot_.joints()[s.joint].name);
+    state.position[static_cast<Eigen::Index>(i)] = data_->qpos[s.qpos];
+    state.effort[static_cast<Eigen::Index>(i)] = data_->actuator_force[s.actuator];
+  }
+  const int hand = armIndex(arm);
+  for (int c = 0; c < data_->ncon; ++c) {
+    const int b1 = model_->geom_bodyid[data_->contact[c].geom1];
+    const int b2 = model_->geom_bodyid[data_->contact[c].geom2];
+    if ((body_hand_[b1] == hand && !body_is_robot_[b2]) || (body_hand_[b2] == hand && !body_is_robot_[b1]))
+      state.in_contact = true;
+  }
+  return state;
+}
+
+SimKinect& MujocoRobot::kinect() {
+  // Created on first use: the GL context costs time and memory a physics-only run never needs.
+  if (!kinect_) {
+    SimKinectOptions ko;
+    ko.intrinsics = options_.kinect;
+    ko.noise = options_.kinect_noise;
+    kinect_ = std::make_unique<SimKinect>(model_.get(), ko);
+  }
+  return *kinect_;
+}
+
+std::vector<std::uint8_t> MujocoRobot::renderView(int width, int height, const ViewCamera& view) {
+  return kinect().renderRgb(data_.get(), width, height, view);
+}
+
+robot::FrameResult MujocoRobot::captureRgbd() {
+  robot::FrameResult result;
+  try {
+    result.frame = kinect().render(data_.get(), data_->time, T_world_base().inverse());
+    result.ok = true;
+    result.reason = "rendered";
+  } catch (const std::exception& e) {
+    result.ok = false;
+    result.reason = e.what();
+  }
+  return result;
+}
+
+void MujocoRobot::setTargets(const std::vector<std::string>& joints, const Eigen::VectorXd& q) {
+  if (static_cast<Eigen::Index>(joints.size()) != q.size())
+    throw std::invalid_argument("setTargets: " + std::to_string(joints.size()) + " names for " +
+                                std::to_string(q.size()) + " values");
+  for (size_t i = 0; i < joints.size(); ++i) {
+    auto it = std::find_if(servos_.begin(), servos_.end(),
+                           [&](const Servo& s) { return robot_.joints()[s.joint].name == joints[i]; });
+    if (it == servos_.end()) throw std::invalid_argument("setTargets: joint '" + joints[i] + "' has no servo");
+    it->target = q[static_cast<Eigen::Index>(i)];
+    it->target_velocity = 0.0;
+  }
+}
+
+int MujocoRobot::contactCount() const { return data_->ncon; }
+
+void MujocoRobot::teleport(const std::vector<std::string>& joints, const Eigen::VectorXd& q) {
+  if (static_cast<Eigen::Index>(joints.size()) != q.size())
+    throw std::invalid_argument("teleport: " + std::to_string(joints.size()) + " names for " +
+                                std::to_string(q.size()) + " values");
+  Eigen::VectorXd full(robot_.dof());
+  for (int k = 0; k < robot_.dof(); ++k)
+    full[k] = data_->qpos[model_->jnt_qposadr[requireId(model_.get(), mjOBJ_JOINT,
+                                                         robot_.joints()[robot_.movableJoints()[k]].name)]];
+  for (size_t i = 0; i < joints.size(); ++i) full[robot_.joints()[robot_.jointIndex(joints[i])].q_index] = q[static_cast<Eigen::Index>(i)];
+  robot_.applyMimic(full);
+  for (int k = 0; k < robot_.dof(); ++k) {
+    const int jid = requireId(model_.get(), mjOBJ_JOINT, robot_.joints()[robot_.movableJoints()[k]].name);
+    data_->qpos[model_->jnt_qposadr[jid]] = full[k];
+    data_->qvel[model_->jnt_dofadr[jid]] = 0.0;
+  }
+  for (auto& s : servos_) {
+    s.target = data_->qpos[s.qpos];
+    s.target_velocity = 0.0;
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
+}  // namespace dualpick::sim

@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+# Paths the test fixtures use; tests that need ../shared/assets skip when it is absent.
+configure_file(test_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/dualpick_test_paths.h @ONLY)
+
+function(dualpick_test name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main dualpick_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
+endfunction()
+
+# core
+dualpick_test(robot_model_test core/kinematics/robot_model_test.cc dualpick::core)
+dualpick_test(forward_kinematics_test core/kinematics/forward_kinematics_test.cc dualpick::core)
+dualpick_test(dynamics_test core/kinematics/dynamics_test.cc dualpick::core)
+dualpick_test(transforms_test core/geometry/transforms_test.cc dualpick::core)
+
+# sim
+dualpick_test(mujoco_robot_test sim/mujoco_robot_test.cc dualpick::sim)
+dualpick_test(sim_options_test sim/sim_options_test.cc dualpick::sim)
+dualpick_test(mjcf_writer_test sim/mjcf_writer_test.cc dualpick::sim)
+dualpick_test(joint_trajectory_test robot/joint_trajectory_test.cc dualpick::core)

@@ -1,0 +1,212 @@
+// The simulated robot against its URDF: model, kinematics, dynamics, tracking, couplings, hands.
+#include "dualpick/sim/mujoco_robot.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "dualpick/core/geometry/transforms.h"
+#include "dualpick/core/kinematics/dynamics.h"
+#include "dualpick/core/kinematics/forward_kinematics.h"
+#include "dualpick_test_paths.h"
+
+namespace dualpick::sim {
+namespace {
+
+constexpr double kPositionTol = 1e-9;     // m: core FK vs MuJoCo xpos
+constexpr double kRotationTol = 1e-9;     // rad: core FK vs MuJoCo xquat
+constexpr double kGravityTol = 1e-7;      // N m: RNEA vs MuJoCo qfrc_bias at rest
+constexpr double kTrackingTol = 0.02;     // rad: max |q_des - q| on a 14-DOF motion
+constexpr double kFinalTol = 0.005;       // rad: at the goal after settling
+constexpr double kMimicTol = 0.01;        // rad: coupled joint vs multiplier * master
+constexpr int kRandomConfigurations = 1000;
+
+class MujocoRobotTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    if (!std::filesystem::exists(test::kRobotUrdf)) GTEST_SKIP() << "no robot URDF at " << test::kRobotUrdf;
+    robot_ = new MujocoRobot(SimOptions{});
+  }
+  static void TearDownTestSuite() {
+    delete robot_;
+    robot_ = nullptr;
+  }
+  void SetUp() override {
+    if (!robot_) GTEST_SKIP();
+    robot_->reset();
+  }
+  static MujocoRobot* robot_;
+};
+MujocoRobot* MujocoRobotTest::robot_ = nullptr;
+
+std::vector<double> qposOf(const MujocoRobot& robot, const Eigen::VectorXd& q) {
+  std::vector<double> qpos(robot.model()->nq, 0.0);
+  const auto& model = robot.robotModel();
+  for (int k = 0; k < model.dof(); ++k) {
+    const int jid = mj_name2id(robot.model(), mjOBJ_JOINT, model.joints()[model.movableJoints()[k]].name.c_str());
+    qpos[robot.model()->jnt_qposadr[jid]] = q[k];
+  }
+  return qpos;
+}
+
+TEST_F(MujocoRobotTest, JointsAndLimitsEqualTheUrdf) {
+  const auto& model = robot_->robotModel();
+  const mjModel* m = robot_->model();
+  EXPECT_EQ(m->njnt, model.dof());
+  for (const int j : model.movableJoints()) {
+    const auto& joint = model.joints()[j];
+    const int jid = mj_name2id(m, mjOBJ_JOINT, joint.name.c_str());
+    ASSERT_GE(jid, 0) << joint.name;
+    EXPECT_DOUBLE_EQ(m->jnt_range[2 * jid], joint.lower) << joint.name;
+    EXPECT_DOUBLE_EQ(m->jnt_range[2 * jid + 1], joint.upper) << joint.name;
+  }
+  const auto state = robot_->jointState();
+  ASSERT_EQ(state.names.size(), 15u);
+  EXPECT_EQ(state.names.front(), "torso_yaw");
+  EXPECT_EQ(state.names[1], "j_arm1_1");
+  EXPECT_EQ(state.names[14], "j_arm2_7");
+  EXPECT_EQ(robot_->layout().right_hand.size(), 9u);  // SCHUNK SVH actuated joints
+  EXPECT_EQ(robot_->layout().left_hand.size(), 4u);   // HERI motors
+}
+
+TEST_F(MujocoRobotTest, CoreForwardKinematicsEqualsMujocoOnRandomConfigurations) {
+  const auto& model = robot_->robotModel();
+  const mjModel* m = robot_->model();
+  DataPtr d = makeData(m);
+  std::mt19937 rng(7);
+  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  double worst_p = 0, worst_r = 0;
+  for (int trial = 0; trial < kRandomConfigurations; ++trial) {
+    Eigen::VectorXd q(model.dof());
+    for (int k = 0; k < model.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    const auto qpos = qposOf(*robot_, q);
+    std::copy(qpos.begin(), qpos.end(), d->qpos);
+    mj_kinematics(m, d.get());
+    const auto poses = kinematics::linkPoses(model, q);
+    for (size_t l = 1; l < model.links().size(); ++l) {
+      const int b = mj_name2id(m, mjOBJ_BODY, model.links()[l].name.c_str());
+      ASSERT_GE(b, 0) << model.links()[l].name;
+      const Eigen::Vector3d p(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+      const Eigen::Quaterniond r(d->xquat[4 * b], d->xquat[4 * b + 1], d->xquat[4 * b + 2], d->xquat[4 * b + 3]);
+      worst_p = std::max(worst_p, (poses[l].translation() - p).norm());
+      worst_r = std::max(worst_r, geometry::rotationDistance(poses[l].linear(), r.toRotationMatrix()));
+    }
+  }
+  EXPECT_LT(worst_p, kPositionTol);
+  EXPECT_LT(worst_r, kRotationTol);
+}
+
+TEST_F(MujocoRobotTest, CoreGravityTorquesEqualMujocoBiasAtRest) {
+  const auto& model = robot_->robotModel();
+  const mjModel* m = robot_->model();
+  DataPtr d = makeData(m);
+  std::mt19937 rng(11);
+  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q(model.dof());
+    for (int k = 0; k < model.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    const auto qpos = qposOf(*robot_, q);
+    std::copy(qpos.begin(), qpos.end(), d->qpos);
+    mj_forward(m, d.get());
+    const Eigen::VectorXd tau = kinematics::gravityTorques(model, q);
+    for (int k = 0; k < model.dof(); ++k) {
+      const int jid = mj_name2id(m, mjOBJ_JOINT, model.joints()[model.movableJoints()[k]].name.c_str());
+      EXPECT_NEAR(tau[k], d->qfrc_bias[m->jnt_dofadr[jid]], kGravityTol) << model.joints()[model.movableJoints()[k]].name;
+    }
+  }
+}
+
+TEST_F(MujocoRobotTest, DualArmTrajectoryTracks) {
+  const auto state = robot_->jointState();
+  std::vector<std::string> arms(state.names.begin() + 1, state.names.end());
+  Eigen::VectorXd start = state.position.tail(14);
+  Eigen::VectorXd goal(14);
+  // The table1 start of DESIGN.md (hands in front of the chest), reached via a raised posture.
+  goal << -0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841, 0.6598, 0.0445, 1.7198, -0.5771,
+      -0.6331, 1.1797;
+  Eigen::VectorXd via = 0.5 * (start + goal);
+  via[1] = -0.3;  // shoulders forward first, so the hands pass above the table edge
+  via[8] = 0.3;
+  const auto trajectory = robot::JointTrajectory::timeParametrised(arms, {start, via, goal}, state.velocity_limit.tail(14), 0.3);
+  const auto result = robot_->execute(trajectory);
+  ASSERT_TRUE(result.ok()) << result.reason;
+  EXPECT_LT(result.max_tracking_error, kTrackingTol);
+  EXPECT_LT(result.final_error, kFinalTol);
+}
+
+TEST_F(MujocoRobotTest, RejectsBadTrajectories) {
+  const auto state = robot_->jointState();
+  robot::JointTrajectory tr;
+  tr.joint_names = {"no_such_joint"};
+  tr.times = {0.0, 1.0};
+  tr.positions = {Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1)};
+  auto result = robot_->execute(tr);
+  EXPECT_EQ(result.status, robot::ExecutionStatus::kRejected);
+  EXPECT_NE(result.reason.find("no_such_joint"), std::string::npos);
+
+  tr.joint_names = {"j_arm1_1"};
+  tr.positions = {Eigen::VectorXd::Constant(1, state.position[1] + 0.5), Eigen::VectorXd::Constant(1, 0.0)};
+  result = robot_->execute(tr);
+  EXPECT_EQ(result.status, robot::ExecutionStatus::kRejected);  // starts far from the current state
+
+  tr.positions = {Eigen::VectorXd::Constant(1, state.position[1]), Eigen::VectorXd::Constant(1, state.position[1] + 1.0)};
+  tr.times = {0.0, 0.05};
+  result = robot_->execute(tr);
+  EXPECT_EQ(result.status, robot::ExecutionStatus::kRejected);  // too fast
+  EXPECT_NE(result.reason.find("velocity"), std::string::npos);
+}
+
+TEST_F(MujocoRobotTest, SvhMimicJointsFollowTheirCouplings) {
+  const auto close = robot_->closeHand(robot::Arm::kRight, "power", 1.0);
+  ASSERT_TRUE(close.ok()) << close.reason;
+  const auto& model = robot_->robotModel();
+  const mjModel* m = robot_->model();
+  const mjData* d = robot_->data();
+  int checked = 0;
+  for (const auto& joint : model.joints()) {
+    if (!joint.mimic || joint.name.rfind("right_hand_", 0) != 0) continue;
+    const auto& master = model.joints()[joint.mimic->master_joint];
+    const double qm = d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, master.name.c_str())]];
+    const double qj = d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, joint.name.c_str())]];
+    EXPECT_NEAR(qj, joint.mimic->multiplier * qm + joint.mimic->offset, kMimicTol) << joint.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 11);
+  const auto state = robot_->handState(robot::Arm::kRight);
+  EXPECT_GT(state.position.maxCoeff(), 0.5);  // the fingers really closed
+}
+
+TEST_F(MujocoRobotTest, HandsRejectUnknownPostureAndForce) {
+  EXPECT_EQ(robot_->closeHand(robot::Arm::kLeft, "no_such_posture", 0.5).status, robot::HandStatus::kRejected);
+  EXPECT_EQ(robot_->closeHand(robot::Arm::kLeft, "power", 0.0).status, robot::HandStatus::kRejected);
+  EXPECT_TRUE(robot_->openHand(robot::Arm::kLeft).ok());
+}
+
+TEST_F(MujocoRobotTest, HomePoseHasHandsBelowTheTableAndNoContacts) {
+  const auto& model = robot_->robotModel();
+  const auto poses = kinematics::linkPoses(model, Eigen::VectorXd::Map(robot_->data()->qpos, model.dof()));
+  const double table_top = SimOptions{}.table.height;
+  for (const char* hand : {"left_hand_palm", "right_hand_palm"})
+    EXPECT_LT(poses[model.linkIndex(hand)].translation().z(), table_top) << hand;
+  EXPECT_EQ(robot_->contactCount(), 0);
+}
+
+TEST(MujocoRobotBadInput, MissingUrdfNamesTheFile) {
+  SimOptions o;
+  o.urdf = "/nonexistent/robot.urdf";
+  try {
+    MujocoRobot robot(o);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MujocoRobotBadInput, MalformedExtraMjcfIsReported) {
+  if (!std::filesystem::exists(test::kRobotUrdf)) GTEST_SKIP();
+  EXPECT_THROW(MujocoRobot(SimOptions{}, "<body name=\"x\"><geom type=\"nonsense\"/></body>"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace dualpick::sim
