@@ -132,18 +132,33 @@ void applyKinectNoise(const robot::CameraIntrinsics& in, const KinectNoiseOption
     }
   }
 
-  // Every pixel draws the same four numbers, so the stream does not depend on the scene.
+  // Lateral displacement round(N(0, sigma_l^2)) per axis, drawn by inverse CDF from a table
+  // of that discrete distribution (exact, and cheaper than two Gaussian draws a pixel).
+  constexpr int kMaxShift = 4;
+  double cdf[2 * kMaxShift + 1];
+  for (int k = -kMaxShift; k <= kMaxShift; ++k) {
+    const double x = k + 0.5;
+    cdf[k + kMaxShift] = o.lateral_sigma_px > 0 ? 0.5 * std::erfc(-x / (o.lateral_sigma_px * std::sqrt(2.0)))
+                                                : (x > 0 ? 1.0 : 0.0);
+  }
+  cdf[2 * kMaxShift] = 1.0;
+  auto shift = [&](std::uint32_t bits) {
+    const double p = (bits + 0.5) * (1.0 / 4294967296.0);
+    int k = 0;
+    while (cdf[k] < p) ++k;
+    return k - kMaxShift;
+  };
+
+  // Every pixel draws the same numbers, so the stream does not depend on the scene.
   std::normal_distribution<double> gauss(0.0, 1.0);
-  std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int v = 0; v < in.height; ++v) {
     for (int u = 0; u < in.width; ++u) {
-      const double lu = gauss(rng) * o.lateral_sigma_px;
-      const double lv = gauss(rng) * o.lateral_sigma_px;
+      const std::uint64_t lateral_bits = rng();
+      const double drop = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);  // [0, 1)
       const double axial = gauss(rng);
-      const double drop = uniform(rng);
       const size_t i = static_cast<size_t>(v) * static_cast<size_t>(in.width) + u;
-      int su = u + static_cast<int>(std::lround(lu));
-      int sv = v + static_cast<int>(std::lround(lv));
+      int su = u + shift(static_cast<std::uint32_t>(lateral_bits));
+      int sv = v + shift(static_cast<std::uint32_t>(lateral_bits >> 32));
       if (!view.inside(su, sv)) {
         su = u;
         sv = v;

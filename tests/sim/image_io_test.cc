@@ -150,7 +150,8 @@ TEST_F(ImageIoTest, ColourizedDepthIsBlackWhereInvalidAndOrderedByDepth) {
   EXPECT_EQ(w, 6);
   EXPECT_EQ(h, 2);
   EXPECT_EQ(sbs[0], 77);
-  EXPECT_EQ(sbs[3 * 5 + 3 * 6 * 0 + 0], rgb.empty() ? 0 : sbs[3 * 5]);  // row 0, last pixel exists
+  const std::vector<std::uint8_t> one_metre = colourizeDepth({1.0f}, frame.intrinsics.min_depth, frame.intrinsics.max_depth);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(sbs[3 * 3 + c], one_metre[c]);  // row 0, first depth pixel
   EXPECT_EQ(sbs[3 * (6 + 3)], 0);  // row 1, first depth pixel is invalid: black
 }
 
@@ -210,6 +211,18 @@ TEST_F(ImageIoTest, VideoRecorderRejectsBadInputs) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
   VideoRecorder empty(path("e.mp4"), 64, 48, 10.0);
   EXPECT_THROW(empty.finish(), std::runtime_error);
+  // An encoder that fails: its exit code is reported, by addFrame (pipe closed) or finish().
+  if (access("/bin/false", X_OK) == 0) {
+    VideoRecorder failing(path("f.mp4"), 64, 48, 10.0, "/bin/false");
+    try {
+      for (int i = 0; i < 50; ++i) failing.addFrame(std::vector<std::uint8_t>(64 * 48 * 3, 1));
+      failing.finish();
+      FAIL() << "no throw";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("exit"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(path("f.mp4")));
+  }
 }
 
 }  // namespace
