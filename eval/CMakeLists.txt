@@ -7,5 +7,6 @@ add_executable(dualpick
 )
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
-                                       spdlog::spdlog dualpick_warnings)
+                                       spdlog::spdlog yaml-cpp dualpick_warnings)
 target_compile_definitions(dualpick PRIVATE DUALPICK_ASSETS_DIR="${DUALPICK_ASSETS_DIR}")
+target_compile_definitions(dualpick PRIVATE DUALPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -186,7 +186,7 @@ class Writer {
          << (joint.type == JointType::kPrismatic ? "slide" : "hinge") << "\" axis=\"" << vec(joint.axis) << "\"";
     if (joint.type != JointType::kContinuous)
       out_ << " limited=\"true\" range=\"" << num(joint.lower) << " " << num(joint.upper) << "\"";
-    out_ << " damping=\"" << num(servo.kv * std::max(scale, 0.1)) << "\" armature=\"" << num(servo.armature)
+    out_ << " damping=\"" << num(servo.damping * std::max(scale, 0.1)) << "\" armature=\"" << num(servo.armature)
          << "\" frictionloss=\"" << num(servo.frictionloss) << "\"/>\n";
   }
 
@@ -261,9 +261,10 @@ class Writer {
       const auto& joint = model_.joints()[joint_index];
       const ServoOptions& s = servoFor(joint_index);
       const double effort = hand ? o_.actuators.hand_effort : joint.effort;
-      const double kp = hand ? s.kp : s.kp * joint.effort / 147.0;
+      const double scale = hand ? 1.0 : joint.effort / 147.0;
+      const double kp = s.kp * scale, kv = s.kv * scale;
       out_ << "    <general name=\"" << joint.name << "\" joint=\"" << joint.name << "\" gaintype=\"fixed\" gainprm=\""
-           << num(kp) << "\" biastype=\"affine\" biasprm=\"0 " << num(-kp) << " 0\" forcelimited=\"true\" forcerange=\""
+           << num(kp) << "\" biastype=\"affine\" biasprm=\"0 " << num(-kp) << " " << num(-kv) << "\" forcelimited=\"true\" forcerange=\""
            << num(-effort * s.effort_scale) << " " << num(effort * s.effort_scale) << "\"/>\n";
     };
     for (const int j : layout_.bodyJoints()) servo(j, false);

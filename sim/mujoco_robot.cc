@@ -40,7 +40,7 @@ MujocoRobot::MujocoRobot(const SimOptions& options, const std::string& extra_wor
     s.qpos = m->jnt_qposadr[jid];
     s.dof = m->jnt_dofadr[jid];
     s.kp = m->actuator_gainprm[s.actuator * mjNGAIN];
-    s.kv = m->dof_damping[s.dof];
+    s.kv = -m->actuator_biasprm[s.actuator * mjNBIAS + 2];
     s.feedforward = feedforward && options_.actuators.gravity_feedforward;
     servos_.push_back(s);
   };
@@ -91,7 +91,7 @@ void MujocoRobot::reset() {
     d->qpos[m->jnt_qposadr[requireId(m, mjOBJ_JOINT, robot_.joints()[robot_.movableJoints()[k]].name)]] = q[k];
   for (auto& s : servos_) {
     s.target = d->qpos[s.qpos];
-    s.target_velocity = 0.0;
+    s.target_velocity = s.target_acceleration = 0.0;
   }
   mj_forward(m, d);
   next_observation_ = 0.0;
@@ -105,12 +105,23 @@ void MujocoRobot::setObserver(double period, std::function<void(const mjModel*, 
 }
 
 void MujocoRobot::applyControls() {
+  const mjModel* m = model_.get();
   mjData* d = data_.get();
+  // Inverse-dynamics feed-forward M(q) qdd_ref, with the mass matrix of the last step.
+  qacc_ref_.assign(static_cast<size_t>(m->nv), 0.0);
+  qfrc_inertia_.assign(static_cast<size_t>(m->nv), 0.0);
+  bool accelerating = false;
+  for (const auto& s : servos_)
+    if (s.feedforward && s.target_acceleration != 0.0) {
+      qacc_ref_[static_cast<size_t>(s.dof)] = s.target_acceleration;
+      accelerating = true;
+    }
+  if (accelerating) mj_mulM(m, d, qfrc_inertia_.data(), qacc_ref_.data());
   for (const auto& s : servos_) {
-    // force = kp (ctrl - q) - kv qd (joint damping): shifting ctrl adds the velocity and
-    // bias feed-forward, still clamped by the actuator's force range.
+    // force = kp (ctrl - q) - kv qd: shifting ctrl adds the velocity, bias and
+    // inertial feed-forward, still clamped by the actuator's force range.
     double ff = s.kv * s.target_velocity;
-    if (s.feedforward) ff += d->qfrc_bias[s.dof];
+    if (s.feedforward) ff += d->qfrc_bias[s.dof] + qfrc_inertia_[static_cast<size_t>(s.dof)];
     d->ctrl[s.actuator] = s.target + ff / s.kp;
   }
 }
@@ -191,7 +202,7 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
   }
   // Reject before moving: a start far from the current state, positions or velocities beyond limits.
   const double dt_check = std::max(0.005, trajectory.duration() / 400.0);
-  Eigen::VectorXd q, qd;
+  Eigen::VectorXd q, qd, qdd;
   for (double t = 0.0;; t = std::min(t + dt_check, trajectory.duration())) {
     trajectory.sample(t, q, qd);
     for (size_t i = 0; i < index.size(); ++i) {
@@ -228,10 +239,11 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
   long samples = 0;
   const int steps = static_cast<int>(std::ceil(trajectory.duration() / dt));
   for (int k = 1; k <= steps + static_cast<int>(std::ceil(options_.execution.settle_time / dt)); ++k) {
-    trajectory.sample(k * dt, q, qd);
+    trajectory.sample(k * dt, q, qd, qdd);
     for (size_t i = 0; i < index.size(); ++i) {
       servos_[index[i]].target = q[static_cast<Eigen::Index>(i)];
       servos_[index[i]].target_velocity = qd[static_cast<Eigen::Index>(i)];
+      servos_[index[i]].target_acceleration = qdd[static_cast<Eigen::Index>(i)];
     }
     stepOnce();
     for (size_t i = 0; i < index.size(); ++i) {
@@ -243,7 +255,7 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
     if (result.max_tracking_error > options_.execution.abort_error) {
       for (const size_t i : index) {  // hold where the arm is instead of pushing on
         servos_[i].target = d->qpos[servos_[i].qpos];
-        servos_[i].target_velocity = 0.0;
+        servos_[i].target_velocity = servos_[i].target_acceleration = 0.0;
       }
       result.status = ExecutionStatus::kTrackingError;
       result.reason = "tracking error " + std::to_string(result.max_tracking_error) + " rad exceeds " +
@@ -252,7 +264,7 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
       break;
     }
   }
-  for (const size_t i : index) servos_[i].target_velocity = 0.0;
+  for (const size_t i : index) servos_[i].target_velocity = servos_[i].target_acceleration = 0.0;
   result.duration = d->time - t0;
   result.rms_tracking_error = samples ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
   const Eigen::VectorXd& goal = trajectory.positions.back();
@@ -392,7 +404,7 @@ void MujocoRobot::setTargets(const std::vector<std::string>& joints, const Eigen
                            [&](const Servo& s) { return robot_.joints()[s.joint].name == joints[i]; });
     if (it == servos_.end()) throw std::invalid_argument("setTargets: joint '" + joints[i] + "' has no servo");
     it->target = q[static_cast<Eigen::Index>(i)];
-    it->target_velocity = 0.0;
+    it->target_velocity = it->target_acceleration = 0.0;
   }
 }
 
@@ -415,7 +427,7 @@ void MujocoRobot::teleport(const std::vector<std::string>& joints, const Eigen::
   }
   for (auto& s : servos_) {
     s.target = data_->qpos[s.qpos];
-    s.target_velocity = 0.0;
+    s.target_velocity = s.target_acceleration = 0.0;
   }
   mj_forward(model_.get(), data_.get());
 }

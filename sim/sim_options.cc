@@ -69,6 +69,7 @@ void readServo(Fields& f, ServoOptions& s) {
   f.read("kp", s.kp);
   f.read("kv", s.kv);
   f.read("armature", s.armature);
+  f.read("damping", s.damping);
   f.read("frictionloss", s.frictionloss);
   f.read("effort_scale", s.effort_scale);
 }

@@ -12,9 +12,10 @@ Not needed at build time.  It reads the reference meshes in ../shared/assets
 Usage
   python3 tools/measure_hulls.py                 # all meshes used by the model
   python3 tools/measure_hulls.py FILE.stl [sx sy sz]   # one mesh, optional scale
-  python3 tools/measure_hulls.py --inertia       # primitive inertias (SVH, HERI)
+  python3 tools/measure_hulls.py --inertia URDF  # solid-primitive inertias vs. the URDF
   python3 tools/measure_hulls.py --fit           # 1/2/3-capsule covers of the hulls
   python3 tools/measure_hulls.py --heri-fit      # linear fits of HERI II couplings
+  python3 tools/measure_hulls.py --check models/centauro/centauro_upper_body.urdf
 
 Capsule convention (as in the URDF): radius r, cylinder length l along the axis,
 total length l + 2 r.
@@ -230,32 +231,31 @@ def capsule_inertia(m, r, l):
     return (ixx, ixx, izz)
 
 
-def print_inertias():
-    """Inertias used in the URDF (masses chosen in the README)."""
-    print("# primitive inertias (kg m^2) about the primitive centre, axes = primitive axes")
-    rows = [
-        ("SVH palm right_hand_e1 box 0.090x0.034x0.115, 0.75 kg", box_inertia(0.75, 0.090, 0.034, 0.115)),
-        ("SVH base_link (wrist flange) cyl r0.045 l0.032, 0.20 kg", cyl_inertia(0.20, 0.045, 0.032)),
-        ("SVH camera_link cyl r0.040 l0.010 (adapter), 0.05 kg", cyl_inertia(0.05, 0.040, 0.010)),
-        ("SVH e2 (thumb base) box 0.030x0.030x0.040, 0.060 kg", box_inertia(0.060, 0.030, 0.030, 0.040)),
-        ("SVH z (thumb opp) capsule r0.016 l0.020, 0.040 kg", capsule_inertia(0.040, 0.016, 0.020)),
-        ("SVH a (thumb prox) capsule r0.012 l0.048, 0.035 kg", capsule_inertia(0.035, 0.012, 0.048)),
-        ("SVH b (thumb mid) capsule r0.010 l0.025, 0.020 kg", capsule_inertia(0.020, 0.010, 0.025)),
-        ("SVH c (thumb tip) capsule r0.0095 l0.016, 0.012 kg", capsule_inertia(0.012, 0.0095, 0.016)),
-        ("SVH virtual_l/k/j/i (knuckle) sphere r0.011, 0.010 kg", (0.4 * 0.010 * 0.011 ** 2,) * 3),
-        ("SVH proximal l/k capsule r0.0105 l0.048, 0.030 kg", capsule_inertia(0.030, 0.0105, 0.048)),
-        ("SVH proximal j/i capsule r0.0105 l0.044, 0.028 kg", capsule_inertia(0.028, 0.0105, 0.044)),
-        ("SVH middle p/n capsule r0.0105 l0.025, 0.018 kg", capsule_inertia(0.018, 0.0105, 0.025)),
-        ("SVH middle o capsule r0.0105 l0.030, 0.020 kg", capsule_inertia(0.020, 0.0105, 0.030)),
-        ("SVH middle m capsule r0.0105 l0.020, 0.016 kg", capsule_inertia(0.016, 0.0105, 0.020)),
-        ("SVH distal t/s/r/q capsule r0.0088 l0.0135, 0.010 kg", capsule_inertia(0.010, 0.0088, 0.0135)),
-        ("HERI proximal/middle/distal capsule r0.010 l0.032, 0.022 kg", capsule_inertia(0.022, 0.010, 0.032)),
-        ("HERI finger base LFB box 0.024x0.020x0.016, 0.004 kg", box_inertia(0.004, 0.024, 0.020, 0.016)),
-        ("HERI motor virtual link sphere r0.005, 0.010 kg", (0.4 * 0.010 * 0.005 ** 2,) * 3),
-        ("Kinect v2 box 0.249x0.066x0.067, 0.7 kg", box_inertia(0.7, 0.249, 0.066, 0.067)),
-    ]
-    for name, I in rows:
-        print("%-62s ixx %.4e iyy %.4e izz %.4e" % (name, I[0], I[1], I[2]))
+def print_inertias(path):
+    """For every link with one primitive whose inertial sits at that primitive's centre, recompute the
+    solid-primitive inertia for the link's mass and compare it with the URDF (SVH, Kinect)."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(path).getroot()
+    print("# link: primitive, mass -> ixx iyy izz (computed) | (in URDF)")
+    for l in root.findall("link"):
+        i = l.find("inertial"); cs = l.findall("collision")
+        if i is None or len(cs) != 1:
+            continue
+        c = cs[0]; g = c.find("geometry")[0]
+        if (c.find("origin").get("xyz"), c.find("origin").get("rpy")) != (i.find("origin").get("xyz"), i.find("origin").get("rpy")):
+            continue
+        mass = float(i.find("mass").get("value"))
+        if g.tag == "box":
+            I = box_inertia(mass, *[float(x) for x in g.get("size").split()]); kind = "box " + g.get("size")
+        elif g.tag == "cylinder" and (c.get("name") or "").endswith("_capsule"):
+            I = capsule_inertia(mass, float(g.get("radius")), float(g.get("length"))); kind = "capsule r %s l %s" % (g.get("radius"), g.get("length"))
+        elif g.tag == "cylinder":
+            I = cyl_inertia(mass, float(g.get("radius")), float(g.get("length"))); kind = "cylinder r %s l %s" % (g.get("radius"), g.get("length"))
+        else:
+            r = float(g.get("radius")); I = (0.4 * mass * r * r,) * 3; kind = "sphere r %s" % g.get("radius")
+        u = i.find("inertia")
+        print("%-26s %-30s m %-6g -> %.4e %.4e %.4e | %s %s %s" % (l.get("name"), kind, mass, I[0], I[1], I[2],
+              u.get("ixx"), u.get("iyy"), u.get("izz")))
 
 
 # ----------------------------------------------------------------- HERI II coupling fits
@@ -394,9 +394,151 @@ def print_fits():
                 print("   z slab [%.3f, %.3f]: x [%.3f, %.3f] y [%.3f, %.3f]" % (a, b, l2[0], h2[0], l2[1], h2[1]))
 
 
+# ----------------------------------------------------------------- URDF checks
+def check_urdf(path):
+    """Consistency checks of the project URDF (names, mimics, limits, inertias, capsule naming),
+    plus the Kinect v2 view in the zero pose."""
+    import xml.etree.ElementTree as ET
+    root = ET.parse(path).getroot()
+    links = {l.get("name"): l for l in root.findall("link")}
+    joints = root.findall("joint")
+    names = [j.get("name") for j in joints]
+    ok = True
+
+    def bad(msg):
+        nonlocal ok
+        ok = False
+        print("ERROR:", msg)
+    if len(names) != len(set(names)):
+        bad("duplicate joint names")
+    if len(links) != len(root.findall("link")):
+        bad("duplicate link names")
+    J = {j.get("name"): j for j in joints}
+    kinds = {}
+    children = {}
+    for j in joints:
+        t = j.get("type"); mm = j.find("mimic")
+        key = t if t == "fixed" else ("mimic" if mm is not None else "actuated")
+        kinds.setdefault(key, []).append(j.get("name"))
+        children[j.find("child").get("link")] = j
+        if t in ("revolute", "prismatic"):
+            lim = j.find("limit")
+            if lim is None or any(lim.get(a) is None for a in ("lower", "upper", "effort", "velocity")):
+                bad("joint %s: incomplete <limit>" % j.get("name"))
+            if mm is not None:
+                master = J.get(mm.get("joint"))
+                if master is None:
+                    bad("mimic master %s of %s missing" % (mm.get("joint"), j.get("name")))
+                    continue
+                if master.find("mimic") is not None:
+                    bad("mimic master %s is itself a mimic" % mm.get("joint"))
+                ml = master.find("limit")
+                a = float(mm.get("multiplier", "1")); b = float(mm.get("offset", "0"))
+                e = [a * float(ml.get("lower")) + b, a * float(ml.get("upper")) + b]
+                if min(e) < float(lim.get("lower")) - 1e-9 or max(e) > float(lim.get("upper")) + 1e-9:
+                    bad("mimic %s limits [%s, %s] do not cover %s" % (j.get("name"), lim.get("lower"), lim.get("upper"), e))
+    moving = set()
+    for ln in links:
+        c = ln
+        while c in children:
+            if children[c].get("type") != "fixed":
+                moving.add(ln); break
+            c = children[c].find("parent").get("link")
+    for ln, l in links.items():
+        i = l.find("inertial")
+        if i is not None:
+            mass = float(i.find("mass").get("value"))
+            I = {k: float(v) for k, v in i.find("inertia").attrib.items()}
+            M3 = [[I["ixx"], I["ixy"], I["ixz"]], [I["ixy"], I["iyy"], I["iyz"]], [I["ixz"], I["iyz"], I["izz"]]]
+            w, _ = jacobi_eig(M3)
+            w = sorted(w)
+            if mass <= 0 or w[0] <= 0:
+                bad("link %s: mass %g, inertia eigenvalues %s" % (ln, mass, w))
+            elif w[0] + w[1] < w[2] * (1 - 1e-6):
+                bad("link %s: inertia violates the triangle inequality %s" % (ln, w))
+        elif ln in moving and (l.find("collision") is not None):
+            bad("link %s has geometry on a moving chain but no inertial" % ln)
+        if l.find(".//mesh") is not None:
+            bad("link %s uses a mesh" % ln)
+        vis = {v.get("name"): v for v in l.findall("visual")}
+        for c in l.findall("collision"):
+            n = c.get("name") or ""
+            v = vis.get(n)
+            if v is None:
+                bad("collision %s of %s has no matching visual" % (n, ln)); continue
+            sig = lambda e: ([(g.tag, sorted(g.attrib.items())) for g in e.find("geometry")],
+                             sorted(e.find("origin").attrib.items()) if e.find("origin") is not None else None)
+            if sig(v) != sig(c):
+                bad("visual/collision %s of %s differ" % (n, ln))
+            if n.endswith("_capsule") and c.find("geometry/cylinder") is None:
+                bad("capsule %s is not written as a cylinder" % n)
+    for tag in ("transmission", "gazebo", "mujoco"):
+        if root.find(tag) is not None:
+            bad("<%s> present" % tag)
+    for k in ("actuated", "mimic", "fixed"):
+        print("%-9s %3d joints" % (k, len(kinds.get(k, []))))
+    pre = lambda p: [n for n in kinds.get("actuated", []) if n.startswith(p)]
+    print("  actuated: torso %d, arm1 %d, arm2 %d, SVH %d, HERI motors %d" % (
+        len(pre("torso")), len(pre("j_arm1")), len(pre("j_arm2")), len(pre("right_hand_")), len(pre("left_hand_"))))
+    mim = kinds.get("mimic", [])
+    print("  mimic: SVH %d, HERI %d" % (len([n for n in mim if n.startswith("right_hand_")]),
+                                         len([n for n in mim if n.startswith("left_hand_")])))
+    total = sum(float(l.find("inertial/mass").get("value")) for l in links.values() if l.find("inertial") is not None)
+    print("  total mass %.3f kg" % total)
+
+    # ---- forward kinematics in the zero pose
+    def ftf(j):
+        o = j.find("origin")
+        xyz = [float(x) for x in o.get("xyz", "0 0 0").split()]
+        rpy = [float(x) for x in o.get("rpy", "0 0 0").split()]
+        return rpy_matrix(*rpy), xyz
+
+    def mul(A, B):
+        R1, p1 = A; R2, p2 = B
+        return ([[sum(R1[i][k] * R2[k][j] for k in range(3)) for j in range(3)] for i in range(3)],
+                [sum(R1[i][k] * p2[k] for k in range(3)) + p1[i] for i in range(3)])
+    cache = {}
+
+    def fk(ln):
+        if ln in cache:
+            return cache[ln]
+        if ln not in children:
+            r = ([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [0, 0, 0])
+        else:
+            j = children[ln]
+            r = mul(fk(j.find("parent").get("link")), ftf(j))
+        cache[ln] = r
+        return r
+    for ln in ("kinect2_link", "kinect2_depth_optical_frame", "left_hand_palm", "right_hand_palm"):
+        if ln in links:
+            R, p = fk(ln)
+            print("  %-28s world xyz %s  z-axis %s  x-axis %s" % (ln, fmt(p, 3), fmt([R[0][2], R[1][2], R[2][2]], 3),
+                                                               fmt([R[0][0], R[1][0], R[2][0]], 3)))
+    if "kinect2_depth_optical_frame" in links:
+        R, p = fk("kinect2_depth_optical_frame")
+        z = [R[0][2], R[1][2], R[2][2]]
+        print("  optical axis pitch %.1f deg down; hits z=0.80 at x=%.3f" % (
+            math.degrees(math.asin(-z[2])), p[0] + z[0] * (p[2] - 0.80) / -z[2]))
+        # which collision primitives (their centres) are inside the depth frustum (70.6 x 60 deg, 0.5-4.5 m)?
+        tx, ty = math.tan(math.radians(35.3)), math.tan(math.radians(30.0))
+        seen = []
+        for ln, l in links.items():
+            for c in l.findall("collision"):
+                A = mul(fk(ln), ftf(c)) if c.find("origin") is not None else fk(ln)
+                q = [A[1][i] - p[i] for i in range(3)]
+                cx, cy, cz = (sum(R[k][i] * q[k] for k in range(3)) for i in range(3))
+                if cz > 0.05 and abs(cx) < tx * cz and abs(cy) < ty * cz:
+                    seen.append("%s (%.2f m)" % (c.get("name"), cz))
+        print("  primitive centres inside the depth frustum (zero pose): %s" % (", ".join(seen) or "none"))
+    print("CHECK", "OK" if ok else "FAILED")
+    return ok
+
+
 def main(argv):
-    if len(argv) > 1 and argv[1] == "--inertia":
-        print_inertias(); return
+    if len(argv) > 2 and argv[1] == "--inertia":
+        print_inertias(argv[2]); return
+    if len(argv) > 2 and argv[1] == "--check":
+        sys.exit(0 if check_urdf(argv[2]) else 1)
     if len(argv) > 1 and argv[1] == "--fit":
         print_fits(); return
     if len(argv) > 1 and argv[1] == "--heri-fit":

@@ -45,14 +45,15 @@ Eigen::VectorXd derivedVelocity(const JointTrajectory& tr, size_t i) {
 }  // namespace
 
 void JointTrajectory::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) const {
-  if (times.size() == 1 || t <= 0.0) {
-    q = positions.front();
+  Eigen::VectorXd qdd;
+  sample(t, q, qd, qdd);
+}
+
+void JointTrajectory::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const {
+  if (times.size() == 1 || t <= 0.0 || t >= times.back()) {
+    q = t >= times.back() ? positions.back() : positions.front();
     qd = Eigen::VectorXd::Zero(q.size());
-    return;
-  }
-  if (t >= times.back()) {
-    q = positions.back();
-    qd = Eigen::VectorXd::Zero(q.size());
+    qdd = Eigen::VectorXd::Zero(q.size());
     return;
   }
   const size_t i = static_cast<size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
@@ -60,11 +61,13 @@ void JointTrajectory::sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) 
   const double s = (t - times[i]) / h;
   const Eigen::VectorXd v0 = velocities.empty() ? derivedVelocity(*this, i) : velocities[i];
   const Eigen::VectorXd v1 = velocities.empty() ? derivedVelocity(*this, i + 1) : velocities[i + 1];
+  const Eigen::VectorXd& p0 = positions[i];
+  const Eigen::VectorXd& p1 = positions[i + 1];
+  // Cubic Hermite basis and its first two derivatives in t.
   const double s2 = s * s, s3 = s2 * s;
-  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
-  q = h00 * positions[i] + h10 * h * v0 + h01 * positions[i + 1] + h11 * h * v1;
-  const double d00 = (6 * s2 - 6 * s) / h, d10 = 3 * s2 - 4 * s + 1, d01 = (-6 * s2 + 6 * s) / h, d11 = 3 * s2 - 2 * s;
-  qd = d00 * positions[i] + d10 * v0 + d01 * positions[i + 1] + d11 * v1;
+  q = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * h * v1;
+  qd = ((6 * s2 - 6 * s) / h) * p0 + (3 * s2 - 4 * s + 1) * v0 + ((-6 * s2 + 6 * s) / h) * p1 + (3 * s2 - 2 * s) * v1;
+  qdd = ((12 * s - 6) / (h * h)) * p0 + ((6 * s - 4) / h) * v0 + ((-12 * s + 6) / (h * h)) * p1 + ((6 * s - 2) / h) * v1;
 }
 
 Eigen::VectorXd JointTrajectory::positionAt(double t) const {

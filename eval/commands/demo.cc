@@ -3,6 +3,8 @@
 // back) with both hands closing and opening, and writes PNGs, an mp4 and a JSON summary.
 #include <spdlog/spdlog.h>
 
+#include <yaml-cpp/yaml.h>
+
 #include <memory>
 
 #include "commands/commands.h"
@@ -15,16 +17,36 @@
 namespace dualpick::eval {
 namespace {
 
-// DESIGN.md's table1 problem: both hands 0.40 m apart in front of the chest, then 0.30 m higher.
-Eigen::VectorXd table1(bool goal) {
-  Eigen::VectorXd q(14);
-  if (goal)
-    q << -0.9931, -1.3829, 0.5018, -1.9095, -0.3108, 1.2286, -1.0901, -0.7034, 1.9506, 0.8905, 1.8602, 0.3885, -0.9870,
-        1.5166;
-  else
-    q << -0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841, 0.6598, 0.0445, 1.7198, -0.5771, -0.6331,
-        1.1797;
-  return q;
+struct DemoMotion {
+  std::vector<std::string> joints;
+  std::vector<Eigen::VectorXd> reach, lift;
+};
+
+// Reads scenarios/demo_motion.yaml; errors name the file and the field.
+DemoMotion loadMotion(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("motion '" + path + "': " + e.what());
+  }
+  DemoMotion motion;
+  try {
+    motion.joints = root["joints"].as<std::vector<std::string>>();
+    for (const char* key : {"reach", "lift"}) {
+      auto& list = std::string(key) == "reach" ? motion.reach : motion.lift;
+      for (const auto& row : root[key].as<std::vector<std::vector<double>>>()) {
+        if (row.size() != motion.joints.size())
+          throw std::runtime_error("motion '" + path + "': a '" + key + "' waypoint has " + std::to_string(row.size()) +
+                                   " values for " + std::to_string(motion.joints.size()) + " joints");
+        list.push_back(Eigen::Map<const Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size())));
+      }
+      if (list.size() < 2) throw std::runtime_error("motion '" + path + "': '" + key + "' needs two waypoints or more");
+    }
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("motion '" + path + "': missing or malformed 'joints', 'reach' or 'lift': " + e.what());
+  }
+  return motion;
 }
 
 nlohmann::json toJson(const robot::ExecutionResult& r) {
@@ -41,6 +63,7 @@ nlohmann::json toJson(const robot::ExecutionResult& r) {
 Runner setupDemo(CLI::App& app) {
   struct Args {
     std::string options, out = "results/demo";
+    std::string motion = std::string(DUALPICK_SOURCE_DIR) + "/scenarios/demo_motion.yaml";
     bool video = true;
     int width = 640, height = 480;
     double fps = 30.0, speed = 0.35;
@@ -48,10 +71,12 @@ Runner setupDemo(CLI::App& app) {
   auto a = std::make_shared<Args>();
   app.add_option("--options", a->options, "Simulation options YAML")->check(CLI::ExistingFile);
   app.add_option("--out", a->out, "Output directory");
+  app.add_option("--motion", a->motion, "Joint waypoints of the motion (YAML)")->check(CLI::ExistingFile);
   app.add_flag("!--no-video", a->video, "Skip the mp4");
   app.add_option("--fps", a->fps, "Video frame rate")->check(CLI::PositiveNumber);
   app.add_option("--speed", a->speed, "Fraction of the joint velocity limits")->check(CLI::Range(0.01, 1.0));
   return [a]() {
+    const DemoMotion motion = loadMotion(a->motion);
     makeDirectories(a->out);
     sim::MujocoRobot robot(simOptionsFrom(a->options));
     nlohmann::json summary;
@@ -85,15 +110,15 @@ Runner setupDemo(CLI::App& app) {
       });
     }
     const auto state = robot.jointState();
-    const std::vector<std::string> arms(state.names.begin() + 1, state.names.end());
-    const Eigen::VectorXd vmax = state.velocity_limit.tail(14);
-    const Eigen::VectorXd home = state.position.tail(14);
-    Eigen::VectorXd raised = 0.5 * (home + table1(false));
-    raised[1] = -0.3;  // shoulders forward first: the hands clear the table edge
-    raised[8] = 0.3;
+    Eigen::VectorXd vmax(static_cast<Eigen::Index>(motion.joints.size()));
+    for (size_t i = 0; i < motion.joints.size(); ++i) {
+      const auto it = std::find(state.names.begin(), state.names.end(), motion.joints[i]);
+      if (it == state.names.end()) throw std::runtime_error("motion '" + a->motion + "': unknown joint '" + motion.joints[i] + "'");
+      vmax[static_cast<Eigen::Index>(i)] = state.velocity_limit[it - state.names.begin()];
+    }
     nlohmann::json motions = nlohmann::json::array();
     auto move = [&](const std::string& name, const std::vector<Eigen::VectorXd>& waypoints) {
-      const auto r = robot.execute(robot::JointTrajectory::timeParametrised(arms, waypoints, vmax, a->speed));
+      const auto r = robot.execute(robot::JointTrajectory::timeParametrised(motion.joints, waypoints, vmax, a->speed));
       spdlog::info("{}: {} in {:.2f} s, tracking max {:.4f} rad rms {:.4f} rad, final {:.4f} rad", name, r.reason,
                    r.duration, r.max_tracking_error, r.rms_tracking_error, r.final_error);
       nlohmann::json j = toJson(r);
@@ -107,11 +132,16 @@ Runner setupDemo(CLI::App& app) {
         spdlog::info("{} hand {}: {}", arm == robot::Arm::kLeft ? "left" : "right", posture, r.reason);
       }
     };
-    bool ok = move("reach above the table", {home, raised, table1(false)});
-    if (ok) ok = move("lift both hands 0.30 m", {table1(false), table1(true)});
+    auto reversed = [](std::vector<Eigen::VectorXd> v) {
+      std::reverse(v.begin(), v.end());
+      return v;
+    };
+    bool ok = move("reach above the table", motion.reach);
+    if (ok) ok = move("lift both hands", motion.lift);
     if (ok) hands("power");
     if (ok) hands("open");
-    if (ok) ok = move("return below the table", {table1(true), table1(false), raised, home});
+    if (ok) ok = move("lower both hands", reversed(motion.lift));
+    if (ok) ok = move("return below the table", reversed(motion.reach));
     robot.setObserver(0.0, nullptr);
     summary["motions"] = motions;
     if (video) {

@@ -17,7 +17,7 @@ namespace {
 constexpr double kPositionTol = 1e-9;     // m: core FK vs MuJoCo xpos
 constexpr double kRotationTol = 1e-9;     // rad: core FK vs MuJoCo xquat
 constexpr double kGravityTol = 1e-7;      // N m: RNEA vs MuJoCo qfrc_bias at rest
-constexpr double kTrackingTol = 0.02;     // rad: max |q_des - q| on a 14-DOF motion
+constexpr double kTrackingTol = 0.01;     // rad: max |q_des - q| on a 14-DOF motion
 constexpr double kFinalTol = 0.005;       // rad: at the goal after settling
 constexpr double kMimicTol = 0.01;        // rad: coupled joint vs multiplier * master
 constexpr int kRandomConfigurations = 1000;
@@ -118,21 +118,24 @@ TEST_F(MujocoRobotTest, CoreGravityTorquesEqualMujocoBiasAtRest) {
 }
 
 TEST_F(MujocoRobotTest, DualArmTrajectoryTracks) {
+  // DESIGN.md's table1 problem: both hands in front of the chest lifted 0.30 m, and back.
   const auto state = robot_->jointState();
-  std::vector<std::string> arms(state.names.begin() + 1, state.names.end());
-  Eigen::VectorXd start = state.position.tail(14);
-  Eigen::VectorXd goal(14);
-  // The table1 start of DESIGN.md (hands in front of the chest), reached via a raised posture.
-  goal << -0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841, 0.6598, 0.0445, 1.7198, -0.5771,
+  const std::vector<std::string> arms(state.names.begin() + 1, state.names.end());
+  Eigen::VectorXd start(14), goal(14);
+  start << -0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841, 0.6598, 0.0445, 1.7198, -0.5771,
       -0.6331, 1.1797;
-  Eigen::VectorXd via = 0.5 * (start + goal);
-  via[1] = -0.3;  // shoulders forward first, so the hands pass above the table edge
-  via[8] = 0.3;
-  const auto trajectory = robot::JointTrajectory::timeParametrised(arms, {start, via, goal}, state.velocity_limit.tail(14), 0.3);
-  const auto result = robot_->execute(trajectory);
-  ASSERT_TRUE(result.ok()) << result.reason;
-  EXPECT_LT(result.max_tracking_error, kTrackingTol);
-  EXPECT_LT(result.final_error, kFinalTol);
+  goal << -0.9931, -1.3829, 0.5018, -1.9095, -0.3108, 1.2286, -1.0901, -0.7034, 1.9506, 0.8905, 1.8602, 0.3885,
+      -0.9870, 1.5166;
+  robot_->teleport(arms, start);
+  for (const double speed : {0.3, 0.6}) {
+    const auto trajectory =
+        robot::JointTrajectory::timeParametrised(arms, {start, goal, start}, state.velocity_limit.tail(14), speed);
+    const auto result = robot_->execute(trajectory);
+    ASSERT_TRUE(result.ok()) << result.reason;
+    EXPECT_LT(result.max_tracking_error, kTrackingTol) << "speed " << speed;
+    EXPECT_LT(result.final_error, kFinalTol) << "speed " << speed;
+    EXPECT_NEAR(result.duration, trajectory.duration() + SimOptions{}.execution.settle_time, 0.01);
+  }
 }
 
 TEST_F(MujocoRobotTest, RejectsBadTrajectories) {

@@ -20,6 +20,8 @@ struct JointTrajectory {
   void validate() const;
   // Position and velocity at t (clamped to [0, duration]).
   void sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd) const;
+  // Also the acceleration (piecewise linear; jumps at waypoints where the cubic changes).
+  void sample(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const;
   Eigen::VectorXd positionAt(double t) const;
 
   // A path through `waypoints` timed so no joint exceeds `velocity_limits` * `velocity_scale`

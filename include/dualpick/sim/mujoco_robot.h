@@ -72,7 +72,7 @@ class MujocoRobot final : public robot::RobotInterface {
     int actuator = -1;
     int qpos = -1, dof = -1;
     double kp = 0, kv = 0;  // kv: the joint's damping
-    double target = 0, target_velocity = 0;
+    double target = 0, target_velocity = 0, target_acceleration = 0;
     bool feedforward = false;
   };
   std::vector<int> handServos(robot::Arm arm) const;
@@ -89,6 +89,7 @@ class MujocoRobot final : public robot::RobotInterface {
   DataPtr data_;
   std::vector<Servo> servos_;
   std::vector<bool> body_is_robot_;
+  std::vector<mjtNum> qacc_ref_, qfrc_inertia_;  // scratch for the inertial feed-forward
   std::vector<int> body_hand_;  // per body: -1, or the robot::Arm of the hand it belongs to
   std::unique_ptr<SimKinect> kinect_;
   int base_body_ = -1;

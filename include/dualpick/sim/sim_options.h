@@ -20,12 +20,15 @@ struct PhysicsOptions {
   std::string cone = "elliptic";
 };
 
-// Position servo of one group of joints: force = kp (q_ref - q) - kv qd + feed-forward,
-// clamped to the joint's URDF effort limit times effort_scale.
+// Impedance servo of one group of joints: force = kp (q_ref - q) + kv (qd_ref - qd) + feed-forward,
+// clamped to the joint's URDF effort limit times effort_scale. The damping is the actuator's,
+// so it counts against the motor's limit as on the real robot; the implicit integrator keeps it
+// stable on light wrist links.
 struct ServoOptions {
   double kp = 1000.0;        // N m / rad
-  double kv = 60.0;          // N m s / rad, applied as joint damping (implicit, stable)
+  double kv = 60.0;          // N m s / rad
   double armature = 0.05;    // kg m^2, reflected rotor inertia
+  double damping = 0.5;      // N m s / rad, passive joint friction
   double frictionloss = 0.0;
   double effort_scale = 1.0;
 };
@@ -33,9 +36,9 @@ struct ServoOptions {
 struct ActuatorOptions {
   // Stiffness scaled by each joint's effort limit: kp_joint = kp * effort / 147 (147 N m = the
   // shoulder motors), so the wrist servos are as stiff relative to their motors as the shoulder.
-  ServoOptions torso{3000.0, 300.0, 0.2, 0.0, 1.0};
-  ServoOptions arm{2000.0, 80.0, 0.08, 0.0, 1.0};
-  ServoOptions hand{20.0, 0.3, 0.0005, 0.0, 1.0};
+  ServoOptions torso{3000.0, 300.0, 0.2, 1.0, 0.0, 1.0};
+  ServoOptions arm{2000.0, 80.0, 0.08, 0.5, 0.0, 1.0};
+  ServoOptions hand{20.0, 0.3, 0.0005, 0.002, 0.0, 1.0};
   double hand_effort = 4.0;           // N m, finger motor limit when the URDF gives none usable
   bool gravity_feedforward = true;    // add MuJoCo's bias force (gravity, Coriolis) to arm/torso commands
   double mimic_solref_timeconst = 0.004;  // s, stiffness of the finger coupling constraints
@@ -111,11 +114,13 @@ struct SimOptions {
   std::string right_hand_root = "right_hand_camera_link";
   std::string torso_joint = "torso_yaw";
   // Start configuration (joint name -> rad); arms below the table top, hands open.
+  // Found by a search over mirrored arm poses: palms 0.19 m under the table top and 0.11 m
+  // before its edge, fingers forward, elbows at the sides, every joint 0.4 rad inside its limits.
   std::map<std::string, double> home = {
-      {"j_arm1_1", 0.35}, {"j_arm1_2", -0.35}, {"j_arm1_3", 0.0}, {"j_arm1_4", -1.9},
-      {"j_arm1_5", 0.0},  {"j_arm1_6", 0.3},   {"j_arm1_7", 0.0}, {"j_arm2_1", -0.35},
-      {"j_arm2_2", 0.35}, {"j_arm2_3", 0.0},   {"j_arm2_4", 1.9}, {"j_arm2_5", 0.0},
-      {"j_arm2_6", -0.3}, {"j_arm2_7", 0.0}};
+      {"j_arm1_1", 0.35}, {"j_arm1_2", -0.43}, {"j_arm1_3", 1.29},  {"j_arm1_4", -0.77},
+      {"j_arm1_5", -1.68}, {"j_arm1_6", -1.13}, {"j_arm1_7", -0.04}, {"j_arm2_1", -0.35},
+      {"j_arm2_2", 0.43},  {"j_arm2_3", -1.29}, {"j_arm2_4", 0.77},  {"j_arm2_5", 1.68},
+      {"j_arm2_6", 1.13},  {"j_arm2_7", 0.04}};
 };
 
 // Reads YAML; fields not given keep their defaults. Throws std::runtime_error naming the file
