@@ -79,6 +79,8 @@ class Writer {
          << " " << num(c.solref_dampratio) << "\" margin=\"" << num(c.margin) << "\"/>\n"
          << "  </default>\n"
          << "  <asset>\n"
+         << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.75 0.8 0.88\" rgb2=\"0.3 0.33 0.4\""
+            " width=\"256\" height=\"256\"/>\n"
          << "    <texture name=\"floor_tex\" type=\"2d\" builtin=\"checker\" rgb1=\"0.55 0.57 0.6\" rgb2=\"0.45 0.47 0.5\""
             " width=\"256\" height=\"256\"/>\n"
          << "    <material name=\"floor_mat\" texture=\"floor_tex\" texrepeat=\"8 8\" reflectance=\"0.05\"/>\n"

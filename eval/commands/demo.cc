@@ -103,8 +103,11 @@ Runner setupDemo(CLI::App& app) {
     std::unique_ptr<sim::VideoRecorder> video;
     if (a->video) {
       video = std::make_unique<sim::VideoRecorder>(a->out + "/demo.mp4", a->width, a->height, a->fps);
-      sim::ViewCamera view;
-      view.fixed_camera = "overview";
+      sim::ViewCamera view;  // free camera in front of the robot, to its right, looking back at it
+      view.lookat = Eigen::Vector3d(0.55, 0.0, 1.0);
+      view.distance = 2.3;
+      view.azimuth = 145.0;
+      view.elevation = -22.0;
       robot.setObserver(1.0 / a->fps, [&robot, &video, a, view](const mjModel*, const mjData*) {
         video->addFrame(robot.renderView(a->width, a->height, view));
       });
