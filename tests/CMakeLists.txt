@@ -24,3 +24,8 @@ dualpick_test(joint_trajectory_test robot/joint_trajectory_test.cc dualpick::cor
 dualpick_test(sim_kinect_test sim/sim_kinect_test.cc dualpick::sim)
 dualpick_test(kinect_noise_test sim/kinect_noise_test.cc dualpick::sim)
 dualpick_test(image_io_test sim/image_io_test.cc dualpick::sim)
+
+# the program
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
+                                    $<TARGET_FILE:dualpick> ${DUALPICK_MODELS_DIR}/centauro/centauro_upper_body.urdf)
+set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
