@@ -5,7 +5,7 @@ configure_file(test_paths.h.in ${CMAKE_CURRENT_BINARY_DIR}/dualpick_test_paths.h
 
 function(dualpick_test name source)
   add_executable(${name} ${source})
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main dualpick_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 endfunction()

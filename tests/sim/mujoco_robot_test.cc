@@ -9,6 +9,7 @@
 #include "dualpick/core/geometry/transforms.h"
 #include "dualpick/core/kinematics/dynamics.h"
 #include "dualpick/core/kinematics/forward_kinematics.h"
+#include "core/kinematics/test_robots.h"
 #include "dualpick_test_paths.h"
 
 namespace dualpick::sim {
@@ -75,11 +76,9 @@ TEST_F(MujocoRobotTest, CoreForwardKinematicsEqualsMujocoOnRandomConfigurations)
   const mjModel* m = robot_->model();
   DataPtr d = makeData(m);
   std::mt19937 rng(7);
-  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
   double worst_p = 0, worst_r = 0;
   for (int trial = 0; trial < kRandomConfigurations; ++trial) {
-    Eigen::VectorXd q(model.dof());
-    for (int k = 0; k < model.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    const Eigen::VectorXd q = kinematics::randomConfiguration(model, rng);
     const auto qpos = qposOf(*robot_, q);
     std::copy(qpos.begin(), qpos.end(), d->qpos);
     mj_kinematics(m, d.get());
@@ -102,10 +101,8 @@ TEST_F(MujocoRobotTest, CoreGravityTorquesEqualMujocoBiasAtRest) {
   const mjModel* m = robot_->model();
   DataPtr d = makeData(m);
   std::mt19937 rng(11);
-  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
   for (int trial = 0; trial < 50; ++trial) {
-    Eigen::VectorXd q(model.dof());
-    for (int k = 0; k < model.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
+    const Eigen::VectorXd q = kinematics::randomConfiguration(model, rng);
     const auto qpos = qposOf(*robot_, q);
     std::copy(qpos.begin(), qpos.end(), d->qpos);
     mj_forward(m, d.get());

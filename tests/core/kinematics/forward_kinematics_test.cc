@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dualpick/core/kinematics/robot_model.h"
+#include "test_robots.h"
 
 namespace dualpick::kinematics {
 namespace {
@@ -43,41 +44,7 @@ const char* const kChainUrdf = R"(
   </joint>
 </robot>)";
 
-// Branching tree with rpy origins, off-axis axes, prismatic, fixed, continuous and mimic joints.
-const char* const kTreeUrdf = R"(
-<robot name="tree">
-  <link name="base"/>
-  <link name="a"/><link name="b"/><link name="c"/><link name="d"/><link name="e"/><link name="f"/>
-  <joint name="j1" type="revolute">
-    <parent link="base"/><child link="a"/>
-    <origin xyz="0.1 0.2 0.3" rpy="0.3 -0.2 0.5"/><axis xyz="0.3 0.5 0.8"/>
-    <limit lower="-2.5" upper="2.5" effort="10" velocity="1"/>
-  </joint>
-  <joint name="j2" type="prismatic">
-    <parent link="a"/><child link="b"/>
-    <origin xyz="0 0.1 0.4" rpy="-0.4 0.1 0.2"/><axis xyz="1 -1 0.5"/>
-    <limit lower="-0.2" upper="0.4" effort="10" velocity="1"/>
-  </joint>
-  <joint name="j3" type="fixed">
-    <parent link="b"/><child link="c"/>
-    <origin xyz="0.2 0 0" rpy="0.1 0.2 0.3"/>
-  </joint>
-  <joint name="j4" type="continuous">
-    <parent link="c"/><child link="d"/>
-    <origin xyz="0 0 0.3" rpy="0.7 0 -0.3"/><axis xyz="0 1 0"/>
-  </joint>
-  <joint name="j5" type="revolute">
-    <parent link="a"/><child link="e"/>
-    <origin xyz="-0.2 0.1 0" rpy="0 1.0 0"/><axis xyz="0 0 1"/>
-    <limit lower="-2" upper="2" effort="10" velocity="1"/>
-  </joint>
-  <joint name="j6" type="revolute">
-    <parent link="e"/><child link="f"/>
-    <origin xyz="0.3 0 0" rpy="0.2 0.3 0.4"/><axis xyz="1 0.2 0"/>
-    <limit lower="-2" upper="2" effort="10" velocity="1"/>
-    <mimic joint="j5" multiplier="-0.5" offset="0.1"/>
-  </joint>
-</robot>)";
+
 
 Eigen::Matrix3d rotZ(double a) {
   Eigen::Matrix3d R;
@@ -85,12 +52,6 @@ Eigen::Matrix3d rotZ(double a) {
   return R;
 }
 
-Eigen::VectorXd randomConfiguration(const RobotModel& model, std::mt19937& rng) {
-  const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
-  Eigen::VectorXd q(model.dof());
-  for (int k = 0; k < model.dof(); ++k) q[k] = std::uniform_real_distribution<double>(lo[k], hi[k])(rng);
-  return q;
-}
 
 void expectPoseNear(const Eigen::Isometry3d& actual, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, double tol,
                     const std::string& what) {
