@@ -48,6 +48,11 @@ MujocoRobot::MujocoRobot(const SimOptions& options, const std::string& extra_wor
   for (const int j : layout_.left_hand) addServo(j, false);
   for (const int j : layout_.right_hand) addServo(j, false);
 
+  for (const int j : robot_.movableJoints()) {
+    const int jid = requireId(m, mjOBJ_JOINT, robot_.joints()[j].name);
+    coord_qpos_.push_back(m->jnt_qposadr[jid]);
+    coord_dof_.push_back(m->jnt_dofadr[jid]);
+  }
   body_is_robot_.assign(m->nbody, false);
   body_hand_.assign(m->nbody, -1);
   for (size_t l = 1; l < robot_.links().size(); ++l) {
@@ -87,8 +92,7 @@ void MujocoRobot::reset() {
     q[k] = std::clamp(q[k], joint.lower, joint.upper);
   }
   robot_.applyMimic(q);
-  for (int k = 0; k < robot_.dof(); ++k)
-    d->qpos[m->jnt_qposadr[requireId(m, mjOBJ_JOINT, robot_.joints()[robot_.movableJoints()[k]].name)]] = q[k];
+  for (int k = 0; k < robot_.dof(); ++k) d->qpos[coord_qpos_[static_cast<size_t>(k)]] = q[k];
   for (auto& s : servos_) {
     s.target = d->qpos[s.qpos];
     s.target_velocity = s.target_acceleration = 0.0;
@@ -151,7 +155,6 @@ Eigen::Isometry3d MujocoRobot::T_world_base() const {
 }
 
 robot::JointState MujocoRobot::jointState() const {
-  const mjModel* m = model_.get();
   const mjData* d = data_.get();
   const std::vector<int> joints = layout_.bodyJoints();
   robot::JointState state;
@@ -174,7 +177,6 @@ robot::JointState MujocoRobot::jointState() const {
     state.upper[i] = joint.upper;
     state.velocity_limit[i] = joint.velocity;
   }
-  (void)m;
   return state;
 }
 
@@ -408,22 +410,28 @@ void MujocoRobot::setTargets(const std::vector<std::string>& joints, const Eigen
   }
 }
 
+Eigen::VectorXd MujocoRobot::robotPositions() const {
+  Eigen::VectorXd q(robot_.dof());
+  for (int k = 0; k < robot_.dof(); ++k) q[k] = data_->qpos[coord_qpos_[static_cast<size_t>(k)]];
+  return q;
+}
+
 int MujocoRobot::contactCount() const { return data_->ncon; }
 
 void MujocoRobot::teleport(const std::vector<std::string>& joints, const Eigen::VectorXd& q) {
   if (static_cast<Eigen::Index>(joints.size()) != q.size())
     throw std::invalid_argument("teleport: " + std::to_string(joints.size()) + " names for " +
                                 std::to_string(q.size()) + " values");
-  Eigen::VectorXd full(robot_.dof());
-  for (int k = 0; k < robot_.dof(); ++k)
-    full[k] = data_->qpos[model_->jnt_qposadr[requireId(model_.get(), mjOBJ_JOINT,
-                                                         robot_.joints()[robot_.movableJoints()[k]].name)]];
-  for (size_t i = 0; i < joints.size(); ++i) full[robot_.joints()[robot_.jointIndex(joints[i])].q_index] = q[static_cast<Eigen::Index>(i)];
+  Eigen::VectorXd full = robotPositions();
+  for (size_t i = 0; i < joints.size(); ++i) {
+    const auto& joint = robot_.joints()[robot_.jointIndex(joints[i])];
+    if (!joint.movable()) throw std::invalid_argument("teleport: joint '" + joints[i] + "' is fixed");
+    full[joint.q_index] = q[static_cast<Eigen::Index>(i)];
+  }
   robot_.applyMimic(full);
   for (int k = 0; k < robot_.dof(); ++k) {
-    const int jid = requireId(model_.get(), mjOBJ_JOINT, robot_.joints()[robot_.movableJoints()[k]].name);
-    data_->qpos[model_->jnt_qposadr[jid]] = full[k];
-    data_->qvel[model_->jnt_dofadr[jid]] = 0.0;
+    data_->qpos[coord_qpos_[static_cast<size_t>(k)]] = full[k];
+    data_->qvel[coord_dof_[static_cast<size_t>(k)]] = 0.0;
   }
   for (auto& s : servos_) {
     s.target = data_->qpos[s.qpos];

@@ -185,7 +185,7 @@ TEST_F(MujocoRobotTest, HandsRejectUnknownPostureAndForce) {
 
 TEST_F(MujocoRobotTest, HomePoseHasHandsBelowTheTableAndNoContacts) {
   const auto& model = robot_->robotModel();
-  const auto poses = kinematics::linkPoses(model, Eigen::VectorXd::Map(robot_->data()->qpos, model.dof()));
+  const auto poses = kinematics::linkPoses(model, robot_->robotPositions());
   const double table_top = SimOptions{}.table.height;
   for (const char* hand : {"left_hand_palm", "right_hand_palm"})
     EXPECT_LT(poses[model.linkIndex(hand)].translation().z(), table_top) << hand;

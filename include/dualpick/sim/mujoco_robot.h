@@ -58,7 +58,9 @@ class MujocoRobot final : public robot::RobotInterface {
   const std::string& mjcf() const { return mjcf_; }
   // Base (pelvis) frame in the world: the frame of every pose the interface reports.
   Eigen::Isometry3d T_world_base() const;
-  // Robot-vs-world contacts in the current state (for tests and benchmarks).
+  // All robot coordinates (RobotModel order, mimic joints included): input to core kinematics.
+  Eigen::VectorXd robotPositions() const;
+  // Active contacts of the whole world in the current state (tests and benchmarks).
   int contactCount() const;
   // Streams servo targets (any actuated joint, hands included) without stepping; throws
   // std::invalid_argument naming a joint that has no servo.
@@ -88,6 +90,7 @@ class MujocoRobot final : public robot::RobotInterface {
   ModelPtr model_;
   DataPtr data_;
   std::vector<Servo> servos_;
+  std::vector<int> coord_qpos_, coord_dof_;  // per RobotModel coordinate
   std::vector<bool> body_is_robot_;
   std::vector<mjtNum> qacc_ref_, qfrc_inertia_;  // scratch for the inertial feed-forward
   std::vector<int> body_hand_;  // per body: -1, or the robot::Arm of the hand it belongs to
