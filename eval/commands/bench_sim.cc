@@ -96,7 +96,7 @@ Runner setupBench(CLI::App& app) {
   app.require_subcommand(1);
   struct Args {
     std::string options, json, reference;
-    int steps = 20000, frames = 20;
+    int steps = 20000, frames = 20, repeats = 3;
   };
   auto a = std::make_shared<Args>();
   a->reference = std::string(DUALPICK_ASSETS_DIR) + "/robot/centauro/mjcf/"
@@ -105,10 +105,22 @@ Runner setupBench(CLI::App& app) {
   simcmd->add_option("--json", a->json, "Write the results as JSON to this file");
   simcmd->add_option("--steps", a->steps, "Physics steps to time")->check(CLI::PositiveNumber);
   simcmd->add_option("--frames", a->frames, "Kinect frames to time")->check(CLI::PositiveNumber);
+  simcmd->add_option("--repeats", a->repeats, "Interleaved runs of each model; the fastest counts")
+      ->check(CLI::PositiveNumber);
   simcmd->add_option("--reference", a->reference, "Baseline MJCF stepped in the same process (skipped if absent)");
   return [a]() {
     sim::MujocoRobot robot(simOptionsFrom(a->options));
-    const SimRun ours = benchProject(robot, a->steps);
+    const bool have_reference = std::filesystem::exists(a->reference);
+    // Interleaved so that a slow spell of a shared machine hits both models alike.
+    SimRun ours, ref;
+    for (int r = 0; r < a->repeats; ++r) {
+      robot.reset();
+      const SimRun run = benchProject(robot, a->steps);
+      if (run.steps_per_second > ours.steps_per_second) ours = run;
+      if (!have_reference) continue;
+      const SimRun base = benchReference(a->reference, a->steps);
+      if (base.steps_per_second > ref.steps_per_second) ref = base;
+    }
     robot.captureRgbd();  // the first frame creates the GL context: not part of the timing
     const auto t0 = Clock::now();
     for (int i = 0; i < a->frames; ++i) {
@@ -122,13 +134,13 @@ Runner setupBench(CLI::App& app) {
                           {"kinect_frame_ms", frame_ms},
                           {"contacts_per_step", ours.contacts_per_step},
                           {"steps", a->steps},
+                          {"repeats", a->repeats},
                           {"timestep", robot.model()->opt.timestep},
                           {"nv", robot.model()->nv},
                           {"ngeom", robot.model()->ngeom}};
     spdlog::info("dualpick model: {:.0f} steps/s ({:.1f}x real time), {:.2f} contacts/step, Kinect frame {:.1f} ms",
                  ours.steps_per_second, ours.realtime_factor, ours.contacts_per_step, frame_ms);
-    if (std::filesystem::exists(a->reference)) {
-      const SimRun ref = benchReference(a->reference, a->steps);
+    if (have_reference) {
       out["baseline"] = {{"model", a->reference},
                          {"steps_per_second", ref.steps_per_second},
                          {"realtime_factor", ref.realtime_factor},
