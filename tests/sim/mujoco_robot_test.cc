@@ -192,6 +192,36 @@ TEST_F(MujocoRobotTest, HomePoseHasHandsBelowTheTableAndNoContacts) {
   EXPECT_EQ(robot_->contactCount(), 0);
 }
 
+TEST_F(MujocoRobotTest, KinectFrameIsPosedByTheUrdfAndSeesTheTable) {
+  constexpr double kPoseTol = 1e-6;     // m, rad: interface pose vs core FK (float rendering aside)
+  constexpr double kTableTol = 0.01;    // m: noisy depth back-projected onto the table plane
+  const auto result = robot_->captureRgbd();
+  ASSERT_TRUE(result.ok) << result.reason;
+  const auto& f = result.frame;
+  const auto& model = robot_->robotModel();
+  const auto poses = kinematics::linkPoses(model, robot_->robotPositions());
+  const Eigen::Isometry3d T_base_camera =
+      poses[model.linkIndex("pelvis")].inverse() * poses[model.linkIndex(SimOptions{}.kinect_frame)];
+  EXPECT_LT((f.T_base_camera.translation() - T_base_camera.translation()).norm(), kPoseTol);
+  EXPECT_LT(geometry::rotationDistance(f.T_base_camera.linear(), T_base_camera.linear()), kPoseTol);
+  ASSERT_EQ(f.depth.size(), static_cast<size_t>(f.intrinsics.width * f.intrinsics.height));
+  EXPECT_EQ(f.rgb.size(), 3 * f.depth.size());
+
+  // The image centre looks at the table top: its points lie on the table plane in the base frame.
+  const double table_z_base = SimOptions{}.table.height - poses[model.linkIndex("pelvis")].translation().z();
+  int on_table = 0, valid = 0;
+  for (int v = f.intrinsics.height / 2 - 20; v < f.intrinsics.height / 2 + 20; ++v)
+    for (int u = f.intrinsics.width / 2 - 20; u < f.intrinsics.width / 2 + 20; ++u) {
+      const float z = f.depthAt(u, v);
+      if (z <= 0) continue;
+      ++valid;
+      const Eigen::Vector3d p = f.T_base_camera * f.intrinsics.backProject(u, v, z);
+      if (std::abs(p.z() - table_z_base) < kTableTol) ++on_table;
+    }
+  EXPECT_GT(valid, 1500);
+  EXPECT_GT(on_table, 0.95 * valid);
+}
+
 TEST(MujocoRobotBadInput, MissingUrdfNamesTheFile) {
   SimOptions o;
   o.urdf = "/nonexistent/robot.urdf";
