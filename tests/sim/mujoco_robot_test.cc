@@ -222,6 +222,75 @@ TEST_F(MujocoRobotTest, KinectFrameIsPosedByTheUrdfAndSeesTheTable) {
   EXPECT_GT(on_table, 0.95 * valid);
 }
 
+// A hand turned palm-up holds a 0.3 kg object laid on it, closes, and keeps it while the wrist
+// turns the palm sideways: the contact parameters (friction, condim, solref) hold a grasp.
+struct HeldObject {
+  robot::Arm arm;
+  const char* palm;
+  std::vector<std::string> joints;
+  std::vector<double> palm_up;  // arm configuration with the palm normal up, found by search
+  const char* geom;             // MJCF geom attributes of the object
+  Eigen::Vector3d p_palm;       // where it is laid, in the palm frame
+  double wrist_turn;            // rad on the arm's last joint
+};
+
+void PrintTo(const HeldObject& o, std::ostream* os) { *os << o.palm << " holding " << o.geom; }
+
+class HandGraspTest : public ::testing::TestWithParam<HeldObject> {};
+
+TEST_P(HandGraspTest, HoldsAnObjectWhileTheWristTurns) {
+  constexpr double kHeldShiftTol = 0.06;  // m: the object may settle in the fingers, not leave them
+  if (!std::filesystem::exists(test::kRobotUrdf)) GTEST_SKIP();
+  const HeldObject& c = GetParam();
+  MujocoRobot robot(SimOptions{}, std::string("<body name=\"object\" pos=\"0 0 3\"><freejoint name=\"object_free\"/>") +
+                                      "<geom name=\"object\" " + c.geom + " mass=\"0.3\" contype=\"1\" conaffinity=\"15\"/></body>");
+  const Eigen::VectorXd up = Eigen::Map<const Eigen::VectorXd>(c.palm_up.data(), 7);
+  robot.teleport(c.joints, up);
+  const auto& model = robot.robotModel();
+  auto palm = [&] { return kinematics::linkPoses(model, robot.robotPositions())[model.linkIndex(c.palm)]; };
+  const Eigen::Isometry3d T_world_palm = palm();
+  // Object axis (its z) along the palm's y, across the fingers.
+  Eigen::Matrix3d R;
+  R << T_world_palm.linear().col(0), T_world_palm.linear().col(1).cross(T_world_palm.linear().col(0)),
+      T_world_palm.linear().col(1);
+  const Eigen::Quaterniond q(R);
+  const Eigen::Vector3d p = T_world_palm * c.p_palm;
+  mjData* d = robot.mutableData();
+  const int adr = robot.model()->jnt_qposadr[requireId(robot.model(), mjOBJ_JOINT, "object_free")];
+  const double pose[7] = {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
+  std::copy(pose, pose + 7, d->qpos + adr);
+  mj_forward(robot.model(), d);
+  ASSERT_EQ(robot.contactCount(), 0);
+  robot.step(150);  // lay it down
+
+  const auto closed = robot.closeHand(c.arm, "power", 1.0);
+  ASSERT_EQ(closed.status, robot::HandStatus::kBlocked) << "the fingers should stop on the object: " << closed.reason;
+  auto in_palm = [&] { return Eigen::Vector3d(palm().inverse() * Eigen::Vector3d(d->qpos[adr], d->qpos[adr + 1], d->qpos[adr + 2])); };
+  const Eigen::Vector3d held = in_palm();
+
+  Eigen::VectorXd turned = up;
+  turned[6] += c.wrist_turn;
+  const auto moved = robot.execute(robot::JointTrajectory::timeParametrised(c.joints, {up, turned},
+                                                                           Eigen::VectorXd::Constant(7, 2.0), 0.5));
+  ASSERT_TRUE(moved.ok()) << moved.reason;
+  robot.step(500);  // and hold it for a second
+  EXPECT_TRUE(robot.handState(c.arm).in_contact);
+  EXPECT_LT((in_palm() - held).norm(), kHeldShiftTol);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BothHands, HandGraspTest,
+    ::testing::Values(
+        HeldObject{robot::Arm::kRight, "right_hand_palm",
+                   {"j_arm2_1", "j_arm2_2", "j_arm2_3", "j_arm2_4", "j_arm2_5", "j_arm2_6", "j_arm2_7"},
+                   {2.49226, 3.1288, -1.97349, 1.73418, 2.2464, -1.1726, 0.201875},
+                   "type=\"cylinder\" size=\"0.025 0.05\"", Eigen::Vector3d(0.05, 0.0, 0.10), -1.5},
+        HeldObject{robot::Arm::kLeft, "left_hand_palm",
+                   {"j_arm1_1", "j_arm1_2", "j_arm1_3", "j_arm1_4", "j_arm1_5", "j_arm1_6", "j_arm1_7"},
+                   {1.278, -0.356, -0.682378, -2.1636, -0.198894, -0.479708, -2.2376},
+                   "type=\"box\" size=\"0.02 0.02 0.04\"", Eigen::Vector3d(-0.005, 0.0, 0.035), 1.5}),
+    [](const ::testing::TestParamInfo<HeldObject>& p) { return std::string(p.param.arm == robot::Arm::kLeft ? "HeriLeft" : "SvhRight"); });
+
 TEST(MujocoRobotBadInput, MissingUrdfNamesTheFile) {
   SimOptions o;
   o.urdf = "/nonexistent/robot.urdf";
