@@ -4,9 +4,35 @@ add_library(dualpick_core
   kinematics/dynamics.cc
   geometry/transforms.cc
   robot/trajectory.cc
+  objects/triangle_mesh.cc
+  objects/sdf.cc
+  objects/mesh_import.cc
+  objects/convex_decomposition.cc
+  objects/categories.cc
+  objects/object_io.cc
+  objects/instance_builder.cc
+  objects/watering_can.cc
+  objects/drill.cc
+  objects/ray_cast.cc
+  objects/training_clouds.cc
 )
 add_library(dualpick::core ALIAS dualpick_core)
 target_include_directories(dualpick_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(dualpick_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(dualpick_core PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} dualpick_warnings)
+target_link_libraries(dualpick_core PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} nlohmann_json::nlohmann_json dualpick_warnings)
 target_compile_definitions(dualpick_core PUBLIC DUALPICK_MODELS_DIR="${DUALPICK_MODELS_DIR}")
+
+# Mesh import (assimp), convex decomposition (Bullet's HACD) and convex hulls (qhull_r).
+find_package(assimp REQUIRED CONFIG)
+find_library(HACD_LIBRARY HACD REQUIRED)
+find_path(HACD_INCLUDE_DIR HACD/hacdHACD.h PATHS /usr/include/bullet REQUIRED)
+find_library(QHULL_R_LIBRARY qhull_r REQUIRED)
+target_include_directories(dualpick_core SYSTEM PRIVATE ${HACD_INCLUDE_DIR})
+target_link_libraries(dualpick_core PRIVATE assimp::assimp ${HACD_LIBRARY} ${QHULL_R_LIBRARY})
+
+# Training clouds: PCL's VoxelGrid and PCD io, private (no PCL in public headers). Debian's PCL
+# config pulls VTK 9.1, whose targets need MPI::MPI_C, so MPI must be found first.
+find_package(MPI COMPONENTS C REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common filters io)
+target_include_directories(dualpick_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_link_libraries(dualpick_core PRIVATE pcl_common pcl_filters pcl_io)

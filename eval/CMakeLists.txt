@@ -3,6 +3,7 @@ add_executable(dualpick
   commands/demo.cc
   commands/bench_sim.cc
   commands/model.cc
+  commands/objects.cc
   commands/common.cc
 )
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

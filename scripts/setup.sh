@@ -8,8 +8,10 @@ PACKAGES=(
   libeigen3-dev
   liburdfdom-dev liburdfdom-headers-dev
   libmujoco-dev libqhull-dev libosmesa6-dev  # mujoco's CMake config names libqhull_r headers
+  libassimp-dev libbullet-dev libbullet-extras-dev  # mesh import, HACD convex decomposition
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libpng-dev ffmpeg
+  libpcl-dev  # training clouds: VoxelGrid, PCD io (pulls VTK 9.1, needs MPI C)
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -9,6 +9,9 @@ add_library(dualpick_sim
   sim_kinect.cc
   image_io.cc
   video_recorder.cc
+  object_mjcf.cc
+  rest_check.cc
+  partial_cloud.cc
 )
 add_library(dualpick::sim ALIAS dualpick_sim)
 target_include_directories(dualpick_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)

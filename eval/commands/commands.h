@@ -21,6 +21,7 @@ struct Command {
 Runner setupDemo(CLI::App& app);
 Runner setupBench(CLI::App& app);
 Runner setupModel(CLI::App& app);
+Runner setupObjects(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -29,6 +30,7 @@ inline const std::vector<Command>& commands() {
        &setupDemo},
       {"bench", "Benchmarks (sim)", &setupBench},
       {"model", "Model tools: write the generated MJCF", &setupModel},
+      {"objects", "Object categories: generate families, import real meshes, list", &setupObjects},
   };
   return list;
 }

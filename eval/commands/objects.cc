@@ -1,0 +1,132 @@
+// dualpick objects generate|import|list: the object categories' generated families and real
+// meshes as instance files (NAME.json, NAME.obj) plus a standalone MJCF (NAME.xml) each.
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/convex_decomposition.h"
+#include "dualpick/core/objects/mesh_import.h"
+#include "dualpick/core/objects/object_io.h"
+#include "dualpick/sim/mujoco_handles.h"
+#include "dualpick/sim/object_mjcf.h"
+
+namespace dualpick::eval {
+namespace {
+
+// Writes the instance files and its MJCF, after checking that MuJoCo compiles the MJCF.
+void writeAll(const std::string& dir, const objects::ObjectInstance& o) {
+  const std::string xml = sim::standaloneMjcf(o);
+  sim::loadModelFromXmlString(xml, o.name + ".xml");
+  objects::writeInstance(dir, o);
+  const std::string path = dir + "/" + o.name + ".xml";
+  std::ofstream out(path + ".tmp", std::ios::binary);
+  if (!out || !(out << xml)) throw std::runtime_error("cannot write '" + path + "'");
+  out.close();
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+nlohmann::json summary(const objects::ObjectInstance& o) {
+  const Eigen::Vector3d size = o.surface.bounds().sizes();
+  return {{"name", o.name},
+          {"mass_kg", o.mass},
+          {"size_m", {size.x(), size.y(), size.z()}},
+          {"triangles", o.surface.triangles.size()},
+          {"collision_parts", o.collision.size()},
+          {"left_grasp", o.left.region},
+          {"right_grasp", o.right.region}};
+}
+
+}  // namespace
+
+Runner setupObjects(CLI::App& app) {
+  app.require_subcommand(1);
+  auto* list = app.add_subcommand("list", "List the object categories");
+  auto* gen = app.add_subcommand("generate", "Generate a category's train or test instances");
+  auto* imp = app.add_subcommand("import", "Import a real mesh (OBJ, STL, PLY, DAE) as an instance");
+
+  struct Args {
+    std::string category, split = "train", out, file, name, up = "z", forward = "x";
+    objects::GenerateOptions generate;
+    int count = -1;
+    double scale = 1.0, density = 0.0, mass = 0.0;
+    objects::ConvexDecompositionOptions decomposition;
+  };
+  auto a = std::make_shared<Args>();
+  std::string names;
+  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+
+  gen->add_option("--category", a->category, names)->required();
+  gen->add_option("--split", a->split, "train|test")->check(CLI::IsMember({"train", "test"}));
+  gen->add_option("--out", a->out, "Output directory")->required();
+  gen->add_option("--seed", a->generate.seed, "The family's seed");
+  gen->add_option("--count", a->count, "Instances (default: 12 train, 6 test)")->check(CLI::NonNegativeNumber);
+  gen->add_option("--cell", a->generate.mesh_cell, "Surface grid cell (m)")->check(CLI::PositiveNumber);
+
+  imp->add_option("file", a->file, "Mesh file")->required()->check(CLI::ExistingFile);
+  imp->add_option("--category", a->category, names)->required();
+  imp->add_option("--out", a->out, "Output directory")->required();
+  imp->add_option("--name", a->name, "Instance name (default: the file's stem)");
+  imp->add_option("--scale", a->scale, "Metres per file unit (0.001 for millimetres)")->check(CLI::PositiveNumber);
+  imp->add_option("--up", a->up, "The file's up axis (x, y, z, -x, -y, -z)");
+  imp->add_option("--forward", a->forward, "The file's axis that becomes +x (towards the spout or chuck)");
+  imp->add_option("--density", a->density, "kg/m^3 of the solid (exclusive with --mass)")->check(CLI::PositiveNumber);
+  imp->add_option("--mass", a->mass, "kg (exclusive with --density)")->check(CLI::PositiveNumber);
+  imp->add_option("--max-parts", a->decomposition.max_parts, "Convex parts at most")->check(CLI::PositiveNumber);
+  imp->add_option("--concavity", a->decomposition.concavity, "m, HACD concavity")->check(CLI::PositiveNumber);
+
+  return [a, list, gen, imp]() {
+    if (list->parsed()) {
+      for (const auto& c : objects::categories()) std::printf("%-14s %s\n", c.name, c.description);
+      return 0;
+    }
+    const objects::Category& category = objects::category(a->category);  // throws listing the names
+    makeDirectories(a->out);
+    nlohmann::json index = nlohmann::json::array();
+    if (gen->parsed()) {
+      const objects::Split split = objects::splitFromString(a->split);
+      if (a->count >= 0) (split == objects::Split::kTrain ? a->generate.train_count : a->generate.test_count) = a->count;
+      for (const auto& o : objects::generateSplit(category, a->generate, split)) {
+        writeAll(a->out, o);
+        index.push_back(summary(o));
+        spdlog::info("{}: {:.3f} kg, {} triangles, {} convex parts", o.name, o.mass, o.surface.triangles.size(),
+                     o.collision.size());
+      }
+      writeJson(a->out + "/" + a->category + "_" + a->split + ".json", index);
+      return 0;
+    }
+    if (imp->parsed()) {
+      if ((a->density > 0) == (a->mass > 0)) throw std::runtime_error("objects import: give exactly one of --density and --mass");
+      objects::MeshImportOptions io;
+      io.scale = a->scale;
+      io.up_axis = a->up;
+      io.forward_axis = a->forward;
+      objects::ObjectInstance o;
+      o.name = a->name.empty() ? std::filesystem::path(a->file).stem().string() : a->name;
+      o.category = category.name;
+      o.surface = objects::importMesh(a->file, io);
+      o.collision = objects::decomposeConvex(o.surface, a->decomposition);
+      // Real meshes are often open or self-intersecting: mass from the convex parts.
+      const objects::MassProperties m = objects::massFromParts(o.collision);
+      o.density = a->density > 0 ? a->density : a->mass / m.volume;
+      o.mass = o.density * m.volume;
+      o.com = m.centroid;
+      o.inertia = o.density * m.inertia_unit;
+      o.left.region = o.right.region = "";  // unknown: transferred by the shape space later
+      writeAll(a->out, o);
+      const double coverage = objects::coverageDistance(o.surface, o.collision, 4000, 1);
+      nlohmann::json s = summary(o);
+      s["coverage_distance_m"] = coverage;
+      writeJson(a->out + "/" + o.name + "_import.json", s);
+      spdlog::info("{}: {:.3f} kg, {} convex parts, surface-to-collision distance {:.4f} m", o.name, o.mass,
+                   o.collision.size(), coverage);
+      return 0;
+    }
+    return 1;
+  };
+}
+
+}  // namespace dualpick::eval

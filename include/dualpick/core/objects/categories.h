@@ -1,0 +1,32 @@
+// The object categories: one registry entry per category (names come from the entries).
+// Generators are pure functions of their options: same options, same instances, same bytes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dualpick/core/objects/object_instance.h"
+
+namespace dualpick::objects {
+
+struct GenerateOptions {
+  unsigned long long seed = 2018;  // the family's seed; instance i of a split derives its own
+  int train_count = 12;
+  int test_count = 6;
+  double mesh_cell = 0.004;        // m, marching-tetrahedra grid of the surface
+};
+
+struct Category {
+  const char* name;
+  const char* description;
+  // Instance `index` of `split`; test instances come from a wider parameter range than train.
+  ObjectInstance (*generate)(const GenerateOptions& options, Split split, int index);
+};
+
+const std::vector<Category>& categories();
+// Throws std::invalid_argument listing the known names when `name` is not one.
+const Category& category(const std::string& name);
+// All instances of a split.
+std::vector<ObjectInstance> generateSplit(const Category& category, const GenerateOptions& options, Split split);
+
+}  // namespace dualpick::objects

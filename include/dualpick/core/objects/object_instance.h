@@ -1,0 +1,61 @@
+// ObjectInstance: one object of a category with everything the simulation and the grasp stage
+// need: surface, convex collision parts, mass properties, canonical frame and grasp ground
+// truth. A plain value; copy freely.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dualpick/core/objects/triangle_mesh.h"
+
+namespace dualpick::objects {
+
+enum class Split { kTrain, kTest };
+const char* toString(Split split);
+Split splitFromString(const std::string& name);  // throws std::invalid_argument naming the value
+
+// One convex piece of the collision model: the convex hull of `points` (object frame).
+struct ConvexPart {
+  std::string name;
+  std::vector<Eigen::Vector3d> points;
+};
+
+// Where one hand goes, in the object's canonical frame. The hand frames are the robot's
+// `left_hand_palm` / `right_hand_palm`: x = palm normal (towards the object), z = fingers.
+struct HandGrasp {
+  std::string region;  // the part grasped, e.g. "top_handle"
+  Eigen::Isometry3d T_object_pregrasp = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_object_grasp = Eigen::Isometry3d::Identity();
+  std::string posture = "power";  // a posture of that hand (sim::HandOptions)
+};
+
+// A region that a functional grasp must touch (the drill's trigger, a can's handle).
+struct FunctionalRegion {
+  std::string name;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // object frame
+  double radius = 0.0;                               // m
+};
+
+struct ObjectInstance {
+  std::string name;      // unique, e.g. "watering_can_train_03"
+  std::string category;  // registry name
+  Split split = Split::kTrain;
+  unsigned long long seed = 0;
+  std::map<std::string, double> parameters;  // the sampled shape parameters (SI units)
+
+  // Canonical frame: z up, x towards the spout or chuck, origin on the bottom (resting plane)
+  // below the centroid.
+  TriangleMesh surface;              // one closed surface
+  std::vector<ConvexPart> collision;  // union of convex parts
+  double density = 0.0;              // kg/m^3 of the solid the surface bounds
+  double mass = 0.0;                 // kg
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // about com, kg m^2
+
+  HandGrasp left, right;
+  std::vector<FunctionalRegion> functional;
+};
+
+}  // namespace dualpick::objects

@@ -1,0 +1,140 @@
+#include "dualpick/sim/object_mjcf.h"
+
+#include <Eigen/Eigenvalues>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "dualpick/core/objects/convex_decomposition.h"
+
+namespace dualpick::sim {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.9g", v);
+  return buf;
+}
+
+std::string vertexList(const std::vector<Eigen::Vector3d>& vertices) {
+  std::string s;
+  s.reserve(vertices.size() * 30);
+  for (size_t i = 0; i < vertices.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (i || k) s += ' ';
+      s += num(vertices[i][k]);
+    }
+  }
+  return s;
+}
+
+std::string faceList(const std::vector<Eigen::Vector3i>& triangles) {
+  std::string s;
+  s.reserve(triangles.size() * 18);
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (i || k) s += ' ';
+      s += std::to_string(triangles[i][k]);
+    }
+  }
+  return s;
+}
+
+bool validName(const std::string& name) {
+  if (name.empty()) return false;
+  for (char c : name) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+double lowestCollisionPoint(const objects::ObjectInstance& instance) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const auto& part : instance.collision) {
+    for (const auto& p : part.points) lowest = std::min(lowest, p.z());
+  }
+  if (!std::isfinite(lowest)) {
+    throw std::invalid_argument("object '" + instance.name + "' has no collision points");
+  }
+  return lowest;
+}
+
+ObjectMjcf objectMjcf(const objects::ObjectInstance& instance, const std::string& body_name,
+                      const Eigen::Isometry3d& T_world_object, const ObjectMjcfOptions& options) {
+  const std::string what = "object '" + instance.name + "'";
+  if (!validName(body_name)) throw std::invalid_argument(what + ": bad MJCF body name '" + body_name + "'");
+  if (instance.collision.empty()) throw std::invalid_argument(what + " has no collision parts");
+  if (!(instance.mass > 0.0) || !std::isfinite(instance.mass)) {
+    throw std::invalid_argument(what + " has a non-positive mass " + num(instance.mass));
+  }
+  const Eigen::Matrix3d I = 0.5 * (instance.inertia + instance.inertia.transpose());
+  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+  if (!(eig.minCoeff() > 0.0) || !I.allFinite()) {
+    throw std::invalid_argument(what + " has an inertia that is not positive definite");
+  }
+  // MuJoCo's compiler checks the triangle inequality of the principal moments.
+  if (eig[0] + eig[1] < eig[2] * (1.0 - 1e-9)) {
+    throw std::invalid_argument(what + " has principal moments that violate the triangle inequality");
+  }
+
+  ObjectMjcf out;
+  std::ostringstream assets, body;
+  const std::string p = body_name + "_";
+  if (options.visual && !instance.surface.empty()) {
+    assets << "    <mesh name=\"" << p << "surface\" vertex=\"" << vertexList(instance.surface.vertices) << "\" face=\""
+           << faceList(instance.surface.triangles) << "\"/>\n";
+  }
+  for (size_t k = 0; k < instance.collision.size(); ++k) {
+    const auto hull = objects::partHull(instance.collision[k], options.min_part_thickness);
+    assets << "    <mesh name=\"" << p << "part" << k << "\" vertex=\"" << vertexList(hull.vertices) << "\" face=\""
+           << faceList(hull.triangles) << "\"/>\n";
+  }
+
+  const Eigen::Vector3d pos = T_world_object.translation();
+  const Eigen::Quaterniond q(T_world_object.linear());
+  body << "    <body name=\"" << body_name << "\" pos=\"" << num(pos.x()) << " " << num(pos.y()) << " " << num(pos.z())
+       << "\" quat=\"" << num(q.w()) << " " << num(q.x()) << " " << num(q.y()) << " " << num(q.z()) << "\">\n"
+       << "      <freejoint name=\"" << p << "joint\"/>\n"
+       << "      <inertial pos=\"" << num(instance.com.x()) << " " << num(instance.com.y()) << " " << num(instance.com.z())
+       << "\" mass=\"" << num(instance.mass) << "\" fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " "
+       << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n";
+  if (options.visual && !instance.surface.empty()) {
+    body << "      <geom name=\"" << p << "surface\" type=\"mesh\" mesh=\"" << p << "surface\" contype=\"0\" conaffinity=\"0\""
+         << " group=\"" << options.visual_group << "\" rgba=\"" << options.rgba << "\" mass=\"0\"/>\n";
+  }
+  for (size_t k = 0; k < instance.collision.size(); ++k) {
+    body << "      <geom name=\"" << p << instance.collision[k].name << "_" << k << "\" type=\"mesh\" mesh=\"" << p
+         << "part" << k << "\" contype=\"1\" conaffinity=\"15\" condim=\"" << options.condim << "\" friction=\""
+         << options.friction << "\" group=\"" << options.collision_group << "\" rgba=\"" << options.collision_rgba
+         << "\" mass=\"0\"/>\n";
+  }
+  body << "    </body>\n";
+  out.assets = assets.str();
+  out.body = body.str();
+  return out;
+}
+
+std::string standaloneMjcf(const objects::ObjectInstance& instance, const ObjectMjcfOptions& options) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation().z() = -lowestCollisionPoint(instance);
+  const ObjectMjcf o = objectMjcf(instance, "object", T, options);
+  std::ostringstream xml;
+  xml << "<mujoco model=\"" << (validName(instance.name) ? instance.name : std::string("object")) << "\">\n"
+      << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+      << "  <option timestep=\"0.002\" cone=\"elliptic\" impratio=\"5\"/>\n"
+      << "  <asset>\n"
+      << o.assets << "  </asset>\n"
+      << "  <worldbody>\n"
+      << "    <light pos=\"0 0 3\" dir=\"0 0 -1\"/>\n"
+      << "    <geom name=\"floor\" type=\"plane\" size=\"2 2 0.1\" contype=\"1\" conaffinity=\"15\" rgba=\"0.8 0.8 0.8 1\"/>\n"
+      << o.body << "  </worldbody>\n"
+      << "</mujoco>\n";
+  return xml.str();
+}
+
+}  // namespace dualpick::sim

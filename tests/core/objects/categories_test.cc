@@ -1,0 +1,165 @@
+// The generated families: valid closed surfaces, plausible masses, novel test instances,
+// grasps that face their handles from outside the collision model, byte-identical output.
+#include "dualpick/core/objects/categories.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dualpick/core/objects/convex_decomposition.h"
+#include "dualpick/core/objects/object_io.h"
+
+namespace dualpick::objects {
+namespace {
+
+constexpr double kGraspReach = 0.12;      // m: palm origin to the grasped region's centre
+constexpr double kSurfaceReach = 0.10;    // m: palm origin to the object's surface
+constexpr double kPregraspBackoff = 0.05; // m: the pre-grasp is at least this much farther from the surface
+constexpr double kCoverageTol = 0.004;    // m: surface to collision model (blend fillets stick out a little)
+constexpr double kVolumeRelTol = 0.02;    // the surface's enclosed volume vs the convex parts' (upper bound)
+
+struct MassRange {
+  const char* category;
+  double lo, hi;  // kg, from the issue: cans 0.3-1.5 empty, drills 1-3
+};
+
+void PrintTo(const MassRange& r, std::ostream* os) { *os << r.category; }
+
+class CategoryTest : public ::testing::TestWithParam<MassRange> {
+ protected:
+  static const std::vector<ObjectInstance>& instances(const std::string& name, Split split) {
+    static std::map<std::pair<std::string, int>, std::vector<ObjectInstance>> cache;
+    auto& entry = cache[{name, static_cast<int>(split)}];
+    if (entry.empty()) entry = generateSplit(category(name), GenerateOptions{}, split);
+    return entry;
+  }
+};
+
+const FunctionalRegion* regionNamed(const ObjectInstance& o, const std::string& name) {
+  for (const auto& f : o.functional)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+TEST_P(CategoryTest, InstancesAreClosedPlausibleAndCovered) {
+  for (const Split split : {Split::kTrain, Split::kTest}) {
+    const auto& all = instances(GetParam().category, split);
+    ASSERT_EQ(all.size(), split == Split::kTrain ? 12u : 6u);
+    for (const auto& o : all) {
+      SCOPED_TRACE(o.name);
+      EXPECT_TRUE(isClosedManifold(o.surface));
+      EXPECT_EQ(connectedComponents(o.surface), 1);
+      EXPECT_GE(o.mass, GetParam().lo);
+      EXPECT_LE(o.mass, GetParam().hi);
+      EXPECT_NEAR(o.surface.bounds().min().z(), 0.0, GenerateOptions{}.mesh_cell);  // rests on z = 0
+      EXPECT_GT(o.com.z(), 0.0);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(o.inertia);
+      EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+      EXPECT_LT(coverageDistance(o.surface, o.collision, 2000, 3), kCoverageTol);
+      // The parts follow the surface: their volume exceeds it only by the fillets and overlaps.
+      EXPECT_GT(massFromParts(o.collision).volume, (1.0 - kVolumeRelTol) * massProperties(o.surface).volume);
+    }
+  }
+}
+
+TEST_P(CategoryTest, GraspsFaceTheirHandleFromOutside) {
+  for (const auto& o : instances(GetParam().category, Split::kTrain)) {
+    for (const HandGrasp* g : {&o.left, &o.right}) {
+      SCOPED_TRACE(o.name + " " + g->region);
+      const FunctionalRegion* region = regionNamed(o, g->region);
+      const bool is_body = g->region == "body";  // a pistol drill's support grasp
+      ASSERT_TRUE(region || is_body) << "grasp region without a functional region";
+      const Eigen::Vector3d palm = g->T_object_grasp.translation();
+      for (const auto& part : o.collision) EXPECT_GT(partHull(part).distance(palm), 0.0) << part.name;
+      const double d_grasp = distanceToSurface(o.surface, palm);
+      EXPECT_LT(d_grasp, kSurfaceReach);
+      EXPECT_GT(distanceToSurface(o.surface, g->T_object_pregrasp.translation()), d_grasp + kPregraspBackoff);
+      if (region) {
+        const Eigen::Vector3d in_palm = g->T_object_grasp.inverse() * region->centre;
+        EXPECT_GT(in_palm.z(), 0.0);  // towards the fingers
+        EXPECT_LT(in_palm.norm(), kGraspReach);
+      }
+      EXPECT_LT((g->T_object_grasp.linear().transpose() * g->T_object_grasp.linear() - Eigen::Matrix3d::Identity()).norm(), 1e-9);
+    }
+  }
+}
+
+TEST_P(CategoryTest, TestInstancesLeaveTheTrainingRange) {
+  // Every test instance has a parameter outside the range all training instances span.
+  const auto& train = instances(GetParam().category, Split::kTrain);
+  for (const auto& o : instances(GetParam().category, Split::kTest)) {
+    bool outside = false;
+    for (const auto& [key, value] : o.parameters) {
+      double lo = 1e300, hi = -1e300;
+      for (const auto& t : train) {
+        lo = std::min(lo, t.parameters.at(key));
+        hi = std::max(hi, t.parameters.at(key));
+      }
+      outside = outside || value < lo || value > hi;
+    }
+    EXPECT_TRUE(outside) << o.name;
+  }
+}
+
+TEST_P(CategoryTest, SameSeedGivesByteIdenticalFilesAndOtherSeedsDiffer) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dualpick_categories_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "a");
+  std::filesystem::create_directories(dir / "b");
+  GenerateOptions options;
+  const ObjectInstance first = category(GetParam().category).generate(options, Split::kTest, 1);
+  const ObjectInstance again = category(GetParam().category).generate(options, Split::kTest, 1);
+  writeInstance((dir / "a").string(), first);
+  writeInstance((dir / "b").string(), again);
+  auto bytes = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  for (const char* ext : {".json", ".obj"})
+    EXPECT_EQ(bytes(dir / "a" / (first.name + ext)), bytes(dir / "b" / (first.name + ext))) << ext;
+  options.seed += 1;
+  EXPECT_NE(category(GetParam().category).generate(options, Split::kTest, 1).parameters, first.parameters);
+
+  const ObjectInstance back = readInstance((dir / "a" / (first.name + ".json")).string());
+  EXPECT_EQ(back.parameters, first.parameters);
+  EXPECT_EQ(back.surface.triangles.size(), first.surface.triangles.size());
+  EXPECT_NEAR(back.mass, first.mass, 1e-12);
+  EXPECT_LT((back.right.T_object_grasp.matrix() - first.right.T_object_grasp.matrix()).norm(), 1e-9);
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Families, CategoryTest,
+                         ::testing::Values(MassRange{"watering_can", 0.3, 1.5}, MassRange{"drill", 1.0, 3.0}),
+                         [](const ::testing::TestParamInfo<MassRange>& p) { return std::string(p.param.category); });
+
+TEST(Categories, RegistryNamesAndErrors) {
+  ASSERT_EQ(categories().size(), 2u);
+  EXPECT_STREQ(category("drill").name, "drill");
+  try {
+    category("spray_bottle");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("watering_can"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(splitFromString("validation"), std::invalid_argument);
+}
+
+TEST(ObjectIo, MalformedFileNamesTheField) {
+  const auto path = std::filesystem::temp_directory_path() / ("dualpick_bad_object_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(path) << R"({"name": "x", "category": "drill", "split": "train", "seed": 1, "parameters": {}, "density": 1,
+                            "mass": -2})";
+  try {
+    readInstance(path.string());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("mass"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace dualpick::objects

@@ -1,0 +1,221 @@
+// importMesh on the reference meshes under ../shared/assets/objects (skipped when absent):
+// plausible size in the canonical frame, HACD decomposition covering the surface, and the
+// resulting instance resting still on the simulated table. Plus the importer's errors.
+#include "dualpick/core/objects/mesh_import.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "dualpick/core/objects/convex_decomposition.h"
+#include "dualpick/sim/rest_check.h"
+#include "dualpick_test_paths.h"
+
+namespace dualpick::objects {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kCoverage = 0.003;      // m: surface to collision model (measured <= 1.7 mm)
+constexpr int kCoverageSamples = 4000;
+constexpr unsigned kSeed = 11;
+constexpr double kMaxRestDrift = 0.002;  // m over 2 s (the criterion)
+constexpr double kMaxRestTilt = 0.02;    // rad over the same window
+constexpr double kBottomTolerance = 1e-9;  // m: centre_on_bottom puts the lowest point at z = 0
+
+struct AssetCase {
+  const char* file;  // under <assets>/objects/
+  MeshImportOptions import;
+  double min_extent, max_extent;  // m, largest bounding-box side
+  double mass;                    // kg, a plausible mass for such an object
+  bool rests = true;              // expected to stand still on its base (see the table)
+};
+
+MeshImportOptions opts(double scale, const char* up, const char* forward) {
+  MeshImportOptions o;
+  o.scale = scale;
+  o.up_axis = up;
+  o.forward_axis = forward;
+  return o;
+}
+
+// Units and axes per file (SOURCES.md: the YCB drill is in metres, the others differ). Checked
+// by looking at the silhouettes: the drills stand on their battery or base with the chuck
+// towards +x, the cans on their bottom with the spout towards +x.
+const AssetCase kAssets[] = {
+    // COLLADA says metre and Z_UP; the STL is the same geometry.
+    {"drill/costar_drill.stl", opts(1.0, "z", "x"), 0.15, 0.35, 1.5},
+    {"drill/costar_drill.dae", opts(1.0, "z", "x"), 0.15, 0.35, 1.5},
+    // STL in metres, z up, chuck along +y; the DAE's <unit> 0.001 is applied by assimp.
+    {"drill/gazebo_cordless_drill.stl", opts(1.0, "z", "y"), 0.15, 0.35, 1.5},
+    // Not the STL's geometry: its vertices differ by up to 13 mm and its base is not flat (4 vertices
+    // within 1 mm of the lowest, against 30 in the STL), so it rocks onto an edge and topples.
+    {"drill/gazebo_cordless_drill.dae", opts(1.0, "z", "y"), 0.15, 0.35, 1.5, false},
+    // YCB: metres, lying on its side and upside down in the file: -y up, chuck towards -x.
+    {"drill/ycb_035_power_drill.obj", opts(1.0, "-y", "-x"), 0.15, 0.35, 1.9},
+    // Game asset in unstated units, y up, spout +x: 1 unit = 2 cm makes it 0.40 m long, 0.37 m tall.
+    {"watering_can/mandraker_watering_can.obj", opts(0.02, "y", "x"), 0.2, 0.6, 0.8},
+    // Cinema 4D export in unstated units, y up, spout +z: 1 unit = 7.5 mm gives 0.53 m with spout.
+    {"watering_can/oyonale_watering_can.obj", opts(0.0075, "y", "z"), 0.2, 0.6, 0.8},
+};
+
+void PrintTo(const AssetCase& c, std::ostream* os) { *os << c.file; }
+
+fs::path objectsDir() { return fs::path(test::kAssetsDir) / "objects"; }
+
+class AssetMeshTest : public ::testing::TestWithParam<AssetCase> {};
+
+TEST_P(AssetMeshTest, ImportsDecomposesAndRestsOnTheTable) {
+  const AssetCase& c = GetParam();
+  const fs::path path = objectsDir() / c.file;
+  if (!fs::is_directory(objectsDir())) GTEST_SKIP() << "no reference assets at " << objectsDir();
+  ASSERT_TRUE(fs::exists(path)) << path;
+
+  const TriangleMesh mesh = importMesh(path.string(), c.import);
+  ASSERT_FALSE(mesh.empty());
+  const Eigen::AlignedBox3d box = mesh.bounds();
+  const Eigen::Vector3d size = box.sizes();
+  EXPECT_GT(size.maxCoeff(), c.min_extent) << size.transpose();
+  EXPECT_LT(size.maxCoeff(), c.max_extent) << size.transpose();
+  EXPECT_NEAR(box.min().z(), 0.0, kBottomTolerance);
+  // Upright: the height is not the thinnest side (lying drills are thinnest along z).
+  EXPECT_GT(size.z(), std::min(size.x(), size.y())) << size.transpose();
+
+  const std::vector<ConvexPart> parts = decomposeConvex(mesh);
+  ASSERT_FALSE(parts.empty());
+  EXPECT_LE(parts.size(), 16u);
+  const double coverage = coverageDistance(mesh, parts, kCoverageSamples, kSeed);
+  EXPECT_LT(coverage, kCoverage);
+
+  ObjectInstance instance;
+  instance.name = fs::path(c.file).stem().string();
+  instance.category = fs::path(c.file).parent_path().string();
+  instance.surface = mesh;
+  instance.collision = parts;
+  // Exact mass properties where the surface is closed, the parts' hulls (an over-estimate) otherwise.
+  const bool closed = isClosedManifold(mesh);
+  const MassProperties mp = closed ? massProperties(mesh) : massFromParts(parts);
+  ASSERT_GT(mp.volume, 0.0);
+  instance.density = c.mass / mp.volume;
+  instance.mass = c.mass;
+  instance.com = mp.centroid;
+  instance.inertia = instance.density * mp.inertia_unit;
+
+  const sim::RestResult rest = sim::checkRestsOnTable(instance, sim::SimOptions{}, 0.5, 2.0);
+  if (c.rests) {
+    EXPECT_TRUE(rest.ok) << rest.reason;
+    EXPECT_LT(rest.drift, kMaxRestDrift);
+    EXPECT_LT(rest.tilt, kMaxRestTilt);
+  }
+  std::cout << c.file << ": " << mesh.triangles.size() << " triangles, size " << size.transpose() << " m, "
+            << parts.size() << " parts, coverage " << coverage * 1e3 << " mm, parts volume " << mp.volume * 1e6
+            << " cm^3 (" << (closed ? "closed surface" : "parts") << "), rest drift " << rest.drift * 1e3 << " mm, tilt " << rest.tilt << " rad\n";
+}
+
+std::string caseName(const ::testing::TestParamInfo<AssetCase>& info) {
+  std::string s = fs::path(info.param.file).filename().string();
+  for (char& ch : s) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(ReferenceMeshes, AssetMeshTest, ::testing::ValuesIn(kAssets), caseName);
+
+// Errors name the file or the option.
+class MeshImportErrorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("dualpick_mesh_import_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  std::string cubeObj() {
+    return write("cube.obj",
+                 "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 2\nv 1 0 2\nv 1 1 2\nv 0 1 2\n"
+                 "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\n"
+                 "f 4 1 5\nf 4 5 8\n");
+  }
+  fs::path dir_;
+};
+
+template <class E, class F>
+void expectThrowMentioning(F&& f, const std::string& needle) {
+  try {
+    f();
+    FAIL() << "no exception; expected one mentioning " << needle;
+  } catch (const E& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(MeshImportErrorTest, MissingFile) {
+  const std::string path = (dir_ / "no_such_mesh.stl").string();
+  expectThrowMentioning<std::runtime_error>([&] { importMesh(path); }, path);
+}
+
+TEST_F(MeshImportErrorTest, GarbageFile) {
+  const std::string path = write("garbage.ply", "this is not a mesh \x01\x02\x03 at all\n");
+  expectThrowMentioning<std::runtime_error>([&] { importMesh(path); }, path);
+}
+
+TEST_F(MeshImportErrorTest, FileWithoutTriangles) {
+  const std::string path = write("points.obj", "# only points\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  expectThrowMentioning<std::runtime_error>([&] { importMesh(path); }, path);
+}
+
+TEST_F(MeshImportErrorTest, BadAxesAndScale) {
+  const std::string path = cubeObj();
+  MeshImportOptions o;
+  o.up_axis = "w";
+  expectThrowMentioning<std::invalid_argument>([&] { importMesh(path, o); }, "up_axis");
+  o = {};
+  o.forward_axis = "sideways";
+  expectThrowMentioning<std::invalid_argument>([&] { importMesh(path, o); }, "sideways");
+  o = {};
+  o.up_axis = "y";
+  o.forward_axis = "-y";
+  expectThrowMentioning<std::invalid_argument>([&] { importMesh(path, o); }, "orthogonal");
+  o = {};
+  o.scale = -1.0;
+  expectThrowMentioning<std::invalid_argument>([&] { importMesh(path, o); }, "scale");
+}
+
+TEST_F(MeshImportErrorTest, AxesScaleAndBottomOriginAreApplied) {
+  // The 1 x 1 x 2 box of the file [0,1] x [0,1] x [0,2], in millimetres.
+  MeshImportOptions o;
+  o.scale = 0.001;
+  o.up_axis = "z";
+  const TriangleMesh plain = importMesh(cubeObj(), o);
+  EXPECT_EQ(plain.triangles.size(), 12u);
+  EXPECT_TRUE(isClosedManifold(plain));
+  EXPECT_NEAR(massProperties(plain).volume, 2e-9, 1e-18);  // winding kept outward
+  EXPECT_TRUE(plain.bounds().sizes().isApprox(Eigen::Vector3d(0.001, 0.001, 0.002)));
+  EXPECT_TRUE(plain.bounds().min().isApprox(Eigen::Vector3d(-0.0005, -0.0005, 0.0), 1e-12));
+
+  o.up_axis = "x";
+  o.forward_axis = "-z";
+  const TriangleMesh turned = importMesh(cubeObj(), o);
+  // File x (1 mm) is up, file -z (2 mm) forward, file y stays y (= up x forward).
+  EXPECT_TRUE(turned.bounds().sizes().isApprox(Eigen::Vector3d(0.002, 0.001, 0.001)));
+  EXPECT_NEAR(massProperties(turned).volume, 2e-9, 1e-18);  // a proper rotation keeps the winding
+
+  o.centre_on_bottom = false;
+  const TriangleMesh raw = importMesh(cubeObj(), o);
+  EXPECT_TRUE(raw.bounds().min().isApprox(Eigen::Vector3d(-0.002, 0.0, 0.0), 1e-12))
+      << raw.bounds().min().transpose();
+}
+
+}  // namespace
+}  // namespace dualpick::objects

@@ -1,0 +1,211 @@
+#include "dualpick/core/objects/training_clouds.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <tuple>
+
+#include "dualpick/core/objects/categories.h"
+
+namespace dualpick::objects {
+namespace {
+
+constexpr double kRadiusTol = 1e-12;
+constexpr double kRawOnSurfaceTol = 1e-9;  // m: raw ray hits lie on the mesh
+constexpr double kFloatTol = 1e-6;         // m: PCD stores floats
+
+TriangleMesh boxMesh(const Eigen::Vector3d& h, const Eigen::Vector3d& c) {
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back(c + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : q) {
+    m.triangles.emplace_back(f[0], f[1], f[2]);
+    m.triangles.emplace_back(f[0], f[2], f[3]);
+  }
+  return m;
+}
+
+double nearestNeighbour(const std::vector<Eigen::Vector3d>& pts, size_t i) {
+  double best = INFINITY;
+  for (size_t j = 0; j < pts.size(); ++j)
+    if (j != i) best = std::min(best, (pts[i] - pts[j]).squaredNorm());
+  return std::sqrt(best);
+}
+
+TEST(Icosphere, CountsAreTenFourToTheSPlusTwoAllOnTheSphereAndDistinct) {
+  const Eigen::Vector3d centre(0.1, -0.2, 0.3);
+  for (const auto& [s, expected] : std::vector<std::pair<int, size_t>>{{0, 12}, {1, 42}, {2, 162}, {3, 642}}) {
+    const auto v = icosphereViewpoints(s, 1.5, centre);
+    ASSERT_EQ(v.size(), expected) << "subdivisions " << s;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& p : v) {
+      EXPECT_NEAR((p - centre).norm(), 1.5, kRadiusTol);
+      mean += p;
+    }
+    EXPECT_LT((mean / v.size() - centre).norm(), 1e-9);  // symmetric about the centre
+    double min_gap = INFINITY;
+    for (size_t i = 0; i < v.size(); ++i) min_gap = std::min(min_gap, nearestNeighbour(v, i));
+    // Edge of the subdivided icosahedron on the unit sphere: ~1.05 / 2^s (at least 0.8x that).
+    EXPECT_GT(min_gap, 1.5 * 0.8 * 1.0515 / std::pow(2.0, s));
+  }
+  EXPECT_EQ(icosphereViewpoints(1, 1.0, centre), icosphereViewpoints(1, 1.0, centre));
+}
+
+TEST(Icosphere, BadInputsThrowNamingThem) {
+  for (int s : {-1, 7}) {
+    try {
+      icosphereViewpoints(s, 1.0, Eigen::Vector3d::Zero());
+      FAIL();
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("subdivisions"), std::string::npos);
+    }
+  }
+  try {
+    icosphereViewpoints(1, 0.0, Eigen::Vector3d::Zero());
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("radius"), std::string::npos);
+  }
+}
+
+TEST(FullCloud, BoxCloudCoversAllSixFacesLiesOnTheSurfaceAndHasOnePointPerVoxel) {
+  // Faces off the voxel boundaries (PCL bins in float).
+  const Eigen::Vector3d h(0.1012, 0.0613, 0.1491), c(0.0217, -0.0131, 0.1533);
+  const TriangleMesh box = boxMesh(h, c);
+  FullCloudOptions o;
+  o.image_size = 96;
+  const auto raw = rayCastViews(box, o);
+  for (size_t i = 0; i < raw.size(); i += 97) ASSERT_LT(distanceToSurface(box, raw[i]), kRawOnSurfaceTol);
+  const auto cloud = fullCloud(box, o);
+  ASSERT_FALSE(cloud.empty());
+  EXPECT_LT(cloud.size() * 4, raw.size());  // the voxel grid merges many hits per voxel
+
+  // Voxel centroids of points on a face stay on it; at edges and corners they move inside
+  // by at most about half a voxel.
+  const double kOnSurfaceTol = 0.5 * o.voxel;
+  const double kFaceTol = 1e-6;
+  int on_face[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+  std::set<std::tuple<long, long, long>> voxels;
+  for (const auto& p : cloud) {
+    EXPECT_LT(distanceToSurface(box, p), kOnSurfaceTol);
+    for (int a = 0; a < 3; ++a)
+      for (int s = 0; s < 2; ++s)
+        if (std::abs(p[a] - (c[a] + (s ? h[a] : -h[a]))) < kFaceTol) ++on_face[a][s];
+    voxels.emplace(std::lround(std::floor(p.x() / o.voxel)), std::lround(std::floor(p.y() / o.voxel)),
+                   std::lround(std::floor(p.z() / o.voxel)));
+  }
+  // Points strictly on every face: about face area / voxel^2 of them (>= 30 % allowing for edges).
+  for (int a = 0; a < 3; ++a)
+    for (int s = 0; s < 2; ++s) {
+      const double area = 4.0 * h[(a + 1) % 3] * h[(a + 2) % 3];
+      EXPECT_GT(on_face[a][s], 0.3 * area / (o.voxel * o.voxel)) << "axis " << a << " side " << s;
+    }
+  EXPECT_EQ(voxels.size(), cloud.size());  // one point per occupied voxel
+
+  // Spacing: median nearest-neighbour distance about one voxel.
+  std::vector<double> nn;
+  for (size_t i = 0; i < cloud.size(); i += 7) nn.push_back(nearestNeighbour(cloud, i));
+  std::nth_element(nn.begin(), nn.begin() + nn.size() / 2, nn.end());
+  const double median = nn[nn.size() / 2];
+  EXPECT_GT(median, 0.6 * o.voxel);
+  EXPECT_LT(median, 1.5 * o.voxel);
+
+  EXPECT_EQ(fullCloud(box, o), cloud);  // deterministic
+}
+
+TEST(FullCloud, ViewOptionsThatCannotSeeTheWholeMeshThrowNamingThem) {
+  const TriangleMesh box = boxMesh({0.3, 0.3, 0.3}, Eigen::Vector3d::Zero());
+  FullCloudOptions o;
+  o.distance = 0.4;  // inside the bounding sphere (0.52 m)
+  try {
+    fullCloud(box, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("distance"), std::string::npos);
+  }
+  o.distance = 1.0;
+  o.fov_deg = 20.0;  // sin(10 deg) * 1 m < 0.52 m
+  try {
+    fullCloud(box, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("fov_deg"), std::string::npos);
+  }
+  o = FullCloudOptions{};
+  o.image_size = 0;
+  EXPECT_THROW(fullCloud(box, o), std::invalid_argument);
+  EXPECT_THROW(fullCloud(TriangleMesh{}, FullCloudOptions{}), std::invalid_argument);
+  EXPECT_THROW(voxelDownsample({{0, 0, 0}, {1000, 1000, 1000}}, 1e-4), std::invalid_argument);
+}
+
+TEST(FullCloud, WateringCanCloudReachesBothHandlesAndStaysOnItsSurface) {
+  const Category& cat = category("watering_can");
+  const ObjectInstance can = cat.generate(GenerateOptions{}, Split::kTrain, 0);
+  const auto cloud = fullCloud(can.surface, FullCloudOptions{});
+  // Seen here: about 12 thousand points (0.42 x 0.18 x 0.34 m can, 5 mm voxels).
+  EXPECT_GT(cloud.size(), 3000u);
+  constexpr double kOnSurfaceTol = 0.004;  // m: voxel centroids on curved thin parts
+  int far = 0;
+  // distanceToSurface is brute force over ~10^5 triangles: check 300 points spread over the cloud.
+  for (size_t i = 0; i < cloud.size(); i += cloud.size() / 300 + 1)
+    if (distanceToSurface(can.surface, cloud[i]) > kOnSurfaceTol) ++far;
+  EXPECT_EQ(far, 0);
+  ASSERT_EQ(can.functional.size(), 2u);
+  for (const FunctionalRegion& r : can.functional) {
+    int near = 0;
+    for (const auto& p : cloud) near += (p - r.centre).norm() < r.radius + 0.01;
+    EXPECT_GT(near, 20) << r.name;
+  }
+  // The surface is closed and seen from all around: points below the spout side and above the top.
+  const Eigen::AlignedBox3d b = can.surface.bounds();
+  Eigen::AlignedBox3d cb;
+  for (const auto& p : cloud) cb.extend(p);
+  EXPECT_LT((cb.min() - b.min()).norm(), 0.01);
+  EXPECT_LT((cb.max() - b.max()).norm(), 0.01);
+}
+
+TEST(Pcd, RoundTripKeepsPointsAndWritesAtomically) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dualpick_pcd_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "cloud.pcd").string();
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 500; ++i) pts.emplace_back(0.001 * i, -0.5 + 0.002 * i, std::sin(0.1 * i));
+  writePcd(path, pts);
+  EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
+  const auto back = readPcd(path);
+  ASSERT_EQ(back.size(), pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) EXPECT_LT((back[i] - pts[i]).norm(), kFloatTol);
+
+  writePcd(path, {});
+  EXPECT_TRUE(readPcd(path).empty());
+
+  try {
+    readPcd((dir / "missing.pcd").string());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.pcd"), std::string::npos);
+  }
+  const std::string junk = (dir / "junk.pcd").string();
+  std::ofstream(junk) << "this is not a point cloud\n";
+  try {
+    readPcd(junk);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("junk.pcd"), std::string::npos);
+  }
+  try {
+    writePcd((dir / "no_such_dir" / "x.pcd").string(), pts);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("x.pcd"), std::string::npos);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dualpick::objects
