@@ -11,8 +11,10 @@
 #include "dualpick/core/objects/convex_decomposition.h"
 #include "dualpick/core/objects/mesh_import.h"
 #include "dualpick/core/objects/object_io.h"
+#include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/sim/mujoco_handles.h"
 #include "dualpick/sim/object_mjcf.h"
+#include "dualpick/sim/partial_cloud.h"
 
 namespace dualpick::eval {
 namespace {
@@ -47,6 +49,8 @@ Runner setupObjects(CLI::App& app) {
   auto* list = app.add_subcommand("list", "List the object categories");
   auto* gen = app.add_subcommand("generate", "Generate a category's train or test instances");
   auto* imp = app.add_subcommand("import", "Import a real mesh (OBJ, STL, PLY, DAE) as an instance");
+  auto* clouds = app.add_subcommand("clouds", "Training clouds of instance files: full (ray cast from a tessellated "
+                                              "sphere, voxel grid) and single Kinect views on the table (PCD)");
 
   struct Args {
     std::string category, split = "train", out, file, name, up = "z", forward = "x";
@@ -54,6 +58,10 @@ Runner setupObjects(CLI::App& app) {
     int count = -1;
     double scale = 1.0, density = 0.0, mass = 0.0;
     objects::ConvexDecompositionOptions decomposition;
+    std::vector<std::string> inputs;
+    objects::FullCloudOptions full;
+    std::vector<double> yaws = {0.0};
+    unsigned long long noise_seed = 42;
   };
   auto a = std::make_shared<Args>();
   std::string names;
@@ -78,9 +86,43 @@ Runner setupObjects(CLI::App& app) {
   imp->add_option("--max-parts", a->decomposition.max_parts, "Convex parts at most")->check(CLI::PositiveNumber);
   imp->add_option("--concavity", a->decomposition.concavity, "m, HACD concavity")->check(CLI::PositiveNumber);
 
-  return [a, list, gen, imp]() {
+  clouds->add_option("instances", a->inputs, "Instance files (NAME.json)")->required()->check(CLI::ExistingFile);
+  clouds->add_option("--out", a->out, "Output directory")->required();
+  clouds->add_option("--voxel", a->full.voxel, "m, voxel grid leaf of the full cloud")->check(CLI::NonNegativeNumber);
+  clouds->add_option("--subdivisions", a->full.subdivisions, "Tessellated sphere: 0 = 12, 1 = 42, 2 = 162 views")
+      ->check(CLI::Range(0, 4));
+  clouds->add_option("--yaws", a->yaws, "rad: one Kinect view on the table per yaw");
+  clouds->add_option("--noise-seed", a->noise_seed, "Seed of the Kinect noise");
+
+  return [a, list, gen, imp, clouds]() {
     if (list->parsed()) {
       for (const auto& c : objects::categories()) std::printf("%-14s %s\n", c.name, c.description);
+      return 0;
+    }
+    if (clouds->parsed()) {
+      makeDirectories(a->out);
+      nlohmann::json index = nlohmann::json::array();
+      for (const auto& path : a->inputs) {
+        const objects::ObjectInstance o = objects::readInstance(path);
+        const auto full = objects::fullCloud(o.surface, a->full);
+        objects::writePcd(a->out + "/" + o.name + "_full.pcd", full);
+        nlohmann::json entry = {{"name", o.name}, {"full_points", full.size()}, {"views", nlohmann::json::array()}};
+        for (size_t v = 0; v < a->yaws.size(); ++v) {
+          sim::PartialCloudOptions po;
+          po.yaw = a->yaws[v];
+          po.sim.kinect_noise.seed = a->noise_seed + v;
+          const sim::PartialCloud view = sim::partialCloud(o, po);
+          if (view.status != sim::PartialCloudStatus::kOk) throw std::runtime_error(o.name + ": " + view.reason);
+          const std::string file = o.name + "_view" + std::to_string(v) + ".pcd";
+          const auto points = a->full.voxel > 0 ? objects::voxelDownsample(view.points_object, a->full.voxel)
+                                                : view.points_object;
+          objects::writePcd(a->out + "/" + file, points);
+          entry["views"].push_back({{"file", file}, {"yaw", po.yaw}, {"points", points.size()}});
+        }
+        spdlog::info("{}: full cloud {} points, {} Kinect views", o.name, full.size(), a->yaws.size());
+        index.push_back(entry);
+      }
+      writeJson(a->out + "/clouds.json", index);
       return 0;
     }
     const objects::Category& category = objects::category(a->category);  // throws listing the names
