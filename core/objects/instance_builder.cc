@@ -173,12 +173,6 @@ void finishInstance(ObjectInstance& instance, const PartBuilder& parts, double d
   instance.inertia = density * solid.inertia_unit;
 }
 
-Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius) {
-  // SVH: the bar lies over the palm plate (x ~ 0.012 m) below the finger knuckles; HERI: at
-  // the base of its fingers, in front of the palm block.
-  return right_hand ? Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.095) : Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
-}
-
 HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vector3d& centre,
                    const Eigen::Vector3d& axis, const Eigen::Vector3d& approach, double bar_radius, double retreat) {
   Eigen::Matrix3d R;
@@ -196,3 +190,13 @@ HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vect
 }
 
 }  // namespace dualpick::objects::detail
+
+namespace dualpick::objects {
+
+Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius) {
+  // SVH: the bar lies over the palm plate (x ~ 0.012 m) below the finger knuckles; HERI: at
+  // the base of its fingers, in front of the palm block.
+  return right_hand ? Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.095) : Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
+}
+
+}  // namespace dualpick::objects

@@ -66,9 +66,6 @@ class PartBuilder {
 // checks it (std::logic_error otherwise: a generator bug, not user input).
 void finishInstance(ObjectInstance& instance, const PartBuilder& parts, double density, double wall, double cell);
 
-// Where each robot hand holds a bar: the bar's centre in the palm frame, measured on the
-// simulated hands (tests/sim/mujoco_robot_test.cc HandGraspTest).
-Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius);
 // A power grasp of the bar through `centre` along unit `axis`, the palm normal along unit
 // `approach` (perpendicular to axis); the pre-grasp backs off `retreat` along the normal.
 HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vector3d& centre,

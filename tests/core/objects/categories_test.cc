@@ -16,7 +16,8 @@ namespace dualpick::objects {
 namespace {
 
 constexpr double kGraspReach = 0.12;      // m: palm origin to the grasped region's centre
-constexpr double kSurfaceReach = 0.10;    // m: palm origin to the object's surface
+constexpr double kSurfaceReach = 0.10;    // m: palm origin (the palm's base) to the object's surface
+constexpr double kContactTol = 0.01;      // m: the palm's bar contact point to the handle surface
 constexpr double kPregraspBackoff = 0.05; // m: the pre-grasp is at least this much farther from the surface
 constexpr double kCoverageTol = 0.004;    // m: surface to collision model (blend fillets stick out a little)
 constexpr double kVolumeRelTol = 0.02;    // the surface's enclosed volume vs the convex parts' (upper bound)
@@ -75,6 +76,8 @@ TEST_P(CategoryTest, GraspsFaceTheirHandleFromOutside) {
       const Eigen::Vector3d palm = g->T_object_grasp.translation();
       for (const auto& part : o.collision) EXPECT_GT(partHull(part).distance(palm), 0.0) << part.name;
       const double d_grasp = distanceToSurface(o.surface, palm);
+      const bool right = g == &o.right;
+      EXPECT_LT(distanceToSurface(o.surface, g->T_object_grasp * barCentreInPalm(right, 0.0)), kContactTol);
       EXPECT_LT(d_grasp, kSurfaceReach);
       EXPECT_GT(distanceToSurface(o.surface, g->T_object_pregrasp.translation()), d_grasp + kPregraspBackoff);
       if (region) {

@@ -31,6 +31,11 @@ struct HandGrasp {
   std::string posture = "power";  // a posture of that hand (sim::HandOptions)
 };
 
+// Where each robot hand holds a bar of `bar_radius` in a power grasp: the bar's centre in the
+// palm frame, measured on the simulated hands (tests/sim/mujoco_robot_test.cc, HandGraspTest).
+// With bar_radius = 0 it is the point of the palm that touches the bar.
+Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius);
+
 // A region that a functional grasp must touch (the drill's trigger, a can's handle).
 struct FunctionalRegion {
   std::string name;
