@@ -217,5 +217,23 @@ TEST_F(MeshImportErrorTest, AxesScaleAndBottomOriginAreApplied) {
       << raw.bounds().min().transpose();
 }
 
+TEST_F(MeshImportErrorTest, PlyAndStlGiveTheSameSolidAsObj) {
+  const TriangleMesh from_obj = importMesh(cubeObj());
+  std::string ply = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 12\nproperty list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 2\n1 0 2\n1 1 2\n0 1 2\n";
+  for (const char* f : {"0 2 1", "0 3 2", "4 5 6", "4 6 7", "0 1 5", "0 5 4", "1 2 6", "1 6 5", "2 3 7", "2 7 6",
+                        "3 0 4", "3 4 7"})
+    ply += std::string("3 ") + f + "\n";
+  const TriangleMesh from_ply = importMesh(write("cube.ply", ply));
+  writeStlBinary((dir_ / "cube.stl").string(), from_obj);
+  const TriangleMesh from_stl = importMesh((dir_ / "cube.stl").string());
+  for (const TriangleMesh* m : {&from_ply, &from_stl}) {
+    EXPECT_TRUE(isClosedManifold(*m));
+    EXPECT_NEAR(massProperties(*m).volume, massProperties(from_obj).volume, 1e-9);
+    EXPECT_TRUE(m->bounds().min().isApprox(from_obj.bounds().min(), 1e-6));
+  }
+}
+
 }  // namespace
 }  // namespace dualpick::objects
