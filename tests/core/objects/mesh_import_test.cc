@@ -34,7 +34,7 @@ struct AssetCase {
   MeshImportOptions import;
   double min_extent, max_extent;  // m, largest bounding-box side
   double mass;                    // kg, a plausible mass for such an object
-  bool rests = true;              // expected to stand still on its base (see the table)
+  bool upright = true;            // stands on its base (false: rests lying on its side)
 };
 
 MeshImportOptions opts(double scale, const char* up, const char* forward) {
@@ -55,8 +55,9 @@ const AssetCase kAssets[] = {
     // STL in metres, z up, chuck along +y; the DAE's <unit> 0.001 is applied by assimp.
     {"drill/gazebo_cordless_drill.stl", opts(1.0, "z", "y"), 0.15, 0.35, 1.5},
     // Not the STL's geometry: its vertices differ by up to 13 mm and its base is not flat (4 vertices
-    // within 1 mm of the lowest, against 30 in the STL), so it rocks onto an edge and topples.
-    {"drill/gazebo_cordless_drill.dae", opts(1.0, "z", "y"), 0.15, 0.35, 1.5, false},
+    // within 1 mm of the lowest, against 30 in the STL), so standing it topples; it rests on its
+    // side (file -x up).
+    {"drill/gazebo_cordless_drill.dae", opts(1.0, "-x", "y"), 0.15, 0.35, 1.5, /*upright=*/false},
     // YCB: metres, lying on its side and upside down in the file: -y up, chuck towards -x.
     {"drill/ycb_035_power_drill.obj", opts(1.0, "-y", "-x"), 0.15, 0.35, 1.9},
     // Game asset in unstated units, y up, spout +x: 1 unit = 2 cm makes it 0.40 m long, 0.37 m tall.
@@ -85,7 +86,9 @@ TEST_P(AssetMeshTest, ImportsDecomposesAndRestsOnTheTable) {
   EXPECT_LT(size.maxCoeff(), c.max_extent) << size.transpose();
   EXPECT_NEAR(box.min().z(), 0.0, kBottomTolerance);
   // Upright: the height is not the thinnest side (lying drills are thinnest along z).
-  EXPECT_GT(size.z(), std::min(size.x(), size.y())) << size.transpose();
+  if (c.upright) {
+    EXPECT_GT(size.z(), std::min(size.x(), size.y())) << size.transpose();
+  }
 
   const std::vector<ConvexPart> parts = decomposeConvex(mesh);
   ASSERT_FALSE(parts.empty());
@@ -108,11 +111,9 @@ TEST_P(AssetMeshTest, ImportsDecomposesAndRestsOnTheTable) {
   instance.inertia = instance.density * mp.inertia_unit;
 
   const sim::RestResult rest = sim::checkRestsOnTable(instance, sim::SimOptions{}, 0.5, 2.0);
-  if (c.rests) {
-    EXPECT_TRUE(rest.ok) << rest.reason;
-    EXPECT_LT(rest.drift, kMaxRestDrift);
-    EXPECT_LT(rest.tilt, kMaxRestTilt);
-  }
+  EXPECT_TRUE(rest.ok) << rest.reason;
+  EXPECT_LT(rest.drift, kMaxRestDrift);
+  EXPECT_LT(rest.tilt, kMaxRestTilt);
   std::cout << c.file << ": " << mesh.triangles.size() << " triangles, size " << size.transpose() << " m, "
             << parts.size() << " parts, coverage " << coverage * 1e3 << " mm, parts volume " << mp.volume * 1e6
             << " cm^3 (" << (closed ? "closed surface" : "parts") << "), rest drift " << rest.drift * 1e3 << " mm, tilt " << rest.tilt << " rad\n";
