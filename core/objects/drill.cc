@@ -77,12 +77,7 @@ ObjectInstance generateDrill(const GenerateOptions& options, Split split, int in
     parts.capsule("side_handle", side_a, side_b, sr);
   }
 
-  ObjectInstance o;
-  o.category = "drill";
-  o.split = split;
-  o.seed = options.seed;
-  o.name = std::string("drill_") + toString(split) + "_" + (index < 10 ? "0" : "") + std::to_string(index);
-  o.parameters = p;
+  ObjectInstance o = detail::newInstance("drill", options, split, index, s);
   detail::finishInstance(o, parts, p.at("density"), 0.0, options.mesh_cell);
   // Motor and battery make real drills 1.2-2.8 kg whatever their size: the effective density
   // is clamped to that band.

@@ -134,6 +134,17 @@ void PartBuilder::taperedBody(const std::string& name, double z0, double z1, con
 
 void PartBuilder::detail(const sdf::Field& f) { add(f); }
 
+ObjectInstance newInstance(const std::string& category, const GenerateOptions& options, Split split, int index,
+                           const ParameterSampler& sampler) {
+  ObjectInstance o;
+  o.category = category;
+  o.split = split;
+  o.seed = options.seed;
+  o.name = category + "_" + toString(split) + "_" + (index < 10 ? "0" : "") + std::to_string(index);
+  o.parameters = sampler.values();
+  return o;
+}
+
 void finishInstance(ObjectInstance& instance, const PartBuilder& parts, double density, double wall, double cell) {
   if (!parts.field()) throw std::logic_error(instance.name + ": no parts");
   // Bounds from the collision points, which contain the surface.

@@ -61,6 +61,11 @@ class PartBuilder {
   std::vector<ConvexPart> parts_;
 };
 
+// An instance of `category` with its identity filled in: name "<category>_<split>_<NN>", split,
+// the family's seed and the sampled parameters.
+ObjectInstance newInstance(const std::string& category, const GenerateOptions& options, Split split, int index,
+                           const ParameterSampler& sampler);
+
 // Meshes the builder's surface, sets mass properties from the density (a hollow shell of
 // `wall` thickness when wall > 0). Generators build with the resting plane at z = 0; this
 // checks it (std::logic_error otherwise: a generator bug, not user input).

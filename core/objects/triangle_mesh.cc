@@ -389,4 +389,17 @@ void writeStlBinary(const std::string& path, const TriangleMesh& mesh) {
   writeAtomically(path, bytes);
 }
 
+TriangleMesh boxMesh(const Eigen::Vector3d& h, const Eigen::Vector3d& c) {
+  if (!(h.array() > 0).all()) throw std::invalid_argument("boxMesh: half extents must be positive");
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.vertices.push_back(c + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : quads) {
+    m.triangles.emplace_back(f[0], f[1], f[2]);
+    m.triangles.emplace_back(f[0], f[2], f[3]);
+  }
+  return m;
+}
+
 }  // namespace dualpick::objects

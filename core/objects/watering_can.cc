@@ -75,12 +75,7 @@ ObjectInstance generateWateringCan(const GenerateOptions& options, Split split, 
                                              {-rx(zb) + 0.012, 0, zb}};
   parts.tube("rear_handle", rear, rr);
 
-  ObjectInstance o;
-  o.category = "watering_can";
-  o.split = split;
-  o.seed = options.seed;
-  o.name = std::string("watering_can_") + toString(split) + "_" + (index < 10 ? "0" : "") + std::to_string(index);
-  o.parameters = p;
+  ObjectInstance o = detail::newInstance("watering_can", options, split, index, s);
   detail::finishInstance(o, parts, p.at("density"), p.at("wall"), options.mesh_cell);
 
   // Placed with the spout to the robot's left (object x = world +y), the left hand (HERI) takes

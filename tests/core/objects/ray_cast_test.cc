@@ -13,18 +13,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kExactTol = 1e-12;   // m: planar hits are exact up to round-off
 constexpr double kNormalTol = 1e-12;  // unit-normal components
 
-// Axis-aligned box with half sizes h about c, outward winding.
-TriangleMesh boxMesh(const Eigen::Vector3d& h, const Eigen::Vector3d& c = Eigen::Vector3d::Zero()) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(c + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
-  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : q) {
-    m.triangles.emplace_back(f[0], f[1], f[2]);
-    m.triangles.emplace_back(f[0], f[2], f[3]);
-  }
-  return m;
-}
 
 // UV sphere of radius r about the origin, outward winding.
 TriangleMesh sphereMesh(double r, int rings, int segments) {

@@ -18,17 +18,6 @@ constexpr double kRadiusTol = 1e-12;
 constexpr double kRawOnSurfaceTol = 1e-9;  // m: raw ray hits lie on the mesh
 constexpr double kFloatTol = 1e-6;         // m: PCD stores floats
 
-TriangleMesh boxMesh(const Eigen::Vector3d& h, const Eigen::Vector3d& c) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.vertices.push_back(c + Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z()));
-  const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : q) {
-    m.triangles.emplace_back(f[0], f[1], f[2]);
-    m.triangles.emplace_back(f[0], f[2], f[3]);
-  }
-  return m;
-}
 
 double nearestNeighbour(const std::vector<Eigen::Vector3d>& pts, size_t i) {
   double best = INFINITY;

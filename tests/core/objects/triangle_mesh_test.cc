@@ -26,7 +26,7 @@ constexpr int kRandomPoints = 300;
 constexpr unsigned kSeed = 20240611;
 
 // Axis-aligned box mesh [lo, hi], outward winding (built from corner bits, checked by volume).
-TriangleMesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+TriangleMesh boxFromCorners(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   TriangleMesh m;
   for (int b = 0; b < 8; ++b) {
     m.vertices.emplace_back((b & 1) ? hi.x() : lo.x(), (b & 2) ? hi.y() : lo.y(), (b & 4) ? hi.z() : lo.z());
@@ -40,7 +40,7 @@ TriangleMesh boxMesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   return m;
 }
 
-TriangleMesh unitCube() { return boxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()); }
+TriangleMesh unitCube() { return boxFromCorners(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones()); }
 
 double boxDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   const Eigen::Vector3d c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
@@ -63,7 +63,7 @@ std::filesystem::path scratchDir(const std::string& name) {
 }
 
 TEST(TriangleMesh, BoundsAndArea) {
-  const TriangleMesh m = boxMesh(Eigen::Vector3d(-1, 0, 2), Eigen::Vector3d(1, 3, 2.5));
+  const TriangleMesh m = boxFromCorners(Eigen::Vector3d(-1, 0, 2), Eigen::Vector3d(1, 3, 2.5));
   EXPECT_TRUE(m.bounds().min().isApprox(Eigen::Vector3d(-1, 0, 2)));
   EXPECT_TRUE(m.bounds().max().isApprox(Eigen::Vector3d(1, 3, 2.5)));
   EXPECT_NEAR(m.area(), 2 * (2 * 3 + 2 * 0.5 + 3 * 0.5), kExactTol);
@@ -80,7 +80,7 @@ TEST(TriangleMesh, UnitCubeMassProperties) {
 
 TEST(TriangleMesh, TransformedBoxMassPropertiesMatchClosedForm) {
   const Eigen::Vector3d size(0.3, 0.2, 0.1);
-  const TriangleMesh box = boxMesh(-0.5 * size, 0.5 * size);
+  const TriangleMesh box = boxFromCorners(-0.5 * size, 0.5 * size);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(10.0, -20.0, 5.0);  // far from the origin: precision check
@@ -129,7 +129,7 @@ TEST(TriangleMesh, ClosedManifoldDetection) {
 
 TEST(TriangleMesh, ConnectedComponentsAndConcatenation) {
   const TriangleMesh a = unitCube();
-  const TriangleMesh b = boxMesh(Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(4, 2, 1));
+  const TriangleMesh b = boxFromCorners(Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(4, 2, 1));
   const TriangleMesh both = concatenated({a, b});
   EXPECT_EQ(connectedComponents(a), 1);
   EXPECT_EQ(connectedComponents(both), 2);
@@ -195,7 +195,7 @@ TEST(TriangleMesh, DistanceToCubeMatchesClosedForm) {
 
 TEST(TriangleMesh, SampleSurfaceIsOnSurfaceDeterministicAndAreaWeighted) {
   const Eigen::Vector3d lo(0, 0, 0), hi(3, 1, 0.5);
-  const TriangleMesh box = boxMesh(lo, hi);
+  const TriangleMesh box = boxFromCorners(lo, hi);
   const std::vector<Eigen::Vector3d> a = sampleSurface(box, kSamples, kSeed);
   const std::vector<Eigen::Vector3d> b = sampleSurface(box, kSamples, kSeed);
   const std::vector<Eigen::Vector3d> c = sampleSurface(box, kSamples, kSeed + 1);
@@ -220,7 +220,7 @@ TEST(TriangleMesh, WriteObjIsDeterministicAndParseable) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(0.1, -0.2, 0.05);
-  const TriangleMesh m = transformed(boxMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.2, 0.3)), T);
+  const TriangleMesh m = transformed(boxFromCorners(Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.2, 0.3)), T);
   const std::string p1 = (dir / "a.obj").string(), p2 = (dir / "b.obj").string();
   writeObj(p1, m);
   writeObj(p2, m);

@@ -33,6 +33,8 @@ bool isClosedManifold(const TriangleMesh& mesh);
 int connectedComponents(const TriangleMesh& mesh);
 
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Isometry3d& T);
+// A closed box of the given half extents centred at `centre`, outward winding (12 triangles).
+TriangleMesh boxMesh(const Eigen::Vector3d& half_extents, const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
 // Merges vertices closer than `tolerance` and drops triangles that collapse.
 TriangleMesh welded(const TriangleMesh& mesh, double tolerance);
 TriangleMesh concatenated(const std::vector<TriangleMesh>& meshes);
