@@ -1,7 +1,13 @@
 add_library(dualpick_core
+  planning/problem.cc
+  planning/costs.cc
+  planning/stomp_new.cc
+  planning/checker_distance.cc
   kinematics/robot_model.cc
   kinematics/forward_kinematics.cc
   kinematics/dynamics.cc
+  collision/collision_checker.cc
+  kinematics/inverse_kinematics.cc
   geometry/transforms.cc
   robot/trajectory.cc
   objects/triangle_mesh.cc
@@ -36,3 +42,7 @@ find_package(MPI COMPONENTS C REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters io)
 target_include_directories(dualpick_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_link_libraries(dualpick_core PRIVATE pcl_common pcl_filters pcl_io)
+
+# Collision distances (FCL 0.7 with libccd and octomap), private.
+find_package(fcl REQUIRED)
+target_link_libraries(dualpick_core PRIVATE fcl)

@@ -2,6 +2,7 @@ add_executable(dualpick
   main.cc
   commands/demo.cc
   commands/bench_sim.cc
+  commands/bench_ik.cc
   commands/model.cc
   commands/objects.cc
   commands/common.cc
@@ -11,3 +12,8 @@ target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::core CLI11::CLI11
                                        spdlog::spdlog yaml-cpp dualpick_warnings)
 target_compile_definitions(dualpick PRIVATE DUALPICK_ASSETS_DIR="${DUALPICK_ASSETS_DIR}")
 target_compile_definitions(dualpick PRIVATE DUALPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench ik compares against KDL (Debian liborocos-kdl-dev); linked to the program only.
+find_package(orocos_kdl REQUIRED CONFIG)
+target_include_directories(dualpick SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(dualpick PRIVATE ${orocos_kdl_LIBRARIES})

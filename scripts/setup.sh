@@ -12,7 +12,9 @@ PACKAGES=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev
   libpng-dev ffmpeg
   libpcl-dev  # training clouds: VoxelGrid, PCD io (pulls VTK 9.1, needs MPI C)
+  libfcl-dev liboctomap-dev  # collision distances (FCL 0.7; its CMake config names octomap)
   libgtest-dev libgmock-dev libbenchmark-dev
+  liborocos-kdl-dev  # bench ik: the KDL ChainIkSolverPos_NR_JL baseline
 )
 
 missing=()

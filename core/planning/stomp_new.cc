@@ -1,0 +1,193 @@
+#include "dualpick/core/planning/stomp_new.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace dualpick::planning {
+
+const char* toString(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kSolved: return "solved";
+    case PlannerStatus::kTimeout: return "timeout";
+    case PlannerStatus::kIterationLimit: return "iteration limit";
+    case PlannerStatus::kInvalidStart: return "invalid start";
+    case PlannerStatus::kInvalidGoal: return "invalid goal";
+    case PlannerStatus::kInvalidProblem: return "invalid problem";
+    case PlannerStatus::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Keyframes = std::vector<Eigen::VectorXd>;
+
+struct Evaluated {
+  Keyframes keyframes;
+  std::vector<TransitionCost> transitions;
+  double cost = 0.0;
+  bool valid = false;
+};
+
+void evaluate(DualArmCosts& costs, int dense, double max_step, Evaluated& e) {
+  e.cost = costs.trajectory(e.keyframes, dense, e.transitions, max_step);
+  e.valid = std::all_of(e.transitions.begin(), e.transitions.end(), [](const TransitionCost& t) { return t.valid(); });
+}
+
+std::string invalidOptions(const StompNewOptions& o) {
+  if (o.keyframes < 3) return "keyframes must be >= 3";
+  if (o.rollouts < 1) return "rollouts must be >= 1";
+  if (!(o.noise_stddev > 0.0) || !(o.min_noise_stddev > 0.0) || !(o.noise_decay > 0.0 && o.noise_decay <= 1.0))
+    return "noise_stddev, min_noise_stddev must be > 0 and noise_decay in (0, 1]";
+  if (!(o.sensitivity > 0.0)) return "sensitivity must be > 0";
+  if (o.dense_checks_per_transition < 0) return "dense_checks_per_transition must be >= 0";
+  if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0)) return "velocity_scale must be in (0, 1]";
+  return {};
+}
+
+}  // namespace
+
+PlanResult solve(const DualArmProblem& problem, const StompNewOptions& options, const Termination& termination) {
+  const auto t0 = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  PlanResult result;
+  auto finish = [&](PlannerStatus status, std::string reason) {
+    result.status = status;
+    result.reason = std::move(reason);
+    result.planning_time_s = elapsed();
+    return result;
+  };
+
+  if (auto r = invalidOptions(options); !r.empty()) return finish(PlannerStatus::kInvalidProblem, "options: " + r);
+  const auto check = validateProblem(problem);
+  switch (check.issue) {
+    case ProblemIssue::kNone: break;
+    case ProblemIssue::kInvalidProblem: return finish(PlannerStatus::kInvalidProblem, check.reason);
+    case ProblemIssue::kInvalidStart: return finish(PlannerStatus::kInvalidStart, check.reason);
+    case ProblemIssue::kInvalidGoal: return finish(PlannerStatus::kInvalidGoal, check.reason);
+  }
+  DualArmCosts costs(problem, options.costs);
+  const int J = costs.size();
+  if (const auto c = costs.configuration(problem.start); c.violations != kViolationNone)
+    return finish(PlannerStatus::kInvalidStart, "start violates: " + describeViolations(c.violations));
+  if (const auto c = costs.configuration(problem.goal); c.violations != kViolationNone)
+    return finish(PlannerStatus::kInvalidGoal, "goal violates: " + describeViolations(c.violations) +
+                                                   (problem.closure ? " (closure measured against the start)" : ""));
+
+  const int N = options.keyframes;
+  const int dense = options.dense_checks_per_transition;
+  const bool project = problem.closure && options.closure_projection;
+  auto projectInterior = [&](Keyframes& k) {
+    if (!project) return;
+    for (int i = 1; i + 1 < N; ++i) costs.projectClosure(k[i], options.projection_iterations);
+  };
+
+  // Initial trajectory: linear interpolation (projected onto the closure manifold when asked).
+  Evaluated current;
+  current.keyframes.resize(N);
+  for (int i = 0; i < N; ++i)
+    current.keyframes[i] = problem.start + (problem.goal - problem.start) * (static_cast<double>(i) / (N - 1));
+  projectInterior(current.keyframes);
+  evaluate(costs, dense, options.max_check_step, current);
+  Evaluated best = current;
+
+  auto report = [&](const Evaluated& e, PlannerStatus status, std::string reason) {
+    result.keyframes = e.keyframes;
+    result.cost = e.cost;
+    for (const auto& t : e.transitions) {
+      result.max_closure_translation = std::max(result.max_closure_translation, t.max_t_dev);
+      result.max_closure_rotation = std::max(result.max_closure_rotation, t.max_o_dev);
+      result.max_closure_angle = std::max(result.max_closure_angle, t.max_angle);
+    }
+    if (!e.valid && status != PlannerStatus::kSolved) {
+      unsigned mask = 0;
+      for (const auto& t : e.transitions) mask |= t.violations;
+      reason += "; best trajectory still violates: " + describeViolations(mask);
+    }
+    result.trajectory = robot::JointTrajectory::timeParametrised(problem.joints, e.keyframes, costs.velocityLimits(),
+                                                                 options.velocity_scale, options.min_segment_time);
+    return finish(status, std::move(reason));
+  };
+  if (current.valid) return report(current, PlannerStatus::kSolved, "initial trajectory valid");
+
+  std::mt19937 rng(options.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const int K = options.rollouts;
+  std::vector<Evaluated> rollouts(K);
+  std::vector<Keyframes> noise(K, Keyframes(N, Eigen::VectorXd::Zero(J)));
+  std::vector<Eigen::MatrixXd> null_space(N);
+  Eigen::MatrixXd S(K, N);  // per-keyframe cost of each rollout
+  Evaluated updated;
+  Keyframes delta(N, Eigen::VectorXd::Zero(J));
+  Eigen::VectorXd eps(J);
+
+  for (int iteration = 0;; ++iteration) {
+    result.iterations = iteration;
+    if (termination.cancel != nullptr && termination.cancel->load())
+      return report(best, PlannerStatus::kCancelled, "cancelled after " + std::to_string(iteration) + " iterations");
+    if (elapsed() >= termination.time_limit_s)
+      return report(best, PlannerStatus::kTimeout,
+                    "no valid trajectory within " + std::to_string(termination.time_limit_s) + " s");
+    if (iteration >= termination.max_iterations)
+      return report(best, PlannerStatus::kIterationLimit,
+                    "no valid trajectory within " + std::to_string(termination.max_iterations) + " iterations");
+
+    const double sigma = std::max(options.min_noise_stddev, options.noise_stddev * std::pow(options.noise_decay, iteration));
+    if (project)
+      for (int i = 1; i + 1 < N; ++i) costs.closureNullSpace(current.keyframes[i], null_space[i]);
+    for (int k = 0; k < K; ++k) {
+      Evaluated& r = rollouts[k];
+      r.keyframes = current.keyframes;
+      for (int i = 1; i + 1 < N; ++i) {
+        for (int j = 0; j < J; ++j) eps[j] = sigma * normal(rng);
+        if (project) eps = null_space[i] * eps;
+        r.keyframes[i] = (current.keyframes[i] + eps).cwiseMax(costs.lower()).cwiseMin(costs.upper());
+        if (project) costs.projectClosure(r.keyframes[i], options.projection_iterations);
+        noise[k][i] = r.keyframes[i] - current.keyframes[i];
+      }
+      evaluate(costs, dense, options.max_check_step, r);
+      if (r.valid) {
+        result.iterations = iteration + 1;
+        return report(r, PlannerStatus::kSolved, "valid rollout in iteration " + std::to_string(iteration));
+      }
+      for (int i = 1; i + 1 < N; ++i) S(k, i) = r.transitions[i - 1].total + r.transitions[i].total;
+      if (elapsed() >= termination.time_limit_s) break;
+    }
+    // Probability-weighted update per keyframe.
+    for (int i = 1; i + 1 < N; ++i) {
+      const double lo = S.col(i).minCoeff(), hi = S.col(i).maxCoeff();
+      const double range = hi - lo;
+      Eigen::VectorXd P(K);
+      for (int k = 0; k < K; ++k) P[k] = range > 0.0 ? std::exp(-options.sensitivity * (S(k, i) - lo) / range) : 1.0;
+      P /= P.sum();
+      delta[i].setZero();
+      for (int k = 0; k < K; ++k) delta[i] += P[k] * noise[k][i];
+    }
+    // Smooth the update along the trajectory ([1 2 1] / 4, ends fixed).
+    updated.keyframes = current.keyframes;
+    for (int i = 1; i + 1 < N; ++i) {
+      const Eigen::VectorXd prev = i > 1 ? delta[i - 1] : Eigen::VectorXd::Zero(J);
+      const Eigen::VectorXd next = i + 2 < N ? delta[i + 1] : Eigen::VectorXd::Zero(J);
+      updated.keyframes[i] =
+          (current.keyframes[i] + 0.25 * prev + 0.5 * delta[i] + 0.25 * next).cwiseMax(costs.lower()).cwiseMin(costs.upper());
+    }
+    projectInterior(updated.keyframes);
+    evaluate(costs, dense, options.max_check_step, updated);
+    if (updated.valid) {
+      result.iterations = iteration + 1;
+      return report(updated, PlannerStatus::kSolved, "valid update in iteration " + std::to_string(iteration));
+    }
+    // Keep the best: the update, or the best rollout when it is cheaper.
+    const Evaluated* next = &updated;
+    for (const auto& r : rollouts)
+      if (r.cost < next->cost && !r.transitions.empty()) next = &r;
+    current = *next;
+    if (current.cost < best.cost) best = current;
+  }
+}
+
+}  // namespace dualpick::planning

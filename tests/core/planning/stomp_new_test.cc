@@ -1,0 +1,291 @@
+#include "dualpick/core/planning/stomp_new.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <iostream>
+
+#include "core/planning/table1.h"
+#include "dualpick/core/kinematics/forward_kinematics.h"
+#include "dualpick_test_paths.h"
+
+namespace dualpick::planning {
+namespace {
+
+constexpr int kSeeds = 20;
+constexpr double kMinClosureSuccessRate = 0.95;
+constexpr double kLimitTol = 1e-9;         // rad
+constexpr double kVelocityTol = 1e-6;      // relative
+constexpr double kSampleDt = 0.002;        // s, dense sampling of the executed trajectory
+constexpr double kExecutedClosureSlack = 1.0;  // executed path == checked path: no extra slack
+
+const kinematics::RobotModel& robot() {
+  static const auto model = kinematics::RobotModel::fromUrdfFile(test::kRobotUrdf);
+  return model;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// Checks the executed trajectory densely: limits, velocity limits and (with closure) the
+// closure deviation; returns false with a message on failure.
+void expectExecutable(const DualArmProblem& p, const PlanResult& r, const StompNewOptions& o) {
+  DualArmCosts costs(p, o.costs);
+  ASSERT_NO_THROW(r.trajectory.validate());
+  ASSERT_EQ(r.trajectory.joint_names, p.joints);
+  EXPECT_LT((r.trajectory.positions.front() - p.start).norm(), 1e-12);
+  EXPECT_LT((r.trajectory.positions.back() - p.goal).norm(), 1e-12);
+  Eigen::VectorXd q, qd;
+  double max_t = 0.0, max_o = 0.0;
+  for (double t = 0.0; t <= r.trajectory.duration(); t += kSampleDt) {
+    r.trajectory.sample(t, q, qd);
+    ASSERT_TRUE(((q - costs.lower()).array() >= -kLimitTol).all()) << "below a limit at t=" << t;
+    ASSERT_TRUE(((costs.upper() - q).array() >= -kLimitTol).all()) << "above a limit at t=" << t;
+    ASSERT_TRUE((qd.array().abs() <= costs.velocityLimits().array() * (1.0 + kVelocityTol)).all())
+        << "velocity limit exceeded at t=" << t;
+    if (p.closure) {
+      const auto d = closureDeviation(costs.closureReference(), costs.handRelativePose(q));
+      max_t = std::max(max_t, d.t_dev);
+      max_o = std::max(max_o, d.o_dev);
+    }
+  }
+  if (p.closure) {
+    EXPECT_LT(max_t, o.costs.closure_t_max * kExecutedClosureSlack);
+    EXPECT_LT(max_o, o.costs.closure_o_max * kExecutedClosureSlack);
+  }
+}
+
+TEST(StompNew, Table1WithoutClosureAlwaysValid) {
+  const auto p = test::table1Problem(robot(), false);
+  std::vector<double> times;
+  int solved = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    StompNewOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult r = solve(p, o);
+    EXPECT_EQ(r.status, PlannerStatus::kSolved) << "seed " << seed << ": " << r.reason;
+    if (!r.valid()) continue;
+    ++solved;
+    times.push_back(r.planning_time_s);
+    ASSERT_EQ(static_cast<int>(r.keyframes.size()), o.keyframes);
+    expectExecutable(p, r, o);
+  }
+  EXPECT_EQ(solved, kSeeds);
+  std::cout << "[ info ] table1 without closure: " << solved << "/" << kSeeds << " valid, median "
+            << median(times) << " s\n";
+}
+
+TEST(StompNew, Table1WithClosureMostlyValidAndWithinTolerances) {
+  const auto p = test::table1Problem(robot(), true);
+  std::vector<double> times;
+  std::vector<int> iterations;
+  int solved = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    StompNewOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult r = solve(p, o);
+    if (!r.valid()) {
+      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      continue;
+    }
+    ++solved;
+    times.push_back(r.planning_time_s);
+    iterations.push_back(r.iterations);
+    EXPECT_LT(r.max_closure_translation, o.costs.closure_t_max);
+    EXPECT_LT(r.max_closure_rotation, o.costs.closure_o_max);
+    expectExecutable(p, r, o);
+  }
+  EXPECT_GE(solved, static_cast<int>(kMinClosureSuccessRate * kSeeds));
+  std::cout << "[ info ] table1 with closure: " << solved << "/" << kSeeds << " valid, median " << median(times)
+            << " s\n";
+}
+
+TEST(StompNew, PaperSamplerWithoutProjectionStillReportsHonestly) {
+  // Without our projection the plain sampler rarely meets a 5 mm closure quickly; whatever it
+  // returns must be consistent: solved only with the deviations inside the tolerances.
+  auto p = test::table1Problem(robot(), true);
+  StompNewOptions o;
+  o.closure_projection = false;
+  o.seed = 7;
+  Termination t = Termination::fromOptions(o);
+  t.max_iterations = 30;
+  const PlanResult r = solve(p, o, t);
+  if (r.valid()) {
+    EXPECT_LT(r.max_closure_translation, o.costs.closure_t_max);
+  } else {
+    EXPECT_EQ(r.status, PlannerStatus::kIterationLimit);
+    EXPECT_NE(r.reason.find("closure"), std::string::npos) << r.reason;
+  }
+}
+
+TEST(StompNew, InvalidGoalOutsideLimits) {
+  auto p = test::table1Problem(robot(), false);
+  p.goal[3] = 10.0;
+  const PlanResult r = solve(p);
+  EXPECT_EQ(r.status, PlannerStatus::kInvalidGoal);
+  EXPECT_NE(r.reason.find("j_arm1_4"), std::string::npos) << r.reason;
+  EXPECT_NE(r.reason.find("limits"), std::string::npos) << r.reason;
+}
+
+TEST(StompNew, InvalidProblemSizes) {
+  auto p = test::table1Problem(robot(), false);
+  p.fixed_q.resize(3);
+  EXPECT_EQ(solve(p).status, PlannerStatus::kInvalidProblem);
+  p = test::table1Problem(robot(), false);
+  p.joints.push_back("no_such_joint");
+  const PlanResult r = solve(p);
+  EXPECT_EQ(r.status, PlannerStatus::kInvalidProblem);
+  EXPECT_NE(r.reason.find("no_such_joint"), std::string::npos);
+  p = test::table1Problem(robot(), false);
+  p.start.resize(5);
+  EXPECT_EQ(solve(p).status, PlannerStatus::kInvalidStart);
+}
+
+TEST(StompNew, GoalBreakingTheClosureIsRejected) {
+  auto p = test::table1Problem(robot(), true);
+  p.goal[0] += 0.3;  // left hand moves, right does not: the relative pose changes
+  const PlanResult r = solve(p);
+  EXPECT_EQ(r.status, PlannerStatus::kInvalidGoal);
+  EXPECT_NE(r.reason.find("closure"), std::string::npos) << r.reason;
+}
+
+Eigen::Isometry3d palmPose(const DualArmProblem& p, const Eigen::VectorXd& theta, const std::string& link) {
+  Eigen::VectorXd q = p.fixed_q;
+  for (size_t i = 0; i < p.joints.size(); ++i)
+    q[robot().joints()[robot().jointIndex(p.joints[i])].q_index] = theta[static_cast<Eigen::Index>(i)];
+  return kinematics::linkPose(robot(), q, robot().linkIndex(link));
+}
+
+TEST(StompNew, StartViolatingOrientationConstraintIsRejected) {
+  auto p = test::table1Problem(robot(), false);
+  const Eigen::Matrix3d R = palmPose(p, p.start, "left_hand_palm").linear();
+  // Palm normal must point along -x of its start direction: violated at the start.
+  p.orientation.push_back({"left_hand_palm", Eigen::Vector3d::UnitX(), -R.col(0), 0.1});
+  const PlanResult r = solve(p);
+  EXPECT_EQ(r.status, PlannerStatus::kInvalidStart);
+  EXPECT_NE(r.reason.find("orientation"), std::string::npos) << r.reason;
+}
+
+// Link-origin distance to a sphere, for the left palm only.
+class PalmSphere : public ObstacleDistance {
+ public:
+  PalmSphere(Eigen::Vector3d c, double r) : c_(c), r_(r) {}
+  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
+    d.assign(T.size(), 1.0);
+    const int palm = robot().linkIndex("left_hand_palm");
+    d[palm] = (T[palm].translation() - c_).norm() - r_;
+  }
+  Eigen::Vector3d c_;
+  double r_;
+};
+
+// A horizontal slab the left palm can never pass (infinite in x and y).
+class PalmSlab : public ObstacleDistance {
+ public:
+  PalmSlab(double z, double half) : z_(z), half_(half) {}
+  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
+    d.assign(T.size(), 1.0);
+    const int palm = robot().linkIndex("left_hand_palm");
+    d[palm] = std::abs(T[palm].translation().z() - z_) - half_;
+  }
+  double z_, half_;
+};
+
+TEST(StompNew, StartInsideObstacleIsRejected) {
+  auto p = test::table1Problem(robot(), false);
+  PalmSphere sphere(palmPose(p, p.start, "left_hand_palm").translation(), 0.05);
+  p.obstacles = &sphere;
+  const PlanResult r = solve(p);
+  EXPECT_EQ(r.status, PlannerStatus::kInvalidStart);
+  EXPECT_NE(r.reason.find("obstacle"), std::string::npos) << r.reason;
+}
+
+TEST(StompNew, AvoidsASphereOnTheStraightPath) {
+  auto p = test::table1Problem(robot(), false);
+  const Eigen::Vector3d mid = palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
+  PalmSphere sphere(mid, 0.04);
+  p.obstacles = &sphere;
+  int solved = 0;
+  constexpr int kObstacleSeeds = 10;
+  for (int seed = 1; seed <= kObstacleSeeds; ++seed) {
+    StompNewOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult r = solve(p, o);
+    if (r.valid()) ++solved;
+    // A valid answer keeps the palm out of the sphere at every checked configuration.
+    if (r.valid()) {
+      DualArmCosts costs(p, o.costs);
+      std::vector<TransitionCost> t;
+      costs.trajectory(r.keyframes, o.dense_checks_per_transition, t, o.max_check_step);
+      for (const auto& tc : t) EXPECT_LE(tc.obstacle, 1.0);
+    }
+  }
+  EXPECT_GE(solved, kObstacleSeeds * 9 / 10);
+}
+
+TEST(StompNew, TimeLimitGivesTimeout) {
+  auto p = test::table1Problem(robot(), false);
+  const double z0 = palmPose(p, p.start, "left_hand_palm").translation().z();
+  const double z1 = palmPose(p, p.goal, "left_hand_palm").translation().z();
+  PalmSlab slab(0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
+  p.obstacles = &slab;
+  StompNewOptions o;
+  Termination t{0.2, 1 << 30, nullptr};
+  const PlanResult r = solve(p, o, t);
+  EXPECT_EQ(r.status, PlannerStatus::kTimeout) << r.reason;
+  EXPECT_NE(r.reason.find("obstacle"), std::string::npos) << r.reason;
+  EXPECT_FALSE(r.keyframes.empty());
+
+  t = Termination{1e9, 3, nullptr};
+  EXPECT_EQ(solve(p, o, t).status, PlannerStatus::kIterationLimit);
+  std::atomic<bool> cancel{true};
+  t = Termination{1e9, 1 << 30, &cancel};
+  EXPECT_EQ(solve(p, o, t).status, PlannerStatus::kCancelled);
+}
+
+TEST(StompNew, SameSeedSameResult) {
+  auto p = test::table1Problem(robot(), true);
+  StompNewOptions o;
+  o.seed = 11;
+  const PlanResult a = solve(p, o), b = solve(p, o);
+  ASSERT_EQ(a.status, b.status);
+  ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
+  for (size_t i = 0; i < a.keyframes.size(); ++i) EXPECT_EQ(a.keyframes[i], b.keyframes[i]);
+}
+
+}  // namespace
+}  // namespace dualpick::planning
+
+namespace dualpick::planning {
+namespace {
+
+TEST(StompNew, ClosureAroundASphereOnTheStraightPath) {
+  auto p = test::table1Problem(robot(), true);
+  // On the path the initial (projected) trajectory takes, so the optimiser has to work.
+  Eigen::VectorXd theta_mid = 0.5 * (p.start + p.goal);
+  DualArmCosts(p).projectClosure(theta_mid, 20);
+  const Eigen::Vector3d mid = palmPose(p, theta_mid, "left_hand_palm").translation();
+  PalmSphere sphere(mid, 0.03);
+  p.obstacles = &sphere;
+  int solved = 0;
+  constexpr int kObstacleSeeds = 10;
+  std::vector<double> times;
+  for (int seed = 1; seed <= kObstacleSeeds; ++seed) {
+    StompNewOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult r = solve(p, o);
+    if (!r.valid()) continue;
+    ++solved;
+    times.push_back(r.planning_time_s);
+    EXPECT_LT(r.max_closure_translation, o.costs.closure_t_max);
+    EXPECT_LT(r.max_closure_rotation, o.costs.closure_o_max);
+  }
+  EXPECT_GE(solved, kObstacleSeeds * 9 / 10);
+  std::cout << "[ info ] table1 with closure around a sphere: " << solved << "/" << kObstacleSeeds << ", median "
+            << median(times) << " s\n";
+}
+
+}  // namespace
+}  // namespace dualpick::planning
