@@ -1,6 +1,7 @@
 add_executable(dualpick
   main.cc
   commands/demo.cc
+  commands/bench.cc
   commands/bench_sim.cc
   commands/bench_ik.cc
   commands/model.cc

@@ -187,9 +187,8 @@ ArmResult benchArm(const RobotModel& model, const Arm& arm, int poses, unsigned 
 
 }  // namespace
 
-void addBenchIk(CLI::App& bench_app, Runner& runner) {
-  auto* cmd = bench_app.add_subcommand(
-      "ik", "IK success rate and time per solve on random reachable poses, ours vs KDL ChainIkSolverPos_NR_JL");
+Runner setupBenchIk(CLI::App& ik_app) {
+  CLI::App* cmd = &ik_app;
   struct Args {
     std::string json, urdf = std::string(DUALPICK_MODELS_DIR) + "/centauro/centauro_upper_body.urdf";
     int poses = 1000;
@@ -200,7 +199,7 @@ void addBenchIk(CLI::App& bench_app, Runner& runner) {
   cmd->add_option("--poses", a->poses, "Random reachable poses per arm")->check(CLI::Range(1, 10000000));
   cmd->add_option("--seed", a->seed, "Seed of the poses and start configurations");
   cmd->add_option("--urdf", a->urdf, "Robot URDF")->check(CLI::ExistingFile);
-  runner = [a]() {
+  return [a]() {
     const RobotModel model = RobotModel::fromUrdfFile(a->urdf);
     nlohmann::json out = {{"poses_per_arm", a->poses},
                           {"seed", a->seed},

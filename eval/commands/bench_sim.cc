@@ -91,13 +91,8 @@ SimRun benchReference(const std::string& path, int steps) {
 
 }  // namespace
 
-void addBenchIk(CLI::App& bench_app, Runner& runner);  // bench_ik.cc
-
-Runner setupBench(CLI::App& app) {
-  auto* simcmd = app.add_subcommand("sim", "Physics steps/s, real-time factor, Kinect frame time, contacts/step");
-  Runner ik_runner;
-  addBenchIk(app, ik_runner);
-  app.require_subcommand(1);
+Runner setupBenchSim(CLI::App& simcmd_app) {
+  CLI::App* simcmd = &simcmd_app;
   struct Args {
     std::string options, json, reference;
     int steps = 20000, frames = 20, repeats = 3;
@@ -112,8 +107,7 @@ Runner setupBench(CLI::App& app) {
   simcmd->add_option("--repeats", a->repeats, "Interleaved runs of each model; the fastest counts")
       ->check(CLI::PositiveNumber);
   simcmd->add_option("--reference", a->reference, "Baseline MJCF stepped in the same process (skipped if absent)");
-  return [a, &app, ik_runner]() {
-    if (app.got_subcommand("ik")) return ik_runner();
+  return [a]() {
     sim::MujocoRobot robot(simOptionsFrom(a->options));
     const bool have_reference = std::filesystem::exists(a->reference);
     // Interleaved so that a slow spell of a shared machine hits both models alike.

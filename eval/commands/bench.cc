@@ -1,0 +1,45 @@
+// dualpick bench: the benchmarks, one registry entry each (names come from the entries).
+#include <map>
+
+#include "commands/commands.h"
+
+namespace dualpick::eval {
+
+Runner setupBenchSim(CLI::App& app);
+Runner setupBenchIk(CLI::App& app);
+
+namespace {
+
+struct Benchmark {
+  const char* name;
+  const char* help;
+  Runner (*setup)(CLI::App& app);
+};
+
+const std::vector<Benchmark>& benchmarks() {
+  static const std::vector<Benchmark> list = {
+      {"sim", "Physics steps/s, real-time factor, Kinect frame time, contacts/step (vs the auto-converted 2018 URDF)",
+       &setupBenchSim},
+      {"ik", "IK success rate and time per solve on random reachable poses, ours vs KDL ChainIkSolverPos_NR_JL",
+       &setupBenchIk},
+  };
+  return list;
+}
+
+}  // namespace
+
+Runner setupBench(CLI::App& app) {
+  app.require_subcommand(1);
+  auto runners = std::make_shared<std::map<CLI::App*, Runner>>();
+  for (const auto& b : benchmarks()) {
+    CLI::App* sub = app.add_subcommand(b.name, b.help);
+    (*runners)[sub] = b.setup(*sub);
+  }
+  return [runners]() {
+    for (const auto& [sub, run] : *runners)
+      if (sub->parsed()) return run();
+    return 1;
+  };
+}
+
+}  // namespace dualpick::eval
