@@ -4,6 +4,7 @@ add_executable(dualpick
   commands/bench.cc
   commands/bench_sim.cc
   commands/bench_ik.cc
+  commands/bench_trajopt.cc
   commands/model.cc
   commands/objects.cc
   commands/common.cc

@@ -7,6 +7,7 @@ namespace dualpick::eval {
 
 Runner setupBenchSim(CLI::App& app);
 Runner setupBenchIk(CLI::App& app);
+Runner setupBenchTrajopt(CLI::App& app);
 
 namespace {
 
@@ -22,6 +23,8 @@ const std::vector<Benchmark>& benchmarks() {
        &setupBenchSim},
       {"ik", "IK success rate and time per solve on random reachable poses, ours vs KDL ChainIkSolverPos_NR_JL",
        &setupBenchIk},
+      {"trajopt", "Dual-arm trajectory optimisation protocols (table1, reach): validity and runtime over seeded runs",
+       &setupBenchTrajopt},
   };
   return list;
 }
