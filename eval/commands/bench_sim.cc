@@ -9,6 +9,7 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/reference_problems.h"
 #include "dualpick/sim/mujoco_handles.h"
 #include "dualpick/sim/mujoco_robot.h"
 
@@ -18,23 +19,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-// The table1 start of DESIGN.md: both hands in front of the chest above the table.
-const std::vector<std::string> kArmJoints = {"j_arm1_1", "j_arm1_2", "j_arm1_3", "j_arm1_4", "j_arm1_5",
-                                             "j_arm1_6", "j_arm1_7", "j_arm2_1", "j_arm2_2", "j_arm2_3",
-                                             "j_arm2_4", "j_arm2_5", "j_arm2_6", "j_arm2_7"};
-Eigen::VectorXd table1Start() {
-  Eigen::VectorXd q(14);
-  q << -0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841, 0.6598, 0.0445, 1.7198, -0.5771, -0.6331,
-      1.1797;
-  return q;
-}
-
 struct SimRun {
   double steps_per_second = 0, realtime_factor = 0, contacts_per_step = 0;
 };
 
 SimRun benchProject(sim::MujocoRobot& robot, int steps) {
-  robot.teleport(kArmJoints, table1Start());
+  robot.teleport(armJoints(), table1Start());
   const auto& layout = robot.layout();
   std::vector<std::string> hand;
   Eigen::VectorXd lo, hi;
@@ -59,7 +49,7 @@ SimRun benchProject(sim::MujocoRobot& robot, int steps) {
       robot.setTargets(hand, lo + 0.8 * s * (hi - lo));
       Eigen::VectorXd arms = arms0;
       arms.array() += 0.15 * std::sin(2.0 * M_PI * t / 3.0);
-      robot.setTargets(kArmJoints, arms);
+      robot.setTargets(armJoints(), arms);
     }
     robot.step(1);
     contacts += robot.contactCount();

@@ -11,26 +11,13 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/reference_problems.h"
 #include "dualpick/core/collision/collision_checker.h"
 #include "dualpick/core/planning/checker_distance.h"
 #include "dualpick/core/planning/stomp_new.h"
 
 namespace dualpick::eval {
 namespace {
-
-Eigen::VectorXd values(std::initializer_list<double> v) {
-  Eigen::VectorXd x(static_cast<Eigen::Index>(v.size()));
-  std::copy(v.begin(), v.end(), x.data());
-  return x;
-}
-
-// DESIGN.md's table1 problem and the demo's home pose (sim::SimOptions::home).
-const Eigen::VectorXd kTable1Start = values({-0.1233, -0.8404, 0.2154, -1.7688, 0.6376, 0.8405, -1.4485, 0.0841,
-                                             0.6598, 0.0445, 1.7198, -0.5771, -0.6331, 1.1797});
-const Eigen::VectorXd kTable1Goal = values({-0.9931, -1.3829, 0.5018, -1.9095, -0.3108, 1.2286, -1.0901, -0.7034,
-                                            1.9506, 0.8905, 1.8602, 0.3885, -0.9870, 1.5166});
-const Eigen::VectorXd kHome =
-    values({0.35, -0.43, 1.29, -0.77, -1.68, -1.13, -0.04, -0.35, 0.43, -1.29, 0.77, 1.68, 1.13, 0.04});
 
 struct Case {
   std::string planner;
@@ -58,7 +45,7 @@ planning::DualArmProblem baseProblem(const kinematics::RobotModel& model, const 
 std::vector<Case> table1Cases(const kinematics::RobotModel& model, std::shared_ptr<planning::ObstacleDistance>&) {
   std::vector<Case> cases;
   for (const bool closure : {false, true})
-    cases.push_back({"stomp_new", closure, [&model, closure] { return baseProblem(model, kTable1Start, kTable1Goal, closure); }});
+    cases.push_back({"stomp_new", closure, [&model, closure] { return baseProblem(model, table1Start(), table1Goal(), closure); }});
   return cases;
 }
 
@@ -72,7 +59,7 @@ std::vector<Case> reachCases(const kinematics::RobotModel& model, std::shared_pt
   obstacles = std::make_shared<planning::CheckerDistance>(collision::CollisionChecker(model, env));
   planning::ObstacleDistance* o = obstacles.get();
   return {{"stomp_new", false, [&model, o] {
-             auto p = baseProblem(model, kHome, kTable1Start, false);
+             auto p = baseProblem(model, simHome(), table1Start(), false);
              p.obstacles = o;
              return p;
            }}};
