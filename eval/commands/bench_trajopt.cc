@@ -56,7 +56,11 @@ std::vector<Case> reachCases(const kinematics::RobotModel& model, std::shared_pt
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0.95, 0.0, 0.78);
   env.addBox("table_top", T, Eigen::Vector3d(0.80, 1.40, 0.04));
-  obstacles = std::make_shared<planning::CheckerDistance>(collision::CollisionChecker(model, env));
+  // Distances beyond the obstacle cost's safety margin do not matter: a short cap lets the
+  // checker skip far pairs by their bounding spheres.
+  collision::CollisionOptions co;
+  co.max_distance = 2.0 * planning::CostOptions{}.d_safe;
+  obstacles = std::make_shared<planning::CheckerDistance>(collision::CollisionChecker(model, env, co));
   planning::ObstacleDistance* o = obstacles.get();
   return {{"stomp_new", false, [&model, o] {
              auto p = baseProblem(model, simHome(), table1Start(), false);
