@@ -1,7 +1,11 @@
 add_library(dualpick_core
   planning/problem.cc
   planning/costs.cc
+  planning/planner.cc
+  planning/planners.cc
   planning/stomp_new.cc
+  planning/stomp.cc
+  planning/ompl_planners.cc
   planning/checker_distance.cc
   kinematics/robot_model.cc
   kinematics/forward_kinematics.cc
@@ -46,3 +50,8 @@ target_link_libraries(dualpick_core PRIVATE pcl_common pcl_filters pcl_io)
 # Collision distances (FCL 0.7 with libccd and octomap), private.
 find_package(fcl REQUIRED)
 target_link_libraries(dualpick_core PRIVATE fcl)
+
+# OMPL 1.5 (Debian): the sampling-based peers of STOMP-New, private.
+find_package(ompl REQUIRED)
+target_include_directories(dualpick_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(dualpick_core PRIVATE ${OMPL_LIBRARIES})

@@ -1,29 +1,15 @@
 #include "dualpick/core/planning/stomp_new.h"
 
 #include <algorithm>
-#include <chrono>
+#include <optional>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
 namespace dualpick::planning {
 
-const char* toString(PlannerStatus status) {
-  switch (status) {
-    case PlannerStatus::kSolved: return "solved";
-    case PlannerStatus::kTimeout: return "timeout";
-    case PlannerStatus::kIterationLimit: return "iteration limit";
-    case PlannerStatus::kInvalidStart: return "invalid start";
-    case PlannerStatus::kInvalidGoal: return "invalid goal";
-    case PlannerStatus::kInvalidProblem: return "invalid problem";
-    case PlannerStatus::kCancelled: return "cancelled";
-  }
-  return "unknown";
-}
-
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Keyframes = std::vector<Eigen::VectorXd>;
 
 struct Evaluated {
@@ -33,27 +19,27 @@ struct Evaluated {
   bool valid = false;
 };
 
-void evaluate(DualArmCosts& costs, int dense, double max_step, Evaluated& e) {
-  e.cost = costs.trajectory(e.keyframes, dense, e.transitions, max_step);
+void evaluate(DualArmCosts& costs, const PlanningOptions& common, Evaluated& e) {
+  e.cost = costs.trajectory(e.keyframes, common.dense_checks_per_transition, e.transitions, common.max_check_step);
   e.valid = std::all_of(e.transitions.begin(), e.transitions.end(), [](const TransitionCost& t) { return t.valid(); });
 }
 
-std::string invalidOptions(const StompNewOptions& o) {
+}  // namespace
+
+std::string invalidStompNewOptions(const StompNewOptions& o) {
   if (o.keyframes < 3) return "keyframes must be >= 3";
   if (o.rollouts < 1) return "rollouts must be >= 1";
   if (!(o.noise_stddev > 0.0) || !(o.min_noise_stddev > 0.0) || !(o.noise_decay > 0.0 && o.noise_decay <= 1.0))
     return "noise_stddev, min_noise_stddev must be > 0 and noise_decay in (0, 1]";
   if (!(o.sensitivity > 0.0)) return "sensitivity must be > 0";
-  if (o.dense_checks_per_transition < 0) return "dense_checks_per_transition must be >= 0";
-  if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0)) return "velocity_scale must be in (0, 1]";
+  if (o.projection_iterations < 0) return "projection_iterations must be >= 0";
   return {};
 }
 
-}  // namespace
-
-PlanResult solve(const DualArmProblem& problem, const StompNewOptions& options, const Termination& termination) {
-  const auto t0 = Clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& common, const StompNewOptions& options,
+                         const Termination& termination) {
+  const Stopwatch clock;
+  auto elapsed = [&] { return clock.seconds(); };
   PlanResult result;
   auto finish = [&](PlannerStatus status, std::string reason) {
     result.status = status;
@@ -62,24 +48,15 @@ PlanResult solve(const DualArmProblem& problem, const StompNewOptions& options, 
     return result;
   };
 
-  if (auto r = invalidOptions(options); !r.empty()) return finish(PlannerStatus::kInvalidProblem, "options: " + r);
-  const auto check = validateProblem(problem);
-  switch (check.issue) {
-    case ProblemIssue::kNone: break;
-    case ProblemIssue::kInvalidProblem: return finish(PlannerStatus::kInvalidProblem, check.reason);
-    case ProblemIssue::kInvalidStart: return finish(PlannerStatus::kInvalidStart, check.reason);
-    case ProblemIssue::kInvalidGoal: return finish(PlannerStatus::kInvalidGoal, check.reason);
+  if (auto r = invalidStompNewOptions(options); !r.empty()) return finish(PlannerStatus::kInvalidProblem, "options: " + r);
+  std::optional<DualArmCosts> costs_storage;
+  if (auto rejected = rejectRequest(problem, common, costs_storage)) {
+    result = std::move(*rejected);
+    return finish(result.status, result.reason);
   }
-  DualArmCosts costs(problem, options.costs);
+  DualArmCosts& costs = *costs_storage;
   const int J = costs.size();
-  if (const auto c = costs.configuration(problem.start); c.violations != kViolationNone)
-    return finish(PlannerStatus::kInvalidStart, "start violates: " + describeViolations(c.violations));
-  if (const auto c = costs.configuration(problem.goal); c.violations != kViolationNone)
-    return finish(PlannerStatus::kInvalidGoal, "goal violates: " + describeViolations(c.violations) +
-                                                   (problem.closure ? " (closure measured against the start)" : ""));
-
   const int N = options.keyframes;
-  const int dense = options.dense_checks_per_transition;
   const bool project = problem.closure && options.closure_projection;
   auto projectInterior = [&](Keyframes& k) {
     if (!project) return;
@@ -92,29 +69,21 @@ PlanResult solve(const DualArmProblem& problem, const StompNewOptions& options, 
   for (int i = 0; i < N; ++i)
     current.keyframes[i] = problem.start + (problem.goal - problem.start) * (static_cast<double>(i) / (N - 1));
   projectInterior(current.keyframes);
-  evaluate(costs, dense, options.max_check_step, current);
+  evaluate(costs, common, current);
   Evaluated best = current;
 
   auto report = [&](const Evaluated& e, PlannerStatus status, std::string reason) {
-    result.keyframes = e.keyframes;
-    result.cost = e.cost;
-    for (const auto& t : e.transitions) {
-      result.max_closure_translation = std::max(result.max_closure_translation, t.max_t_dev);
-      result.max_closure_rotation = std::max(result.max_closure_rotation, t.max_o_dev);
-      result.max_closure_angle = std::max(result.max_closure_angle, t.max_angle);
-    }
-    if (!e.valid && status != PlannerStatus::kSolved) {
-      unsigned mask = 0;
-      for (const auto& t : e.transitions) mask |= t.violations;
-      reason += "; best trajectory still violates: " + describeViolations(mask);
-    }
-    result.trajectory = robot::JointTrajectory::timeParametrised(problem.joints, e.keyframes, costs.velocityLimits(),
-                                                                 options.velocity_scale, options.min_segment_time);
-    return finish(status, std::move(reason));
+    PathCheck check;
+    check.transitions = e.transitions;
+    check.cost = e.cost;
+    check.valid = e.valid;
+    for (const auto& t : e.transitions) check.violations |= t.violations;
+    finishPlan(result, problem, costs, common, e.keyframes, check, status, std::move(reason));
+    return finish(result.status, result.reason);
   };
   if (current.valid) return report(current, PlannerStatus::kSolved, "initial trajectory valid");
 
-  std::mt19937 rng(options.seed);
+  std::mt19937 rng(common.seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   const int K = options.rollouts;
   std::vector<Evaluated> rollouts(K);
@@ -149,7 +118,7 @@ PlanResult solve(const DualArmProblem& problem, const StompNewOptions& options, 
         if (project) costs.projectClosure(r.keyframes[i], options.projection_iterations);
         noise[k][i] = r.keyframes[i] - current.keyframes[i];
       }
-      evaluate(costs, dense, options.max_check_step, r);
+      evaluate(costs, common, r);
       if (r.valid) {
         result.iterations = iteration + 1;
         return report(r, PlannerStatus::kSolved, "valid rollout in iteration " + std::to_string(iteration));
@@ -176,7 +145,7 @@ PlanResult solve(const DualArmProblem& problem, const StompNewOptions& options, 
           (current.keyframes[i] + 0.25 * prev + 0.5 * delta[i] + 0.25 * next).cwiseMax(costs.lower()).cwiseMin(costs.upper());
     }
     projectInterior(updated.keyframes);
-    evaluate(costs, dense, options.max_check_step, updated);
+    evaluate(costs, common, updated);
     if (updated.valid) {
       result.iterations = iteration + 1;
       return report(updated, PlannerStatus::kSolved, "valid update in iteration " + std::to_string(iteration));

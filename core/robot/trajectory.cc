@@ -79,20 +79,23 @@ Eigen::VectorXd JointTrajectory::positionAt(double t) const {
 JointTrajectory JointTrajectory::timeParametrised(const std::vector<std::string>& joint_names,
                                                   const std::vector<Eigen::VectorXd>& waypoints,
                                                   const Eigen::VectorXd& velocity_limits, double velocity_scale,
-                                                  double min_segment_time) {
+                                                  double min_segment_time, double acceleration_limit) {
   if (waypoints.empty()) throw std::invalid_argument("timeParametrised: no waypoints");
   if (velocity_limits.size() != static_cast<Eigen::Index>(joint_names.size()) || (velocity_limits.array() <= 0).any())
     throw std::invalid_argument("timeParametrised: velocity limits must be positive, one per joint");
   if (!(velocity_scale > 0.0 && velocity_scale <= 1.0))
     throw std::invalid_argument("timeParametrised: velocity_scale must be in (0, 1]");
+  if (!(acceleration_limit > 0.0))
+    throw std::invalid_argument("timeParametrised: acceleration_limit must be > 0, got " + std::to_string(acceleration_limit));
   JointTrajectory tr;
   tr.joint_names = joint_names;
   tr.times.push_back(0.0);
   tr.positions.push_back(waypoints.front());
   for (size_t i = 1; i < waypoints.size(); ++i) {
     const Eigen::ArrayXd ratio = (waypoints[i] - waypoints[i - 1]).array().abs() / (velocity_limits.array() * velocity_scale);
-    // A rest-to-rest cubic peaks at 1.5x its mean velocity.
-    const double h = std::max(min_segment_time, 1.5 * ratio.maxCoeff());
+    // A rest-to-rest cubic peaks at 1.5x its mean velocity and at 6 |dq| / h^2 acceleration.
+    const double dq = (waypoints[i] - waypoints[i - 1]).cwiseAbs().maxCoeff();
+    const double h = std::max({min_segment_time, 1.5 * ratio.maxCoeff(), std::sqrt(6.0 * dq / acceleration_limit)});
     tr.times.push_back(tr.times.back() + h);
     tr.positions.push_back(waypoints[i]);
   }

@@ -59,6 +59,23 @@ TEST(JointTrajectory, TimeParametrisedRespectsVelocityLimits) {
   EXPECT_GT(peak_a, 0.7 * 0.8 * vmax[0]);  // and is not needlessly slow on the limiting joint
 }
 
+TEST(JointTrajectory, TimeParametrisedRespectsAccelerationLimits) {
+  // Short segments at generous velocity limits: acceleration decides the timing.
+  const std::vector<Eigen::VectorXd> wp = {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.3, -0.1), Eigen::Vector2d(0.2, 0.2)};
+  const Eigen::Vector2d vmax(10.0, 10.0);
+  constexpr double kAccel = 2.0;
+  const auto tr = JointTrajectory::timeParametrised({"a", "b"}, wp, vmax, 1.0, 0.0, kAccel);
+  double peak = 0;
+  for (double t = 0; t <= tr.duration(); t += 1e-4) {
+    Eigen::VectorXd q, qd, qdd;
+    tr.sample(t, q, qd, qdd);
+    peak = std::max(peak, qdd.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(peak, kAccel * (1.0 + 1e-6));
+  EXPECT_GT(peak, 0.9 * kAccel);
+  EXPECT_THROW(JointTrajectory::timeParametrised({"a", "b"}, wp, vmax, 1.0, 0.0, 0.0), std::invalid_argument);
+}
+
 TEST(JointTrajectory, ValidateNamesTheProblem) {
   JointTrajectory tr;
   tr.joint_names = {"a"};

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,13 @@ struct JointTrajectory {
 
   // A path through `waypoints` timed so no joint exceeds `velocity_limits` * `velocity_scale`
   // (each segment a smooth cubic from rest to rest between waypoints is conservative; here the
-  // segment time is 1.5 * max|dq| / vmax, the peak velocity of a rest-to-rest cubic).
+  // segment time is 1.5 * max|dq| / vmax, the peak velocity of a rest-to-rest cubic) and no joint
+  // exceeds `acceleration_limit` (rad/s^2; the cubic's peak 6 |dq| / T^2 at its ends).
   static JointTrajectory timeParametrised(const std::vector<std::string>& joint_names,
                                           const std::vector<Eigen::VectorXd>& waypoints,
                                           const Eigen::VectorXd& velocity_limits, double velocity_scale = 0.5,
-                                          double min_segment_time = 0.1);
+                                          double min_segment_time = 0.1,
+                                          double acceleration_limit = std::numeric_limits<double>::infinity());
 };
 
 }  // namespace dualpick::robot

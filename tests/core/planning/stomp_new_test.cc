@@ -31,16 +31,17 @@ double median(std::vector<double> v) {
 
 // Checks the executed trajectory densely: limits, velocity limits and (with closure) the
 // closure deviation; returns false with a message on failure.
-void expectExecutable(const DualArmProblem& p, const PlanResult& r, const StompNewOptions& o) {
+void expectExecutable(const DualArmProblem& p, const PlanResult& r, const PlanningOptions& o) {
   DualArmCosts costs(p, o.costs);
   ASSERT_NO_THROW(r.trajectory.validate());
   ASSERT_EQ(r.trajectory.joint_names, p.joints);
   EXPECT_LT((r.trajectory.positions.front() - p.start).norm(), 1e-12);
   EXPECT_LT((r.trajectory.positions.back() - p.goal).norm(), 1e-12);
-  Eigen::VectorXd q, qd;
+  Eigen::VectorXd q, qd, qdd;
   double max_t = 0.0, max_o = 0.0;
   for (double t = 0.0; t <= r.trajectory.duration(); t += kSampleDt) {
-    r.trajectory.sample(t, q, qd);
+    r.trajectory.sample(t, q, qd, qdd);
+    ASSERT_LE(qdd.cwiseAbs().maxCoeff(), o.acceleration_limit * (1.0 + kVelocityTol)) << "acceleration limit at t=" << t;
     ASSERT_TRUE(((q - costs.lower()).array() >= -kLimitTol).all()) << "below a limit at t=" << t;
     ASSERT_TRUE(((costs.upper() - q).array() >= -kLimitTol).all()) << "above a limit at t=" << t;
     ASSERT_TRUE((qd.array().abs() <= costs.velocityLimits().array() * (1.0 + kVelocityTol)).all())
@@ -62,14 +63,14 @@ TEST(StompNew, Table1WithoutClosureAlwaysValid) {
   std::vector<double> times;
   int solved = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    StompNewOptions o;
+    PlanningOptions o;
     o.seed = static_cast<unsigned>(seed);
-    const PlanResult r = solve(p, o);
+    const PlanResult r = solveStompNew(p, o, {});
     EXPECT_EQ(r.status, PlannerStatus::kSolved) << "seed " << seed << ": " << r.reason;
     if (!r.valid()) continue;
     ++solved;
     times.push_back(r.planning_time_s);
-    ASSERT_EQ(static_cast<int>(r.keyframes.size()), o.keyframes);
+    ASSERT_EQ(static_cast<int>(r.keyframes.size()), StompNewOptions{}.keyframes);
     expectExecutable(p, r, o);
   }
   EXPECT_EQ(solved, kSeeds);
@@ -83,9 +84,9 @@ TEST(StompNew, Table1WithClosureMostlyValidAndWithinTolerances) {
   std::vector<int> iterations;
   int solved = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    StompNewOptions o;
+    PlanningOptions o;
     o.seed = static_cast<unsigned>(seed);
-    const PlanResult r = solve(p, o);
+    const PlanResult r = solveStompNew(p, o, {});
     if (!r.valid()) {
       ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
       continue;
@@ -106,12 +107,13 @@ TEST(StompNew, PaperSamplerWithoutProjectionStillReportsHonestly) {
   // Without our projection the plain sampler rarely meets a 5 mm closure quickly; whatever it
   // returns must be consistent: solved only with the deviations inside the tolerances.
   auto p = test::table1Problem(robot(), true);
-  StompNewOptions o;
-  o.closure_projection = false;
+  PlanningOptions o;
   o.seed = 7;
-  Termination t = Termination::fromOptions(o);
+  StompNewOptions plain;
+  plain.closure_projection = false;
+  Termination t;
   t.max_iterations = 30;
-  const PlanResult r = solve(p, o, t);
+  const PlanResult r = solveStompNew(p, o, plain, t);
   if (r.valid()) {
     EXPECT_LT(r.max_closure_translation, o.costs.closure_t_max);
   } else {
@@ -123,7 +125,7 @@ TEST(StompNew, PaperSamplerWithoutProjectionStillReportsHonestly) {
 TEST(StompNew, InvalidGoalOutsideLimits) {
   auto p = test::table1Problem(robot(), false);
   p.goal[3] = 10.0;
-  const PlanResult r = solve(p);
+  const PlanResult r = solveStompNew(p, {}, {});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidGoal);
   EXPECT_NE(r.reason.find("j_arm1_4"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("limits"), std::string::npos) << r.reason;
@@ -132,21 +134,21 @@ TEST(StompNew, InvalidGoalOutsideLimits) {
 TEST(StompNew, InvalidProblemSizes) {
   auto p = test::table1Problem(robot(), false);
   p.fixed_q.resize(3);
-  EXPECT_EQ(solve(p).status, PlannerStatus::kInvalidProblem);
+  EXPECT_EQ(solveStompNew(p, {}, {}).status, PlannerStatus::kInvalidProblem);
   p = test::table1Problem(robot(), false);
   p.joints.push_back("no_such_joint");
-  const PlanResult r = solve(p);
+  const PlanResult r = solveStompNew(p, {}, {});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidProblem);
   EXPECT_NE(r.reason.find("no_such_joint"), std::string::npos);
   p = test::table1Problem(robot(), false);
   p.start.resize(5);
-  EXPECT_EQ(solve(p).status, PlannerStatus::kInvalidStart);
+  EXPECT_EQ(solveStompNew(p, {}, {}).status, PlannerStatus::kInvalidStart);
 }
 
 TEST(StompNew, GoalBreakingTheClosureIsRejected) {
   auto p = test::table1Problem(robot(), true);
   p.goal[0] += 0.3;  // left hand moves, right does not: the relative pose changes
-  const PlanResult r = solve(p);
+  const PlanResult r = solveStompNew(p, {}, {});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidGoal);
   EXPECT_NE(r.reason.find("closure"), std::string::npos) << r.reason;
 }
@@ -163,7 +165,7 @@ TEST(StompNew, StartViolatingOrientationConstraintIsRejected) {
   const Eigen::Matrix3d R = palmPose(p, p.start, "left_hand_palm").linear();
   // Palm normal must point along -x of its start direction: violated at the start.
   p.orientation.push_back({"left_hand_palm", Eigen::Vector3d::UnitX(), -R.col(0), 0.1});
-  const PlanResult r = solve(p);
+  const PlanResult r = solveStompNew(p, {}, {});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidStart);
   EXPECT_NE(r.reason.find("orientation"), std::string::npos) << r.reason;
 }
@@ -197,7 +199,7 @@ TEST(StompNew, StartInsideObstacleIsRejected) {
   auto p = test::table1Problem(robot(), false);
   PalmSphere sphere(palmPose(p, p.start, "left_hand_palm").translation(), 0.05);
   p.obstacles = &sphere;
-  const PlanResult r = solve(p);
+  const PlanResult r = solveStompNew(p, {}, {});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidStart);
   EXPECT_NE(r.reason.find("obstacle"), std::string::npos) << r.reason;
 }
@@ -210,9 +212,9 @@ TEST(StompNew, AvoidsASphereOnTheStraightPath) {
   int solved = 0;
   constexpr int kObstacleSeeds = 10;
   for (int seed = 1; seed <= kObstacleSeeds; ++seed) {
-    StompNewOptions o;
+    PlanningOptions o;
     o.seed = static_cast<unsigned>(seed);
-    const PlanResult r = solve(p, o);
+    const PlanResult r = solveStompNew(p, o, {});
     if (r.valid()) ++solved;
     // A valid answer keeps the palm out of the sphere at every checked configuration.
     if (r.valid()) {
@@ -231,25 +233,25 @@ TEST(StompNew, TimeLimitGivesTimeout) {
   const double z1 = palmPose(p, p.goal, "left_hand_palm").translation().z();
   PalmSlab slab(0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
   p.obstacles = &slab;
-  StompNewOptions o;
+  PlanningOptions o;
   Termination t{0.2, 1 << 30, nullptr};
-  const PlanResult r = solve(p, o, t);
+  const PlanResult r = solveStompNew(p, o, {}, t);
   EXPECT_EQ(r.status, PlannerStatus::kTimeout) << r.reason;
   EXPECT_NE(r.reason.find("obstacle"), std::string::npos) << r.reason;
   EXPECT_FALSE(r.keyframes.empty());
 
   t = Termination{1e9, 3, nullptr};
-  EXPECT_EQ(solve(p, o, t).status, PlannerStatus::kIterationLimit);
+  EXPECT_EQ(solveStompNew(p, o, {}, t).status, PlannerStatus::kIterationLimit);
   std::atomic<bool> cancel{true};
   t = Termination{1e9, 1 << 30, &cancel};
-  EXPECT_EQ(solve(p, o, t).status, PlannerStatus::kCancelled);
+  EXPECT_EQ(solveStompNew(p, o, {}, t).status, PlannerStatus::kCancelled);
 }
 
 TEST(StompNew, SameSeedSameResult) {
   auto p = test::table1Problem(robot(), true);
-  StompNewOptions o;
+  PlanningOptions o;
   o.seed = 11;
-  const PlanResult a = solve(p, o), b = solve(p, o);
+  const PlanResult a = solveStompNew(p, o, {}), b = solveStompNew(p, o, {});
   ASSERT_EQ(a.status, b.status);
   ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
   for (size_t i = 0; i < a.keyframes.size(); ++i) EXPECT_EQ(a.keyframes[i], b.keyframes[i]);
@@ -273,9 +275,9 @@ TEST(StompNew, ClosureAroundASphereOnTheStraightPath) {
   constexpr int kObstacleSeeds = 10;
   std::vector<double> times;
   for (int seed = 1; seed <= kObstacleSeeds; ++seed) {
-    StompNewOptions o;
+    PlanningOptions o;
     o.seed = static_cast<unsigned>(seed);
-    const PlanResult r = solve(p, o);
+    const PlanResult r = solveStompNew(p, o, {});
     if (!r.valid()) continue;
     ++solved;
     times.push_back(r.planning_time_s);

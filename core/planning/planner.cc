@@ -1,0 +1,96 @@
+#include "dualpick/core/planning/planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace dualpick::planning {
+
+std::string invalidPlanningOptions(const PlanningOptions& o) {
+  std::ostringstream s;
+  if (o.dense_checks_per_transition < 0)
+    s << "dense_checks_per_transition must be >= 0, got " << o.dense_checks_per_transition;
+  else if (!std::isfinite(o.max_check_step))
+    s << "max_check_step must be finite, got " << o.max_check_step;
+  else if (!(o.velocity_scale > 0.0 && o.velocity_scale <= 1.0))
+    s << "velocity_scale must be in (0, 1], got " << o.velocity_scale;
+  else if (!(o.acceleration_limit > 0.0))
+    s << "acceleration_limit must be > 0, got " << o.acceleration_limit;
+  else if (!(o.min_segment_time >= 0.0))
+    s << "min_segment_time must be >= 0, got " << o.min_segment_time;
+  return s.str();
+}
+
+const char* toString(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kSolved: return "solved";
+    case PlannerStatus::kTimeout: return "timeout";
+    case PlannerStatus::kIterationLimit: return "iteration limit";
+    case PlannerStatus::kInvalidStart: return "invalid start";
+    case PlannerStatus::kInvalidGoal: return "invalid goal";
+    case PlannerStatus::kInvalidProblem: return "invalid problem";
+    case PlannerStatus::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+std::optional<PlanResult> rejectRequest(const DualArmProblem& problem, const PlanningOptions& options,
+                                        std::optional<DualArmCosts>& costs_out) {
+  auto reject = [](PlannerStatus status, std::string reason) {
+    PlanResult r;
+    r.status = status;
+    r.reason = std::move(reason);
+    return std::optional<PlanResult>(std::move(r));
+  };
+  if (auto r = invalidPlanningOptions(options); !r.empty()) return reject(PlannerStatus::kInvalidProblem, "options: " + r);
+  const auto check = validateProblem(problem);
+  switch (check.issue) {
+    case ProblemIssue::kNone: break;
+    case ProblemIssue::kInvalidProblem: return reject(PlannerStatus::kInvalidProblem, check.reason);
+    case ProblemIssue::kInvalidStart: return reject(PlannerStatus::kInvalidStart, check.reason);
+    case ProblemIssue::kInvalidGoal: return reject(PlannerStatus::kInvalidGoal, check.reason);
+  }
+  DualArmCosts& costs = costs_out.emplace(problem, options.costs);
+  if (const auto c = costs.configuration(problem.start); c.violations != kViolationNone)
+    return reject(PlannerStatus::kInvalidStart, "start violates: " + describeViolations(c.violations));
+  if (const auto c = costs.configuration(problem.goal); c.violations != kViolationNone)
+    return reject(PlannerStatus::kInvalidGoal, "goal violates: " + describeViolations(c.violations) +
+                                                   (problem.closure ? " (closure measured against the start)" : ""));
+  return std::nullopt;
+}
+
+PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options) {
+  PathCheck c;
+  c.cost = costs.trajectory(keyframes, options.dense_checks_per_transition, c.transitions, options.max_check_step);
+  for (const auto& t : c.transitions) c.violations |= t.violations;
+  c.valid = keyframes.size() >= 2 && c.violations == kViolationNone;
+  return c;
+}
+
+robot::JointTrajectory timePlan(const std::vector<std::string>& joints, const std::vector<Eigen::VectorXd>& keyframes,
+                                const Eigen::VectorXd& velocity_limits, const PlanningOptions& options) {
+  return robot::JointTrajectory::timeParametrised(joints, keyframes, velocity_limits, options.velocity_scale,
+                                                  options.min_segment_time, options.acceleration_limit);
+}
+
+void finishPlan(PlanResult& result, const DualArmProblem& problem, DualArmCosts& costs, const PlanningOptions& options,
+                std::vector<Eigen::VectorXd> keyframes, const PathCheck& check, PlannerStatus status, std::string reason,
+                PlannerStatus failure_status) {
+  result.cost = check.cost;
+  result.max_closure_translation = result.max_closure_rotation = result.max_closure_angle = 0.0;
+  for (const auto& t : check.transitions) {
+    result.max_closure_translation = std::max(result.max_closure_translation, t.max_t_dev);
+    result.max_closure_rotation = std::max(result.max_closure_rotation, t.max_o_dev);
+    result.max_closure_angle = std::max(result.max_closure_angle, t.max_angle);
+  }
+  if (!check.valid) {
+    if (status == PlannerStatus::kSolved) status = failure_status;
+    if (!keyframes.empty()) reason += "; best trajectory still violates: " + describeViolations(check.violations);
+  }
+  result.status = status;
+  result.reason = std::move(reason);
+  if (!keyframes.empty()) result.trajectory = timePlan(problem.joints, keyframes, costs.velocityLimits(), options);
+  result.keyframes = std::move(keyframes);
+}
+
+}  // namespace dualpick::planning

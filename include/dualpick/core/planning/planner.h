@@ -1,0 +1,99 @@
+// What every dual-arm planner shares, kept apart from the algorithms (as OMPL's
+// ProblemDefinition / Planner::solve(PlannerTerminationCondition) / PlannerStatus): the
+// termination condition, the status and result returned by value, and the common options that
+// judge validity (the STOMP-New cost terms at densely interpolated configurations, costs.h) and
+// time the result. Every planner's answer goes through checkPlan, so "valid" means the same for
+// STOMP-New, STOMP and the OMPL peers.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dualpick/core/planning/costs.h"
+#include "dualpick/core/planning/problem.h"
+#include "dualpick/robot/joint_trajectory.h"
+
+namespace dualpick::planning {
+
+struct PlanningOptions {
+  CostOptions costs;
+  unsigned seed = 1;
+  // Validity: configurations checked strictly between consecutive waypoints (at least), and
+  // more on long segments so that no joint moves more than max_check_step between two checks.
+  int dense_checks_per_transition = 8;
+  double max_check_step = 0.05;  // rad (<= 0: off)
+  // Time parametrisation of the result (PlanResult::trajectory).
+  double velocity_scale = 0.5;      // of each joint's URDF velocity limit
+  double acceleration_limit = 3.0;  // rad/s^2, every planned joint (the URDF gives none)
+  double min_segment_time = 0.1;    // s
+};
+// Empty when fine, else the offending field and value.
+std::string invalidPlanningOptions(const PlanningOptions& o);
+
+enum class PlannerStatus { kSolved, kTimeout, kIterationLimit, kInvalidStart, kInvalidGoal, kInvalidProblem, kCancelled };
+const char* toString(PlannerStatus status);
+
+// When to stop besides success: whichever comes first. `cancel` (not owned) may be set from
+// another thread. Planners without iterations (sampling-based) ignore max_iterations.
+struct Termination {
+  double time_limit_s = 10.0;
+  int max_iterations = 1000;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+struct PlanResult {
+  PlannerStatus status = PlannerStatus::kInvalidProblem;
+  std::string reason;
+  bool valid() const { return status == PlannerStatus::kSolved; }
+  std::vector<Eigen::VectorXd> keyframes;  // waypoints over problem.joints, start and goal included
+  // Keyframes timed by timePlan: rest at every keyframe, each segment a rest-to-rest cubic along
+  // the straight joint-space segment that was checked densely, peak speed <= velocity_scale *
+  // velocity limit and peak acceleration <= acceleration_limit. Empty unless there are keyframes.
+  robot::JointTrajectory trajectory;
+  double cost = 0.0;  // Eq. 1 summed over transitions
+  int iterations = 0;
+  double planning_time_s = 0.0;
+  // Densely measured (every checked configuration): the paper's t_dev / o_dev maxima, and the
+  // largest geodesic angle between the relative hand orientations. Zero without closure.
+  double max_closure_translation = 0.0, max_closure_rotation = 0.0, max_closure_angle = 0.0;
+};
+
+// The common front of every planner: options, problem structure, then start and goal against
+// the cost terms. Returns the rejection (status and reason), or nothing when the request is fine
+// and `costs` then holds the problem's cost terms.
+std::optional<PlanResult> rejectRequest(const DualArmProblem& problem, const PlanningOptions& options,
+                                        std::optional<DualArmCosts>& costs);
+
+// Dense check of a waypoint path with the cost terms.
+struct PathCheck {
+  std::vector<TransitionCost> transitions;
+  double cost = 0.0;
+  bool valid = false;
+  unsigned violations = kViolationNone;  // union over transitions
+};
+PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options);
+
+// Fills result from `keyframes` and their check (cost, closure maxima, timed trajectory) and sets
+// status and reason; a path that fails the check is never reported as kSolved (the status
+// becomes `failure_status` and the reason names the violated terms).
+void finishPlan(PlanResult& result, const DualArmProblem& problem, DualArmCosts& costs, const PlanningOptions& options,
+                std::vector<Eigen::VectorXd> keyframes, const PathCheck& check, PlannerStatus status, std::string reason,
+                PlannerStatus failure_status = PlannerStatus::kTimeout);
+
+// Rest-to-rest cubic timing of straight segments between keyframes (see PlanResult::trajectory).
+robot::JointTrajectory timePlan(const std::vector<std::string>& joints, const std::vector<Eigen::VectorXd>& keyframes,
+                                const Eigen::VectorXd& velocity_limits, const PlanningOptions& options);
+
+// Wall-clock since construction.
+class Stopwatch {
+ public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace dualpick::planning
