@@ -104,6 +104,78 @@ double roundDistance(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, doubl
   return centre_distance - rp - rq;
 }
 
+// Signed distance of point p (box frame) to the box [-h, h].
+double boxSignedDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
+  const Eigen::Vector3d q = p.cwiseAbs() - h;
+  return q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+}
+
+// Signed distance of a swept sphere (segment [a, b] of radius r, root frame) to the box of half
+// extents h at T_root_box: exact up to the line search. The box's signed distance is convex, so
+// along the segment it has one minimum (a golden-section search finds it to ~1e-9 of the
+// segment's length); FCL's GJK on capsule-box pairs costs several times more.
+double roundBoxDistance(const Eigen::Vector3d& a_root, const Eigen::Vector3d& b_root, double r,
+                        const Eigen::Isometry3d& T_root_box, const Eigen::Vector3d& h, Eigen::Vector3d* witness_round,
+                        Eigen::Vector3d* witness_box) {
+  const Eigen::Isometry3d T_box_root = T_root_box.inverse();
+  const Eigen::Vector3d a = T_box_root * a_root, d = T_box_root * b_root - a;
+  auto f = [&](double t) { return boxSignedDistance(a + t * d, h); };
+  double t = 0.0;
+  if (d.squaredNorm() > 1e-24) {
+    constexpr double kInvPhi = 0.6180339887498949;
+    constexpr int kIterations = 30;  // 0.618^30 ~ 5e-7 of the segment
+    double lo = 0.0, hi = 1.0;
+    double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
+    double f1 = f(x1), f2 = f(x2);
+    for (int i = 0; i < kIterations; ++i) {
+      if (f1 <= f2) {
+        hi = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = hi - kInvPhi * (hi - lo);
+        f1 = f(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = lo + kInvPhi * (hi - lo);
+        f2 = f(x2);
+      }
+    }
+    t = 0.5 * (lo + hi);
+    // The ends are candidates too (the search never evaluates them exactly).
+    if (f(0.0) <= f(t)) t = 0.0;
+    if (f(1.0) < f(t)) t = 1.0;
+  }
+  const Eigen::Vector3d c = a + t * d;
+  const double sd = f(t);
+  Eigen::Vector3d on_box, n;  // n: from the segment towards the box surface point
+  if (sd > 0.0) {
+    on_box = c.cwiseMax(-h).cwiseMin(h);
+    n = (on_box - c) / std::max((on_box - c).norm(), 1e-300);
+  } else {
+    // Inside: the nearest face.
+    Eigen::Index axis = 0;
+    (h - c.cwiseAbs()).minCoeff(&axis);
+    on_box = c;
+    const double sign = c[axis] >= 0.0 ? 1.0 : -1.0;
+    on_box[axis] = sign * h[axis];
+    n = Eigen::Vector3d::Zero();
+    n[axis] = -sign;  // deeper into the box
+  }
+  if (witness_round) *witness_round = T_root_box * Eigen::Vector3d(c + r * n);
+  if (witness_box) *witness_box = T_root_box * on_box;
+  return sd - r;
+}
+
+// Lower bound on the distance of a ball (centre, radius; root frame) to a box: tighter than the
+// boxes' bounding spheres for long or flat boxes (a table top).
+double ballBoxLowerBound(const Eigen::Vector3d& centre, double radius, const Eigen::Isometry3d& T_root_box,
+                         const Eigen::Vector3d& h) {
+  const Eigen::Vector3d local = T_root_box.linear().transpose() * (centre - T_root_box.translation());
+  return boxSignedDistance(local, h) - radius;
+}
+
 // Radius of a sphere about the shape's origin holding the shape.
 double boundingRadius(const kinematics::Shape& s) {
   switch (s.type) {
@@ -142,6 +214,10 @@ struct Environment::Impl {
   struct Obstacle {
     std::string name;
     GeometryPtr geometry;  // null for a cloud
+    // Closed forms against the robot's round shapes: a box (half extents) or a sphere.
+    enum class Kind { kBox, kSphere, kConvex, kCloud } kind = Kind::kConvex;
+    Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
+    double sphere_radius = 0.0;
     Eigen::Isometry3d T_root_obstacle = Eigen::Isometry3d::Identity();
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // bounding sphere, root frame
     double radius = 0.0;
@@ -170,6 +246,8 @@ void Environment::addBox(const std::string& name, const Eigen::Isometry3d& T_roo
   Impl::Obstacle o;
   o.name = name;
   o.geometry = std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z());
+  o.kind = Impl::Obstacle::Kind::kBox;
+  o.half_extents = 0.5 * size;
   o.T_root_obstacle = T_root_box;
   o.centre = T_root_box.translation();
   o.radius = 0.5 * size.norm();
@@ -183,6 +261,8 @@ void Environment::addSphere(const std::string& name, const Eigen::Vector3d& cent
   Impl::Obstacle o;
   o.name = name;
   o.geometry = std::make_shared<fcl::Sphered>(radius);
+  o.kind = Impl::Obstacle::Kind::kSphere;
+  o.sphere_radius = radius;
   o.T_root_obstacle.translation() = centre;
   o.centre = centre;
   o.radius = radius;
@@ -230,6 +310,7 @@ void Environment::addPointCloud(const std::string& name, const std::vector<Eigen
   }
   Impl::Obstacle o;
   o.name = name;
+  o.kind = Impl::Obstacle::Kind::kCloud;
   o.voxel = voxel;
   o.voxels.reserve(keys.size());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -256,6 +337,8 @@ struct CollisionChecker::Impl {
     bool round = false;        // a sphere or a capsule: closed-form distances between them
     double round_radius = 0.0;
     double half_length = 0.0;  // of the capsule's segment along its z
+    bool box = false;          // closed-form distances to round shapes
+    Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
     Eigen::Isometry3d T_root_shape = Eigen::Isometry3d::Identity();  // at the set poses
     std::unique_ptr<fcl::CollisionObjectd> object;        // for the cloud's broad phase
   };
@@ -291,11 +374,20 @@ struct CollisionChecker::Impl {
     const auto& obstacle = env->obstacles[o];
     bool found = false;
     for (auto& s : link.shapes) {
-      const double lb = (s.T_root_shape.translation() - obstacle.centre).norm() - s.radius - obstacle.radius;
-      if (lb >= threshold) continue;
+      if (lowerBound(s.T_root_shape.translation(), s.radius, obstacle, threshold) >= threshold) continue;
       double d;
       Eigen::Vector3d p1, p2;
-      if (obstacle.geometry) {
+      using Kind = Environment::Impl::Obstacle::Kind;
+      if (s.round && obstacle.kind == Kind::kBox) {
+        const Eigen::Vector3d h = s.half_length * s.T_root_shape.linear().col(2);
+        const Eigen::Vector3d& c = s.T_root_shape.translation();
+        d = roundBoxDistance(c - h, c + h, s.round_radius, obstacle.T_root_obstacle, obstacle.half_extents, &p1, &p2);
+      } else if (s.round && obstacle.kind == Kind::kSphere) {
+        const Eigen::Vector3d h = s.half_length * s.T_root_shape.linear().col(2);
+        const Eigen::Vector3d& c = s.T_root_shape.translation();
+        const Eigen::Vector3d& centre = obstacle.T_root_obstacle.translation();
+        d = roundDistance(c - h, c + h, s.round_radius, centre, centre, obstacle.sphere_radius, &p1, &p2);
+      } else if (obstacle.geometry) {
         d = shapeDistance(s.geometry.get(), s.T_root_shape, obstacle.geometry.get(), obstacle.T_root_obstacle, &p1, &p2);
       } else {
         d = cloudDistance(s, *clouds[o], threshold, p1, p2);
@@ -359,6 +451,12 @@ struct CollisionChecker::Impl {
         const double lb =
             (sa.T_root_shape.translation() - sb.T_root_shape.translation()).norm() - sa.radius - sb.radius;
         if (lb >= threshold) continue;
+        // Box bounds only cull separated pairs: FCL's penetration depths are estimates that may
+        // exceed them.
+        if (threshold > 0.0 && sb.box && ballBoxLowerBound(sa.T_root_shape.translation(), sa.radius, sb.T_root_shape, sb.half_extents) >= threshold)
+          continue;
+        if (threshold > 0.0 && sa.box && ballBoxLowerBound(sb.T_root_shape.translation(), sb.radius, sa.T_root_shape, sa.half_extents) >= threshold)
+          continue;
         Eigen::Vector3d p1, p2;
         double d;
         if (sa.round && sb.round) {
@@ -367,6 +465,14 @@ struct CollisionChecker::Impl {
           const Eigen::Vector3d& ca = sa.T_root_shape.translation();
           const Eigen::Vector3d& cb = sb.T_root_shape.translation();
           d = roundDistance(ca - ha, ca + ha, sa.round_radius, cb - hb, cb + hb, sb.round_radius, &p1, &p2);
+        } else if (sa.round && sb.box) {
+          const Eigen::Vector3d ha = sa.half_length * sa.T_root_shape.linear().col(2);
+          const Eigen::Vector3d& ca = sa.T_root_shape.translation();
+          d = roundBoxDistance(ca - ha, ca + ha, sa.round_radius, sb.T_root_shape, sb.half_extents, &p1, &p2);
+        } else if (sa.box && sb.round) {
+          const Eigen::Vector3d hb = sb.half_length * sb.T_root_shape.linear().col(2);
+          const Eigen::Vector3d& cb = sb.T_root_shape.translation();
+          d = roundBoxDistance(cb - hb, cb + hb, sb.round_radius, sa.T_root_shape, sa.half_extents, &p2, &p1);
         } else {
           d = shapeDistance(sa.geometry.get(), sa.T_root_shape, sb.geometry.get(), sb.T_root_shape, &p1, &p2);
         }
@@ -382,6 +488,15 @@ struct CollisionChecker::Impl {
 
   static double sphereGap(const LinkData& a, const Eigen::Vector3d& c, double r) {
     return (a.centre_root - c).norm() - a.radius - r;
+  }
+  // Lower bound on the distance of a ball to an obstacle (box-aware).
+  static double lowerBound(const Eigen::Vector3d& centre, double radius, const Environment::Impl::Obstacle& o,
+                           double threshold) {
+    // Box bounds only for separated pairs (threshold > 0): FCL's penetration depths are
+    // estimates that may exceed them.
+    const double spheres = (centre - o.centre).norm() - radius - o.radius;
+    if (o.kind != Environment::Impl::Obstacle::Kind::kBox || threshold <= 0.0) return spheres;
+    return std::max(spheres, ballBoxLowerBound(centre, radius, o.T_root_obstacle, o.half_extents));
   }
 };
 
@@ -459,6 +574,8 @@ CollisionChecker::CollisionChecker(const kinematics::RobotModel& model, const En
       sd.round = shape.type == kinematics::ShapeType::kSphere || shape.type == kinematics::ShapeType::kCapsule;
       sd.round_radius = shape.radius;
       sd.half_length = shape.type == kinematics::ShapeType::kCapsule ? 0.5 * shape.length : 0.0;
+      sd.box = shape.type == kinematics::ShapeType::kBox;
+      sd.half_extents = 0.5 * shape.box_size;
       sd.object = std::make_unique<fcl::CollisionObjectd>(sd.geometry);
       ld.shapes.push_back(std::move(sd));
     }
@@ -545,7 +662,7 @@ DistanceResult CollisionChecker::minDistance() const {
     auto& la = im.links[static_cast<size_t>(a)];
     for (size_t o = 0; o < im.env->obstacles.size(); ++o) {
       const auto& obstacle = im.env->obstacles[o];
-      if (Impl::sphereGap(la, obstacle.centre, obstacle.radius) >= out.distance) continue;
+      if (Impl::lowerBound(la.centre_root, la.radius, obstacle, out.distance) >= out.distance) continue;
       if (im.linkVsObstacle(la, o, out.distance, hit)) {
         out = {hit.distance, la.name, obstacle.name, hit.p1, hit.p2};
       }
@@ -575,7 +692,7 @@ void CollisionChecker::linkDistances(std::vector<double>& per_link) const {
     double& da = per_link[static_cast<size_t>(a)];
     for (size_t o = 0; o < im.env->obstacles.size(); ++o) {
       const auto& obstacle = im.env->obstacles[o];
-      if (Impl::sphereGap(la, obstacle.centre, obstacle.radius) >= da) continue;
+      if (Impl::lowerBound(la.centre_root, la.radius, obstacle, da) >= da) continue;
       if (im.linkVsObstacle(la, o, da, hit)) da = hit.distance;
     }
   }
@@ -595,7 +712,7 @@ bool CollisionChecker::inCollision() const {
     auto& la = im.links[static_cast<size_t>(a)];
     for (size_t o = 0; o < im.env->obstacles.size(); ++o) {
       const auto& obstacle = im.env->obstacles[o];
-      if (Impl::sphereGap(la, obstacle.centre, obstacle.radius) >= kContact) continue;
+      if (Impl::lowerBound(la.centre_root, la.radius, obstacle, kContact) >= kContact) continue;
       if (im.linkVsObstacle(la, o, kContact, hit)) return true;
     }
   }

@@ -29,8 +29,9 @@ void evaluate(DualArmCosts& costs, const PlanningOptions& common, Evaluated& e) 
 std::string invalidStompNewOptions(const StompNewOptions& o) {
   if (o.keyframes < 3) return "keyframes must be >= 3";
   if (o.rollouts < 1) return "rollouts must be >= 1";
-  if (!(o.noise_stddev > 0.0) || !(o.min_noise_stddev > 0.0) || !(o.noise_decay > 0.0 && o.noise_decay <= 1.0))
-    return "noise_stddev, min_noise_stddev must be > 0 and noise_decay in (0, 1]";
+  if (!(o.noise_stddev > 0.0) || !(o.closure_noise_stddev > 0.0) || !(o.min_noise_stddev > 0.0) ||
+      !(o.noise_decay > 0.0 && o.noise_decay <= 1.0))
+    return "noise_stddev, closure_noise_stddev, min_noise_stddev must be > 0 and noise_decay in (0, 1]";
   if (!(o.sensitivity > 0.0)) return "sensitivity must be > 0";
   if (o.projection_iterations < 0) return "projection_iterations must be >= 0";
   return {};
@@ -105,7 +106,8 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
       return report(best, PlannerStatus::kIterationLimit,
                     "no valid trajectory within " + std::to_string(termination.max_iterations) + " iterations");
 
-    const double sigma = std::max(options.min_noise_stddev, options.noise_stddev * std::pow(options.noise_decay, iteration));
+    const double sigma0 = project ? options.closure_noise_stddev : options.noise_stddev;
+    const double sigma = std::max(options.min_noise_stddev, sigma0 * std::pow(options.noise_decay, iteration));
     if (project)
       for (int i = 1; i + 1 < N; ++i) costs.closureNullSpace(current.keyframes[i], null_space[i]);
     for (int k = 0; k < K; ++k) {

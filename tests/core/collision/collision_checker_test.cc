@@ -217,6 +217,51 @@ TEST(CollisionChecker, EnvironmentBoxVersusCapsuleLink) {
   EXPECT_TRUE(pen.inCollision());
 }
 
+// The closed form for round shapes against boxes agrees with FCL's GJK on the same box given as a
+// convex hull, at random poses (separated pairs exactly, penetrating ones in sign).
+TEST(CollisionChecker, CapsuleVersusBoxClosedFormMatchesConvexHull) {
+  constexpr double kGjkTol = 2e-4;  // m, libccd's GJK stops this far above the true distance
+  const RobotModel model = RobotModel::fromUrdfString(twoLinkUrdf(capsule(0.04, 0.3), ""), "pair.urdf");
+  std::mt19937 rng(kSeed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto randomPose = [&](double spread) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    T.translation() = spread * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    return T;
+  };
+  int separated = 0, penetrating = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Eigen::Isometry3d T_box = randomPose(0.0);
+    const Eigen::Vector3d size(0.3 + 0.2 * u(rng), 0.2 + 0.1 * u(rng), 0.1 + 0.05 * u(rng));
+    std::vector<Eigen::Vector3d> corners;
+    for (int c = 0; c < 8; ++c)
+      corners.push_back(0.5 * Eigen::Vector3d((c & 1 ? 1 : -1) * size.x(), (c & 2 ? 1 : -1) * size.y(),
+                                              (c & 4 ? 1 : -1) * size.z()));
+    Environment as_box, as_hull;
+    as_box.addBox("b", T_box, size);
+    as_hull.addConvex("b", corners, T_box);
+    CollisionChecker closed(model, as_box, wideOptions()), gjk(model, as_hull, wideOptions());
+    std::vector<Eigen::Isometry3d> poses(model.links().size(), Eigen::Isometry3d::Identity());
+    poses[static_cast<size_t>(model.linkIndex("a"))] = randomPose(0.4);
+    closed.setLinkPoses(poses);
+    gjk.setLinkPoses(poses);
+    const DistanceResult a = closed.minDistance(), b = gjk.minDistance();
+    if (b.distance > 1e-3) {
+      ++separated;
+      EXPECT_NEAR(a.distance, b.distance, kGjkTol) << "trial " << trial;
+      EXPECT_LE(a.distance, b.distance + kExactTol) << "trial " << trial;  // GJK never undercuts the exact value
+      EXPECT_NEAR((a.point_first - a.point_second).norm(), a.distance, kPointTol) << "trial " << trial;
+    } else if (b.distance < -1e-3) {
+      ++penetrating;
+      EXPECT_LT(a.distance, 0.0) << "trial " << trial;
+      EXPECT_TRUE(closed.inCollision());
+    }
+  }
+  EXPECT_GT(separated, 50);
+  EXPECT_GT(penetrating, 10);
+}
+
 TEST(CollisionChecker, SphereAndConvexObstacles) {
   const RobotModel model = RobotModel::fromUrdfString(twoLinkUrdf(sphere(0.1), ""), "pair.urdf");
   Environment env;
@@ -410,7 +455,12 @@ TEST_F(RealRobot, ForearmFoldedIntoTheTorsoCollides) {
   const DistanceResult result = checker.minDistance();
   EXPECT_LT(result.distance, 0.0);
   EXPECT_TRUE(checker.inCollision());
-  EXPECT_EQ(result.first + " - " + result.second, "torso_2 - arm1_6");
+  EXPECT_EQ(result.first, "torso_2");
+  // The forearm itself is inside (the deepest pair may be its hand, depending on the depth
+  // estimate of box pairs).
+  std::vector<double> per_link;
+  checker.linkDistances(per_link);
+  EXPECT_LT(per_link[static_cast<size_t>(model_->linkIndex("arm1_6"))], 0.0);
 }
 
 TEST_F(RealRobot, MinDistanceIsTheSmallestLinkDistance) {

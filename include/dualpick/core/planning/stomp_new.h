@@ -12,7 +12,12 @@ namespace dualpick::planning {
 struct StompNewOptions {
   int keyframes = 15;  // N, start and goal included
   int rollouts = 10;   // noisy trajectories per iteration (K)
-  double noise_stddev = 0.1;      // rad, per joint at iteration 0
+  // rad, per joint at iteration 0. Large: the reach protocol needs the arms lifted ~0.5 rad off
+  // the straight path; 0.1 solved 2 of 3 seeds in 10 s, 0.6 all in ~1 s (bench trajopt reach).
+  double noise_stddev = 0.6;
+  // With the closure projection the noise lives in the closure's null space and must stay within
+  // the projection's basin: 0.6 rad there dropped the sphere-avoidance rate from 10/10 to 8/10.
+  double closure_noise_stddev = 0.1;
   double noise_decay = 0.97;      // multiplied in per iteration
   double min_noise_stddev = 0.01; // rad
   double sensitivity = 10.0;      // h of exp(-h (S - min) / (max - min))
