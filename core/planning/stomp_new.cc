@@ -19,9 +19,20 @@ struct Evaluated {
   bool valid = false;
 };
 
-void evaluate(DualArmCosts& costs, const PlanningOptions& common, Evaluated& e) {
+bool allValid(const std::vector<TransitionCost>& t) {
+  return std::all_of(t.begin(), t.end(), [](const TransitionCost& c) { return c.valid(); });
+}
+
+// Coarse first (the optimisation's cost signal), the dense validity check only when the coarse
+// one passes; a dense failure keeps the dense costs, so the violation it found steers the update.
+void evaluate(DualArmCosts& costs, const PlanningOptions& common, const StompNewOptions& options, Evaluated& e) {
+  if (options.coarse_checks_per_transition >= 0) {
+    e.cost = costs.trajectory(e.keyframes, options.coarse_checks_per_transition, e.transitions, 0.0);
+    e.valid = false;
+    if (!allValid(e.transitions)) return;
+  }
   e.cost = costs.trajectory(e.keyframes, common.dense_checks_per_transition, e.transitions, common.max_check_step);
-  e.valid = std::all_of(e.transitions.begin(), e.transitions.end(), [](const TransitionCost& t) { return t.valid(); });
+  e.valid = allValid(e.transitions);
 }
 
 }  // namespace
@@ -70,15 +81,20 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
   for (int i = 0; i < N; ++i)
     current.keyframes[i] = problem.start + (problem.goal - problem.start) * (static_cast<double>(i) / (N - 1));
   projectInterior(current.keyframes);
-  evaluate(costs, common, current);
+  evaluate(costs, common, options, current);
   Evaluated best = current;
+  const Evaluated initial = current;
+  double best_since_restart = current.cost;
 
   auto report = [&](const Evaluated& e, PlannerStatus status, std::string reason) {
     PathCheck check;
-    check.transitions = e.transitions;
-    check.cost = e.cost;
-    check.valid = e.valid;
-    for (const auto& t : e.transitions) check.violations |= t.violations;
+    if (e.valid) {  // densely checked already
+      check.transitions = e.transitions;
+      check.cost = e.cost;
+      check.valid = true;
+    } else {
+      check = checkPath(costs, e.keyframes, common);
+    }
     finishPlan(result, problem, costs, common, e.keyframes, check, status, std::move(reason));
     return finish(result.status, result.reason);
   };
@@ -95,8 +111,15 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
   Keyframes delta(N, Eigen::VectorXd::Zero(J));
   Eigen::VectorXd eps(J);
 
+  int noise_epoch = 0;       // iteration at which the noise decay (re)started
+  int last_improvement = 0;  // iteration at which `best` last improved by a relative 1e-3
   for (int iteration = 0;; ++iteration) {
     result.iterations = iteration;
+    if (options.stall_iterations > 0 && iteration - std::max(last_improvement, noise_epoch) >= options.stall_iterations) {
+      noise_epoch = iteration;  // restart: the initial trajectory, full noise (the rng goes on)
+      current = initial;
+      best_since_restart = initial.cost;
+    }
     if (termination.cancel != nullptr && termination.cancel->load())
       return report(best, PlannerStatus::kCancelled, "cancelled after " + std::to_string(iteration) + " iterations");
     if (elapsed() >= termination.time_limit_s)
@@ -107,7 +130,7 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
                     "no valid trajectory within " + std::to_string(termination.max_iterations) + " iterations");
 
     const double sigma0 = project ? options.closure_noise_stddev : options.noise_stddev;
-    const double sigma = std::max(options.min_noise_stddev, sigma0 * std::pow(options.noise_decay, iteration));
+    const double sigma = std::max(options.min_noise_stddev, sigma0 * std::pow(options.noise_decay, iteration - noise_epoch));
     if (project)
       for (int i = 1; i + 1 < N; ++i) costs.closureNullSpace(current.keyframes[i], null_space[i]);
     for (int k = 0; k < K; ++k) {
@@ -120,7 +143,7 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
         if (project) costs.projectClosure(r.keyframes[i], options.projection_iterations);
         noise[k][i] = r.keyframes[i] - current.keyframes[i];
       }
-      evaluate(costs, common, r);
+      evaluate(costs, common, options, r);
       if (r.valid) {
         result.iterations = iteration + 1;
         return report(r, PlannerStatus::kSolved, "valid rollout in iteration " + std::to_string(iteration));
@@ -147,7 +170,7 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
           (current.keyframes[i] + 0.25 * prev + 0.5 * delta[i] + 0.25 * next).cwiseMax(costs.lower()).cwiseMin(costs.upper());
     }
     projectInterior(updated.keyframes);
-    evaluate(costs, common, updated);
+    evaluate(costs, common, options, updated);
     if (updated.valid) {
       result.iterations = iteration + 1;
       return report(updated, PlannerStatus::kSolved, "valid update in iteration " + std::to_string(iteration));
@@ -157,6 +180,8 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
     for (const auto& r : rollouts)
       if (r.cost < next->cost && !r.transitions.empty()) next = &r;
     current = *next;
+    if (current.cost < best_since_restart * (1.0 - 1e-3)) last_improvement = iteration;
+    best_since_restart = std::min(best_since_restart, current.cost);
     if (current.cost < best.cost) best = current;
   }
 }

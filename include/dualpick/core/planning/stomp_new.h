@@ -20,11 +20,18 @@ struct StompNewOptions {
   double closure_noise_stddev = 0.1;
   double noise_decay = 0.97;      // multiplied in per iteration
   double min_noise_stddev = 0.01; // rad
+  // Our addition: restart from the initial trajectory with the full noise when the cost has not
+  // improved for this many iterations (0: never), so a decayed search does not stall in a local
+  // minimum (reach: 46/50 without, the failures stuck at 0.01 rad noise).
+  int stall_iterations = 20;
   double sensitivity = 10.0;      // h of exp(-h (S - min) / (max - min))
   // Our addition to the paper's sampler (false gives the paper's plain STOMP-New): with the
   // closure constraint, project the initial and every updated keyframe onto the closure manifold
   // (damped Gauss-Newton) and draw the noise in the closure Jacobian's null space.
   bool closure_projection = true;
+  // Our addition: rollouts are costed with this many configurations between keyframes and only
+  // checked densely (PlanningOptions) when that passes (< 0: always densely, the paper's way).
+  int coarse_checks_per_transition = 2;
   int projection_iterations = 6;
 };
 // Empty when fine, else the offending field and value.
