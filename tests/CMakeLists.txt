@@ -46,3 +46,4 @@ dualpick_test(inverse_kinematics_test core/kinematics/inverse_kinematics_test.cc
 dualpick_test(collision_checker_test core/collision/collision_checker_test.cc dualpick::core)
 dualpick_test(costs_test core/planning/costs_test.cc dualpick::core)
 dualpick_test(stomp_new_test core/planning/stomp_new_test.cc dualpick::core)
+dualpick_test(ompl_planners_test core/planning/ompl_planners_test.cc dualpick::core)

@@ -6,6 +6,12 @@
 //   closure error (the 6-vector of DualArmCosts::closureError, its analytic Jacobian) with
 //   RRTConnect, then the same simplification and check.
 // Every answer goes through planner.h's checkPath, so "valid" means the same as for STOMP-New.
+// ompl_rrtconnect's motions are checked at exactly the configurations checkPath visits on a
+// segment; ompl_projected's keyframes are its path interpolated along the manifold (about
+// manifold_delta / 2 apart) and bisected where a straight joint-space segment between two of them
+// would leave a tolerance. Results are reproducible per PlanningOptions::seed (every OMPL random
+// generator involved is seeded locally, see ompl_planners.cc) as long as planning and
+// simplification end before their time limits.
 #pragma once
 
 #include "dualpick/core/planning/planner.h"
@@ -13,12 +19,21 @@
 namespace dualpick::planning {
 
 struct OmplOptions {
-  double range = 0.0;               // RRTConnect's step (rad); 0: OMPL's default from the space extent
+  // ompl_rrtconnect: RRTConnect's step (rad); 0: OMPL's default (0.2 of the joint box diagonal).
+  double range = 0.0;
+  // ompl_projected: RRTConnect's step along the manifold (rad, joint-space distance); 0: OMPL's
+  // default. Measured on table1 with self-collision: 1.0 gives a median of 0.05 s, OMPL's
+  // default (about 3.2) 0.7 s: long geodesics run into limits and collisions more often.
+  double manifold_range = 1.0;
   double simplify_time_s = 0.5;     // at most this of the remaining time goes to simplification
   // ProjectedStateSpace: tolerance on |closure error| (m and rad mixed as in closureError) and the
   // step along the manifold (delta).
   double constraint_tolerance = 1e-4;
   double manifold_delta = 0.05;
+  // ompl_projected: the interpolated path's straight joint-space segments (what the common dense
+  // check and the timed trajectory follow) are bisected, midpoints projected onto the manifold,
+  // where they leave a cost term's tolerance; at most this many rounds.
+  int refine_rounds = 6;
 };
 std::string invalidOmplOptions(const OmplOptions& o);
 
