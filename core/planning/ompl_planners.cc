@@ -390,11 +390,14 @@ PlanResult solveWithOmpl(const DualArmProblem& problem, const PlanningOptions& c
   keyframes.front() = problem.start;
   keyframes.back() = problem.goal;
   if (constrained) refineStraightSegments(keyframes, costs, *constraint, common, options.refine_rounds);
+  const size_t before_pruning = keyframes.size();
+  pruneKeyframes(costs, keyframes, common);
 
   const PathCheck check = checkPath(costs, keyframes, common);
   std::ostringstream reason;
-  reason << "path found after " << found_after << " s (" << raw_states << " states), " << keyframes.size()
-         << " keyframes after simplification" << (constrained ? " and interpolation along the manifold" : "");
+  reason << "path found after " << found_after << " s (" << raw_states << " states), " << before_pruning
+         << " keyframes after simplification" << (constrained ? " and interpolation along the manifold" : "") << ", "
+         << keyframes.size() << " after pruning";
   finishPlan(result, problem, costs, common, std::move(keyframes), check, PlannerStatus::kSolved, reason.str());
   return finish(result.status, result.reason);
 }

@@ -67,6 +67,24 @@ PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& key
   return c;
 }
 
+void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options) {
+  if (keyframes.size() < 3) return;
+  std::vector<TransitionCost> t;
+  auto segmentValid = [&](size_t a, size_t b) {
+    costs.trajectory({keyframes[a], keyframes[b]}, options.dense_checks_per_transition, t, options.max_check_step);
+    return t.front().valid();
+  };
+  std::vector<Eigen::VectorXd> kept = {keyframes.front()};
+  size_t i = 0;
+  while (i + 1 < keyframes.size()) {
+    size_t j = i + 1;  // kept when nothing farther is valid
+    while (j + 1 < keyframes.size() && segmentValid(i, j + 1)) ++j;
+    kept.push_back(keyframes[j]);
+    i = j;
+  }
+  keyframes.swap(kept);
+}
+
 robot::JointTrajectory timePlan(const std::vector<std::string>& joints, const std::vector<Eigen::VectorXd>& keyframes,
                                 const Eigen::VectorXd& velocity_limits, const PlanningOptions& options) {
   return robot::JointTrajectory::timeParametrised(joints, keyframes, velocity_limits, options.velocity_scale,

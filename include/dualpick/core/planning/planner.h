@@ -76,6 +76,12 @@ struct PathCheck {
 };
 PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options);
 
+// Drops keyframes while every straight segment that replaces dropped ones stays valid by the
+// dense check (greedy: from each kept keyframe, on while the segment to the next one is valid).
+// A rest-to-rest timing stops at every keyframe, so fewer keyframes give faster trajectories;
+// segments that were invalid before stay as they were.
+void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options);
+
 // Fills result from `keyframes` and their check (cost, closure maxima, timed trajectory) and sets
 // status and reason; a path that fails the check is never reported as kSolved (the status
 // becomes `failure_status` and the reason names the violated terms).
