@@ -130,14 +130,6 @@ const std::vector<Protocol>& protocols() {
   return list;
 }
 
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const double idx = p * static_cast<double>(v.size() - 1);
-  const size_t lo = static_cast<size_t>(std::floor(idx)), hi = static_cast<size_t>(std::ceil(idx));
-  return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 struct Row {
   std::string planner;
   bool closure = false;

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "dualpick/sim/sim_options.h"
 
@@ -14,5 +15,7 @@ sim::SimOptions simOptionsFrom(const std::string& path);
 void writeJson(const std::string& path, const nlohmann::json& value);
 // Creates the directory (and parents); throws naming it on failure.
 void makeDirectories(const std::string& dir);
+// The p-quantile (0..1) of v, linear between order statistics; NaN when v is empty.
+double percentile(std::vector<double> v, double p);
 
 }  // namespace dualpick::eval
