@@ -55,3 +55,14 @@ target_link_libraries(dualpick_core PRIVATE fcl)
 find_package(ompl REQUIRED)
 target_include_directories(dualpick_core SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(dualpick_core PRIVATE ${OMPL_LIBRARIES})
+
+# Shape space (RA-L 2018): Gaussian kernels, CPD (non-rigid, rigid), deformation fields and their
+# inverse (Eq. 11), PCA-EM, the shape-space model and latent registration. Eigen only.
+target_sources(dualpick_core PRIVATE
+  shape/gaussian_kernel.cc
+  shape/deformation_field.cc
+  shape/cpd.cc
+  shape/pca_em.cc
+  shape/shape_space.cc
+  shape/registration.cc
+)

@@ -1,0 +1,73 @@
+// Latent shape-space registration of one observed view (RA-L 2018 §III-E, Eq. 12) and grasp
+// transfer (§III-F): find the latent x and a rigid correction theta of the initial pose so the
+// deformed canonical shape C + G W(x) explains the observed points, then warp the regressed
+// control poses by the field at x and move them by theta and the pose into the base frame.
+//
+// Solver: EM as in CPD with the shape space as the only deformation: the E-step's soft
+// correspondences between observed points and model points (Gaussian kernel sigma^2, outlier
+// weight w), then Gauss-Newton steps on the M-step objective over (theta, x) with analytic
+// Jacobians (the deformed shape is linear in x: C + G W_mean + sum_k x_k G B_k, precomputed),
+// plus a Gaussian prior on x from the training latents' variances; sigma^2 re-estimated as in
+// CPD. Several starts about the initial yaw, each run for a few iterations; the one with the
+// lowest energy at a common sigma goes on to convergence, so a local minimum of one start does
+// not decide the result.
+//
+// Directions: observation_weight times CPD's Eq. 1 with the observation as data (every observed
+// point explained by the model's points; unobserved parts of a partial view cost nothing, but
+// neither does a model larger than the view) plus model_weight times Eq. 12 as printed (every
+// model point explained by the observed points: pins the extent on full views, but pulls the
+// shape towards the seen side of a partial one). (1, 0) is CPD's, (0, 1) Eq. 12's.
+// Ownership and threads: pure function of its arguments; thread-safe.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "dualpick/core/shape/shape_space.h"
+
+namespace dualpick::shape {
+
+struct RegistrationOptions {
+  double observation_weight = 1.0;
+  double model_weight = 0.0;
+  double sigma2_init = 0.01;   // normalised units (times the model's scale^2), RA-L's sigma^2
+  double sigma2_min = 1e-6;    // normalised; keeps the E-step defined on exact fits
+  double outlier_weight = 0.05;  // w of CPD's uniform component
+  int max_iterations = 40;     // EM iterations of the winning start
+  int screen_iterations = 10;  // every start runs this many; only the lowest-energy one goes on
+  int gauss_newton_steps = 2;  // per M-step
+  double tolerance = 1e-5;     // relative change of sigma^2 between iterations
+  double latent_prior = 1.0;   // weight of 1/2 sum x_k^2 / var_k (in units of the data term)
+  // Rotation: yaw about the initial pose's z (the table normal) only, or all three axes.
+  bool yaw_only = true;
+  std::vector<double> yaw_starts = {-0.35, 0.0, 0.35};  // rad, added to the initial yaw
+  int max_observed_points = 400;  // evenly subsampled (deterministic) when the view has more
+  double selection_sigma = 0.01;  // m, the common sigma of the energy that picks the best start
+  double axis_length = 0.01;      // m, of DeformationField::warpPose
+};
+
+enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
+const char* toString(RegistrationStatus status);
+
+struct RegistrationResult {
+  RegistrationStatus status = RegistrationStatus::kInvalidInput;
+  std::string reason;  // empty unless kInvalidInput
+  bool ok() const { return status != RegistrationStatus::kInvalidInput; }
+  Eigen::VectorXd latent;                                      // x
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // the initial pose refined by theta
+  Eigen::MatrixXd shape_base;  // M x 3, the reconstructed full shape in the base frame
+  ControlPoses grasp_base;     // per arm pre-grasp and grasp, base frame
+  double energy = 0.0;         // at selection_sigma, the winning start's
+  double sigma2 = 0.0;         // final, m^2
+  int iterations = 0;          // of the winning start
+  int best_start = 0;          // index into yaw_starts
+  double seconds = 0.0;
+};
+
+// observed_base: N x 3 points of the object in the base frame; T_base_object_initial: the pose
+// estimate (object frame as in the category's canonical frame).
+RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::MatrixXd& observed_base,
+                                const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options = {});
+
+}  // namespace dualpick::shape

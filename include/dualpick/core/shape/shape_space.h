@@ -1,0 +1,132 @@
+// A trained category shape space (RA-L 2018 §III): the canonical cloud C, the latent space of
+// the CPD deformation fields C -> T_i (PCA-EM of the flattened W matrices) and the grasp
+// knowledge (each training instance's control poses moved into canonical space by its inverse
+// field, Eq. 11, and regressed linearly on the latent). Training, the versioned file format and
+// evaluation of a latent vector live here; registration of an observed view is registration.h.
+//
+// Units and frames: metres, the category's canonical object frame (objects/object_instance.h:
+// z up, x towards the spout or chuck, origin on the resting plane). The CPD runs in one
+// normalisation for every field (the canonical cloud's centroid and RMS radius), so all W_i
+// share the kernel G(C, C) as Eq. 8 requires; `beta` is stored in metres.
+// Ownership and threads: ShapeSpaceModel is a value; const members are thread-safe.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dualpick/core/shape/cpd.h"
+#include "dualpick/core/shape/deformation_field.h"
+#include "dualpick/core/shape/pca_em.h"
+
+namespace dualpick::shape {
+
+// Where both hands go on one object (the robot's palm frames; objects::HandGrasp), object frame.
+struct ControlPoses {
+  Eigen::Isometry3d left_pregrasp = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d left_grasp = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d right_pregrasp = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d right_grasp = Eigen::Isometry3d::Identity();
+};
+// The grasp descriptor the regression works on: per pose its translation and its x and z axes
+// (36 values); fromDescriptor re-orthonormalises (nearest rotation, SVD).
+Eigen::VectorXd toDescriptor(const ControlPoses& poses);
+ControlPoses fromDescriptor(const Eigen::VectorXd& descriptor);
+
+struct TrainingInstance {
+  std::string name;
+  Eigen::MatrixXd cloud;  // K x 3, the full surface cloud in the object frame
+  ControlPoses grasp;     // ground truth, object frame
+};
+
+struct ShapeSpaceOptions {
+  NonRigidCpdOptions cpd;            // beta, lambda, sigma2 in the normalised units (RA-L: 1, 3, 0.01)
+  int canonical_points = 800;        // the canonical cloud is voxel-downsampled to about this many points
+  double variance_fraction = 0.95;   // latent dimension: the fewest components holding this share
+  std::string canonical;             // instance name; empty: the one with the least chamfer to all others
+  PcaEmOptions pca;                  // standardise must stay false: the model stores W = mean + basis x in metres
+  double pose_axis_length = 0.01;    // m, h of DeformationField::warpPose
+  // Moving the control poses into canonical space (Eq. 11 and its exact solution). Eq. 11 is a
+  // kernel average of the template's displacements: off by 1-10 cm on the trained categories,
+  // and its fixed-point refinement (InverseFieldOptions) diverges where |dv/dz| > 1, which the
+  // CPD fields reach at the pre-grasps 10 cm off the surface. So Eq. 11 (with `inverse`) only
+  // starts a Levenberg-Marquardt solve of warp(z) = o (analytic Jacobian), restarted from the
+  // nearest warped template point's preimage, from o, and by continuation from the zero field
+  // when it does not converge; the first converged start wins (folded fields have several
+  // preimages; Eq. 11's is the one the paper means).
+  // 0 iterations: DeformationField::inverseWarpPose with `inverse` as it is.
+  InverseFieldOptions inverse;
+  int inverse_newton_iterations = 100;
+  // The rotation: the polar factor of J(z)^-1 R_T (the exact inverse of warpPose's for h -> 0),
+  // then fixed-point steps R_c <- R_c warpPose(c)^T R_T so that the transfer (warpPose with the
+  // same h) maps the stored canonical grasp back onto T to rounding where the steps converge.
+  int pose_refine_iterations = 5;
+  // Ridge on the regression slopes (not the offset): lambda = regression_ridge * trace(X^T X) / q.
+  // With n training instances and q close to n - 1 the least squares interpolates the descriptors
+  // exactly; the light ridge damps only latent directions with little training spread (their
+  // slopes would fit noise), and moves the well-supported ones by about this fraction.
+  double regression_ridge = 1e-3;
+  // Called after each instance's CPD (index into the instances, name, seconds; 0 for the
+  // canonical), for progress output; empty: nothing is called.
+  std::function<void(int index, const std::string& name, double cpd_seconds)> progress;
+};
+
+struct ShapeSpaceModel {
+  static constexpr int kFormatVersion = 1;
+  std::string category;
+  std::string canonical_instance;
+  std::vector<std::string> training_instances;
+  Eigen::MatrixXd canonical;  // M x 3, C (m, object frame)
+  double beta = 0.0;          // m, kernel width of every field
+  CpdNormalisation normalisation;  // the one the CPD ran in (metric -> normalised)
+  // Latent space over the flattened metric W (3M, row-major x y z per point): W = mean + basis x.
+  Eigen::VectorXd w_mean;
+  Eigen::MatrixXd w_basis;          // 3M x q, orthonormal columns (PCA-EM's principal axes)
+  Eigen::VectorXd latent_variances; // q, the training latents' variances (the prior of registration)
+  Eigen::VectorXd explained_ratio;  // q
+  Eigen::MatrixXd training_latents; // n x q
+  // Grasp knowledge: canonical-space descriptor = regression_offset + regression_matrix * x.
+  Eigen::VectorXd regression_offset;   // 36
+  Eigen::MatrixXd regression_matrix;   // 36 x q
+  std::vector<ControlPoses> canonical_grasps;  // per training instance, canonical space (Eq. 11)
+
+  int latentDimension() const { return static_cast<int>(w_basis.cols()); }
+  Eigen::MatrixXd weights(const Eigen::VectorXd& x) const;  // W(x), M x 3
+  DeformationField field(const Eigen::VectorXd& x) const;   // C, W(x), beta
+  Eigen::MatrixXd shape(const Eigen::VectorXd& x) const;    // C + G W(x), M x 3
+  ControlPoses canonicalGrasp(const Eigen::VectorXd& x) const;  // the regression at x (canonical space)
+  // The control poses for latent x in the object's own frame: the regressed canonical poses
+  // warped by the field (Eq. 2, 4), re-orthonormalised.
+  ControlPoses transferGrasp(const Eigen::VectorXd& x, double axis_length = 0.01) const;
+};
+
+enum class TrainStatus { kTrained, kInvalidInput, kFailed };
+struct TrainResult {
+  TrainStatus status = TrainStatus::kInvalidInput;
+  std::string reason;
+  ShapeSpaceModel model;
+  std::vector<double> cpd_seconds;  // per training instance (0 for the canonical)
+  std::vector<int> cpd_iterations;  // per training instance (0 for the canonical)
+  // Summed symmetric chamfer distance (m) of each instance to all others, the canonical choice's
+  // criterion; empty when options.canonical named the canonical.
+  std::vector<double> chamfer_sums;
+  // Accuracy of moving the control poses into canonical space (Eq. 11 + refinement): per
+  // instance, the largest translation (m) and rotation (rad) error of warpPose(inverseWarpPose(T))
+  // against T over its four control poses.
+  std::vector<double> inverse_error_m;
+  std::vector<double> inverse_error_rad;
+  double seconds = 0.0;
+  bool ok() const { return status == TrainStatus::kTrained; }
+};
+// Needs >= 3 instances with finite, non-empty clouds; bad input comes back as kInvalidInput
+// naming the instance.
+TrainResult trainShapeSpace(const std::string& category, const std::vector<TrainingInstance>& instances,
+                            const ShapeSpaceOptions& options = {});
+
+// Versioned JSON ("format": "dualpick-shape-space", "version"). Throws std::runtime_error naming
+// the file and the field on a missing, corrupt or wrong-version file; save writes atomically.
+void saveShapeSpace(const ShapeSpaceModel& model, const std::string& path);
+ShapeSpaceModel loadShapeSpace(const std::string& path);
+
+}  // namespace dualpick::shape

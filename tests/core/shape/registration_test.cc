@@ -1,0 +1,194 @@
+#include "dualpick/core/shape/registration.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dualpick/core/shape/gaussian_kernel.h"
+
+namespace dualpick::shape {
+namespace {
+
+struct Tolerances {
+  double latent;    // in units of the latent's standard deviation
+  double position;  // m, the object's origin
+  double yaw;       // rad
+  double grasp;     // m, worst control pose
+};
+constexpr Tolerances kFullViewTol{0.3, 0.004, 0.03, 0.006};
+// Half views: the fit shrinks the unseen extent a little (sigma stays near the model's point
+// spacing, ~4 mm), so looser bounds; measured: 18/20 within 0.1 rad, most grasps within 1 cm.
+constexpr Tolerances kHalfViewTol{0.45, 0.006, 0.1, 0.015};
+constexpr double kMinSuccessRate = 0.9;
+constexpr int kSeeds = 20;
+constexpr double kMaxDisplacement = 0.015;  // m, of the synthetic shape space's unit latent
+
+// A hand-made two-dimensional shape space over a can-like ellipsoid (M points, metres): latent 0
+// stretches the shape in height, latent 1 makes it wider in x than in y; the fields are smooth
+// (kernel-weighted), as CPD's are.
+ShapeSpaceModel syntheticModel() {
+  ShapeSpaceModel m;
+  m.category = "synthetic";
+  // An ellipsoidal body and a spout-like bulge towards +x, so that the yaw is well defined.
+  const int rings = 20, per_ring = 32, spout = 60;
+  m.canonical.resize(rings * per_ring + spout, 3);
+  for (int r = 0; r < rings; ++r) {
+    const double v = M_PI * (r + 0.5) / rings;
+    for (int k = 0; k < per_ring; ++k) {
+      const double u = 2.0 * M_PI * k / per_ring;
+      m.canonical.row(r * per_ring + k) << 0.09 * std::sin(v) * std::cos(u), 0.07 * std::sin(v) * std::sin(u),
+          0.12 - 0.12 * std::cos(v);
+    }
+  }
+  for (int k = 0; k < spout; ++k) {  // a Fibonacci sphere of radius 2.5 cm
+    const double z = 1.0 - 2.0 * (k + 0.5) / spout, r = std::sqrt(1.0 - z * z), a = 2.39996 * k;
+    m.canonical.row(rings * per_ring + k) << 0.11 + 0.025 * r * std::cos(a), 0.025 * r * std::sin(a), 0.16 + 0.025 * z;
+  }
+  const Eigen::Index M = m.canonical.rows();
+  m.beta = 0.08;
+  m.normalisation.mean = m.canonical.colwise().mean().transpose();
+  m.normalisation.scale = std::sqrt((m.canonical.rowwise() - m.normalisation.mean.transpose()).rowwise().squaredNorm().mean());
+  m.w_mean = Eigen::VectorXd::Zero(3 * M);
+  m.w_basis = Eigen::MatrixXd::Zero(3 * M, 2);
+  const Eigen::Vector3d c = m.normalisation.mean;
+  for (Eigen::Index i = 0; i < M; ++i) {
+    const Eigen::Vector3d p = m.canonical.row(i).transpose() - c;
+    m.w_basis(3 * i + 2, 0) = 0.02 * p.z();
+    m.w_basis(3 * i + 0, 1) = 0.02 * p.x();
+    m.w_basis(3 * i + 1, 1) = -0.02 * p.y();
+  }
+  // Scaled so that a unit latent moves the surface by at most 1.5 cm (G sums many neighbours).
+  const Eigen::MatrixXd G = gaussianKernel(m.canonical, m.canonical, m.beta);
+  for (int k = 0; k < 2; ++k) {
+    Eigen::MatrixXd W(M, 3);
+    for (Eigen::Index i = 0; i < M; ++i) W.row(i) = m.w_basis.col(k).segment<3>(3 * i).transpose();
+    m.w_basis.col(k) *= kMaxDisplacement / (G * W).rowwise().norm().maxCoeff();
+  }
+  m.latent_variances = Eigen::Vector2d(1.0, 1.0);
+  m.explained_ratio = Eigen::Vector2d(0.6, 0.4);
+  // Grasps: both hands at the sides, palms facing in.
+  ControlPoses g;
+  auto pose = [](double y, double side) {  // palm normal (x) towards the object, fingers (z) up
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear().col(0) = Eigen::Vector3d(0.0, side, 0.0);
+    T.linear().col(2) = Eigen::Vector3d::UnitZ();
+    T.linear().col(1) = T.linear().col(2).cross(T.linear().col(0));
+    T.translation() = Eigen::Vector3d(0.0, y, 0.12);
+    return T;
+  };
+  g.left_pregrasp = pose(0.15, -1.0);
+  g.left_grasp = pose(0.07, -1.0);
+  g.right_pregrasp = pose(-0.15, 1.0);
+  g.right_grasp = pose(-0.07, 1.0);
+  m.regression_offset = toDescriptor(g);
+  m.regression_matrix = Eigen::MatrixXd::Zero(m.regression_offset.size(), 2);
+  return m;
+}
+
+// Random points on the synthetic model's canonical surface (not its sample points: a view never
+// sees the model's own points).
+Eigen::MatrixXd surfaceSamples(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Eigen::MatrixXd P(n, 3);
+  for (int i = 0; i < n; ++i) {
+    if (i % 9 == 0) {  // the spout
+      const double z = 2.0 * u01(rng) - 1.0, r = std::sqrt(1.0 - z * z), a = 2.0 * M_PI * u01(rng);
+      P.row(i) << 0.11 + 0.025 * r * std::cos(a), 0.025 * r * std::sin(a), 0.16 + 0.025 * z;
+    } else {
+      const double v = std::acos(1.0 - 2.0 * u01(rng)), a = 2.0 * M_PI * u01(rng);
+      P.row(i) << 0.09 * std::sin(v) * std::cos(a), 0.07 * std::sin(v) * std::sin(a), 0.12 - 0.12 * std::cos(v);
+    }
+  }
+  return P;
+}
+
+Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P) {
+  return (P * T.linear().transpose()).rowwise() + T.translation().transpose();
+}
+
+Eigen::Isometry3d tablePose(double yaw) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.9, 0.05, 0.8);
+  return T;
+}
+
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+struct Trial {
+  bool latent_ok, pose_ok, grasp_ok;
+};
+
+Trial trial(const ShapeSpaceModel& model, unsigned seed, bool partial) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector2d x_true(1.2 * u(rng), 1.2 * u(rng));
+  const Eigen::Isometry3d T_true = tablePose(0.3 * u(rng));
+  const Eigen::MatrixXd local = model.field(x_true).warpPoints(surfaceSamples(400, rng));
+  Eigen::MatrixXd view = transformed(T_true, local);
+  if (partial) {  // the side a camera in front sees (a half-space of the object frame)
+    std::vector<Eigen::Index> keep;
+    for (Eigen::Index i = 0; i < local.rows(); ++i)
+      if (local(i, 1) < 0.0) keep.push_back(i);  // a camera on the -y side, spout in view
+    Eigen::MatrixXd half(static_cast<Eigen::Index>(keep.size()), 3);
+    for (size_t k = 0; k < keep.size(); ++k) half.row(static_cast<Eigen::Index>(k)) = view.row(keep[k]);
+    view = half;
+  }
+  for (Eigen::Index i = 0; i < view.rows(); ++i) view.row(i) += 0.001 * Eigen::RowVector3d(n01(rng), n01(rng), n01(rng));
+  Eigen::Isometry3d T_initial = T_true;
+  T_initial.linear() = T_true.linear() * Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_initial.translation() += Eigen::Vector3d(0.01 * u(rng), 0.01 * u(rng), 0.0);
+  const RegistrationResult r = registerView(model, view, T_initial);
+  EXPECT_TRUE(r.ok()) << r.reason;
+  const ControlPoses truth = model.transferGrasp(x_true);
+  double grasp = 0.0;
+  const Eigen::Isometry3d* est[] = {&r.grasp_base.left_pregrasp, &r.grasp_base.left_grasp, &r.grasp_base.right_pregrasp,
+                                    &r.grasp_base.right_grasp};
+  const Eigen::Isometry3d* tru[] = {&truth.left_pregrasp, &truth.left_grasp, &truth.right_pregrasp, &truth.right_grasp};
+  for (int k = 0; k < 4; ++k) grasp = std::max(grasp, (est[k]->translation() - (T_true * *tru[k]).translation()).norm());
+  const double yaw_error = std::abs(std::remainder(yawOf(r.T_base_object.linear()) - yawOf(T_true.linear()), 2 * M_PI));
+  const Tolerances& tol = partial ? kHalfViewTol : kFullViewTol;
+  return {(r.latent - x_true).cwiseAbs().maxCoeff() < tol.latent,
+          (r.T_base_object.translation() - T_true.translation()).norm() < tol.position && yaw_error < tol.yaw,
+          grasp < tol.grasp};
+}
+
+void expectRates(bool partial) {
+  const ShapeSpaceModel model = syntheticModel();
+  int latent = 0, pose = 0, grasp = 0;
+  for (int s = 1; s <= kSeeds; ++s) {
+    const Trial t = trial(model, static_cast<unsigned>(s), partial);
+    latent += t.latent_ok;
+    pose += t.pose_ok;
+    grasp += t.grasp_ok;
+  }
+  EXPECT_GE(latent, kMinSuccessRate * kSeeds);
+  EXPECT_GE(pose, kMinSuccessRate * kSeeds);
+  EXPECT_GE(grasp, kMinSuccessRate * kSeeds);
+}
+
+TEST(Registration, RecoversLatentAndPoseOfFullViews) { expectRates(false); }
+
+TEST(Registration, RecoversLatentAndPoseOfHalfViews) { expectRates(true); }
+
+TEST(Registration, BadInputNamesIt) {
+  const ShapeSpaceModel model = syntheticModel();
+  const Eigen::Isometry3d T = tablePose(0.0);
+  EXPECT_NE(registerView(model, Eigen::MatrixXd(2, 3), T).reason.find("points"), std::string::npos);
+  Eigen::MatrixXd nan_view = transformed(T, model.canonical);
+  nan_view(3, 1) = std::nan("");
+  EXPECT_NE(registerView(model, nan_view, T).reason.find("non-finite"), std::string::npos);
+  RegistrationOptions o;
+  o.yaw_starts.clear();
+  const auto r = registerView(model, transformed(T, model.canonical), T, o);
+  EXPECT_EQ(r.status, RegistrationStatus::kInvalidInput);
+  EXPECT_NE(r.reason.find("yaw_starts"), std::string::npos);
+  ShapeSpaceModel broken = model;
+  broken.w_basis.conservativeResize(10, 2);
+  EXPECT_NE(registerView(broken, transformed(T, model.canonical), T).reason.find("model"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dualpick::shape
