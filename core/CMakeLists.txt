@@ -65,4 +65,6 @@ target_sources(dualpick_core PRIVATE
   shape/pca_em.cc
   shape/shape_space.cc
   shape/registration.cc
+  shape/shape_training.cc
+  shape/shape_space_io.cc
 )

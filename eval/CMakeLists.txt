@@ -5,8 +5,10 @@ add_executable(dualpick
   commands/bench_sim.cc
   commands/bench_ik.cc
   commands/bench_trajopt.cc
+  commands/bench_grasp_transfer.cc
   commands/model.cc
   commands/objects.cc
+  commands/train.cc
   commands/common.cc
 )
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

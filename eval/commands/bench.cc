@@ -8,6 +8,7 @@ namespace dualpick::eval {
 Runner setupBenchSim(CLI::App& app);
 Runner setupBenchIk(CLI::App& app);
 Runner setupBenchTrajopt(CLI::App& app);
+Runner setupBenchGraspTransfer(CLI::App& app);
 
 namespace {
 
@@ -23,8 +24,10 @@ const std::vector<Benchmark>& benchmarks() {
        &setupBenchSim},
       {"ik", "IK success rate and time per solve on random reachable poses, ours vs KDL ChainIkSolverPos_NR_JL",
        &setupBenchIk},
-      {"trajopt", "Dual-arm trajectory optimisation protocols (table1, reach): validity and runtime over seeded runs",
+      {"trajopt", "Dual-arm trajectory optimisation protocols (table1, reach, bar), every planner: validity and runtime",
        &setupBenchTrajopt},
+      {"grasp-transfer", "Shape-space registration and grasp transfer (RA-L protocol) vs a CPD-only baseline",
+       &setupBenchGraspTransfer},
   };
   return list;
 }

@@ -22,6 +22,7 @@ Runner setupDemo(CLI::App& app);
 Runner setupBench(CLI::App& app);
 Runner setupModel(CLI::App& app);
 Runner setupObjects(CLI::App& app);
+Runner setupTrain(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -31,6 +32,7 @@ inline const std::vector<Command>& commands() {
       {"bench", "Benchmarks (sim)", &setupBench},
       {"model", "Model tools: write the generated MJCF", &setupModel},
       {"objects", "Object categories: generate families, import real meshes, list", &setupObjects},
+      {"train", "Training: category shape spaces (CPD, PCA-EM, grasp knowledge)", &setupTrain},
   };
   return list;
 }

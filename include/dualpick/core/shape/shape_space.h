@@ -48,9 +48,10 @@ struct ShapeSpaceOptions {
   PcaEmOptions pca;                  // standardise must stay false: the model stores W = mean + basis x in metres
   double pose_axis_length = 0.01;    // m, h of DeformationField::warpPose
   // Moving the control poses into canonical space (Eq. 11 and its exact solution). Eq. 11 is a
-  // kernel average of the template's displacements: off by 1-10 cm on the trained categories,
-  // and its fixed-point refinement (InverseFieldOptions) diverges where |dv/dz| > 1, which the
-  // CPD fields reach at the pre-grasps 10 cm off the surface. So Eq. 11 (with `inverse`) only
+  // kernel average of the template's displacements: |warp(z) - o| up to 0.23 m on the trained
+  // categories (models/shape_spaces/README.md), and its fixed-point refinement
+  // (InverseFieldOptions) diverges where |dv/dz| > 1, which the CPD fields reach at the
+  // pre-grasps 10 cm off the surface. So Eq. 11 (with `inverse`, default as printed) only
   // starts a Levenberg-Marquardt solve of warp(z) = o (analytic Jacobian), restarted from the
   // nearest warped template point's preimage, from o, and by continuation from the zero field
   // when it does not converge; the first converged start wins (folded fields have several
@@ -111,9 +112,9 @@ struct TrainResult {
   // Summed symmetric chamfer distance (m) of each instance to all others, the canonical choice's
   // criterion; empty when options.canonical named the canonical.
   std::vector<double> chamfer_sums;
-  // Accuracy of moving the control poses into canonical space (Eq. 11 + refinement): per
-  // instance, the largest translation (m) and rotation (rad) error of warpPose(inverseWarpPose(T))
-  // against T over its four control poses.
+  // Accuracy of moving the control poses into canonical space: per instance, the largest
+  // translation (m) and rotation (rad) error of warpPose(C_T) against T over its four control
+  // poses, C_T the stored canonical pose (ShapeSpaceOptions::inverse_newton_iterations).
   std::vector<double> inverse_error_m;
   std::vector<double> inverse_error_rad;
   double seconds = 0.0;

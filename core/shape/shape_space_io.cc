@@ -1,0 +1,349 @@
+// The shape-space file: versioned JSON (format "dualpick-shape-space", version 1).
+//
+// Layout (top-level keys in this order; each row of a matrix on its own line):
+//   format, version, category, canonical_instance, training_instances (n names),
+//   canonical: M rows [x, y, z] (m, object frame), beta (m),
+//   normalisation: {"mean": [x, y, z], "scale": s},
+//   w_mean: 3M values (row-major x y z per canonical point),
+//   w_basis: q COLUMNS, each a list of 3M values (column k = principal axis k),
+//   latent_variances: q, explained_ratio: q, training_latents: n rows of q,
+//   regression_offset: 36, regression_matrix: 36 rows of q (descriptor = offset + matrix x),
+//   canonical_grasps: n objects {"instance", "left_pregrasp", "left_grasp", "right_pregrasp",
+//     "right_grasp"}, each pose {"translation": [x, y, z], "rotation": 3 rows of 3}.
+// Doubles are written by nlohmann's shortest round-trip formatting (17 significant digits at
+// most), so a load returns bit-identical values. Non-finite values are refused on save (JSON
+// has none). Loading checks every field's presence, type and size and their consistency, and
+// throws std::runtime_error "shape space file 'PATH': field 'FIELD': what".
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "dualpick/core/shape/shape_space.h"
+
+namespace dualpick::shape {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kFormat = "dualpick-shape-space";
+constexpr int kDescriptorSize = 36;
+
+class FileError {
+ public:
+  explicit FileError(std::string path) : path_(std::move(path)) {}
+  [[noreturn]] void operator()(const std::string& field, const std::string& what) const {
+    throw std::runtime_error("shape space file '" + path_ + "': field '" + field + "': " + what);
+  }
+  [[noreturn]] void file(const std::string& what) const {
+    throw std::runtime_error("shape space file '" + path_ + "': " + what);
+  }
+
+ private:
+  std::string path_;
+};
+
+std::string str(std::size_t v) { return std::to_string(v); }
+std::string str(Eigen::Index v) { return std::to_string(v); }
+
+// ---- checks shared by save and load --------------------------------------------------------
+
+void checkFinite(const FileError& fail, const std::string& field, const Eigen::MatrixXd& m) {
+  if (!m.allFinite()) fail(field, "has non-finite values");
+}
+
+void checkPose(const FileError& fail, const std::string& field, const Eigen::Isometry3d& T) {
+  checkFinite(fail, field, T.matrix());
+  const Eigen::Matrix3d R = T.linear();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-9 || R.determinant() < 0.0)
+    fail(field + ".rotation", "is not a rotation matrix");
+  if (T.matrix().row(3) != Eigen::RowVector4d(0, 0, 0, 1)) fail(field, "is not an isometry");
+}
+
+void checkModel(const ShapeSpaceModel& m, const FileError& fail) {
+  const Eigen::Index M = m.canonical.rows(), q = m.w_basis.cols();
+  const auto n = static_cast<Eigen::Index>(m.training_instances.size());
+  if (m.category.empty()) fail("category", "is empty");
+  if (n < 1) fail("training_instances", "is empty");
+  std::set<std::string> names(m.training_instances.begin(), m.training_instances.end());
+  if (static_cast<Eigen::Index>(names.size()) != n) fail("training_instances", "has duplicate names");
+  if (!names.count(m.canonical_instance))
+    fail("canonical_instance", "'" + m.canonical_instance + "' is not one of training_instances");
+  if (M < 1) fail("canonical", "has no points");
+  if (m.canonical.cols() != 3) fail("canonical", "has " + str(m.canonical.cols()) + " columns, expected 3");
+  checkFinite(fail, "canonical", m.canonical);
+  if (!(m.beta > 0.0) || !std::isfinite(m.beta)) fail("beta", "must be positive and finite");
+  checkFinite(fail, "normalisation.mean", m.normalisation.mean);
+  if (!(m.normalisation.scale > 0.0) || !std::isfinite(m.normalisation.scale))
+    fail("normalisation.scale", "must be positive and finite");
+  if (m.w_mean.size() != 3 * M)
+    fail("w_mean", "has " + str(m.w_mean.size()) + " values, expected " + str(3 * M) + " (3 x " + str(M) +
+                       " canonical points)");
+  checkFinite(fail, "w_mean", m.w_mean);
+  if (q < 1) fail("w_basis", "has no columns");
+  if (m.w_basis.rows() != 3 * M)
+    fail("w_basis", "columns have " + str(m.w_basis.rows()) + " values, expected " + str(3 * M) + " (3 x " + str(M) +
+                        " canonical points)");
+  checkFinite(fail, "w_basis", m.w_basis);
+  const double ortho = (m.w_basis.transpose() * m.w_basis - Eigen::MatrixXd::Identity(q, q)).cwiseAbs().maxCoeff();
+  if (ortho > 1e-6) fail("w_basis", "columns are not orthonormal (deviation " + std::to_string(ortho) + ")");
+  if (m.latent_variances.size() != q)
+    fail("latent_variances", "has " + str(m.latent_variances.size()) + " values, expected " + str(q) +
+                                 " (the columns of w_basis)");
+  checkFinite(fail, "latent_variances", m.latent_variances);
+  if ((m.latent_variances.array() < 0.0).any()) fail("latent_variances", "has negative values");
+  if (m.explained_ratio.size() != q)
+    fail("explained_ratio", "has " + str(m.explained_ratio.size()) + " values, expected " + str(q) +
+                                " (the columns of w_basis)");
+  checkFinite(fail, "explained_ratio", m.explained_ratio);
+  if (m.training_latents.rows() != n || m.training_latents.cols() != q)
+    fail("training_latents", "is " + str(m.training_latents.rows()) + " x " + str(m.training_latents.cols()) +
+                                 ", expected " + str(n) + " x " + str(q) + " (training_instances x w_basis columns)");
+  checkFinite(fail, "training_latents", m.training_latents);
+  if (m.regression_offset.size() != kDescriptorSize)
+    fail("regression_offset", "has " + str(m.regression_offset.size()) + " values, expected 36");
+  checkFinite(fail, "regression_offset", m.regression_offset);
+  if (m.regression_matrix.rows() != kDescriptorSize || m.regression_matrix.cols() != q)
+    fail("regression_matrix", "is " + str(m.regression_matrix.rows()) + " x " + str(m.regression_matrix.cols()) +
+                                  ", expected 36 x " + str(q) + " (w_basis columns)");
+  checkFinite(fail, "regression_matrix", m.regression_matrix);
+  if (static_cast<Eigen::Index>(m.canonical_grasps.size()) != n)
+    fail("canonical_grasps", "has " + str(m.canonical_grasps.size()) + " entries, expected " + str(n) +
+                                 " (training_instances)");
+  for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) {
+    const std::string f = "canonical_grasps[" + str(i) + "].";
+    const ControlPoses& c = m.canonical_grasps[i];
+    checkPose(fail, f + "left_pregrasp", c.left_pregrasp);
+    checkPose(fail, f + "left_grasp", c.left_grasp);
+    checkPose(fail, f + "right_pregrasp", c.right_pregrasp);
+    checkPose(fail, f + "right_grasp", c.right_grasp);
+  }
+}
+
+// ---- writing -------------------------------------------------------------------------------
+
+json vectorJson(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json rowsJson(const Eigen::MatrixXd& m) {
+  json a = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) a.push_back(vectorJson(m.row(r).transpose()));
+  return a;
+}
+
+json poseJson(const Eigen::Isometry3d& T) {
+  return {{"translation", vectorJson(T.translation())}, {"rotation", rowsJson(T.linear())}};
+}
+
+// Top-level keys one per line; arrays of arrays or objects one element per line.
+std::string render(const std::vector<std::pair<std::string, json>>& fields) {
+  std::ostringstream out;
+  out << "{\n";
+  for (std::size_t k = 0; k < fields.size(); ++k) {
+    const auto& [key, value] = fields[k];
+    out << "  " << json(key).dump() << ": ";
+    const bool nested = value.is_array() && !value.empty() && (value[0].is_array() || value[0].is_object());
+    if (!nested) {
+      out << value.dump();
+    } else {
+      out << "[\n";
+      for (std::size_t i = 0; i < value.size(); ++i) out << "    " << value[i].dump() << (i + 1 < value.size() ? ",\n" : "\n");
+      out << "  ]";
+    }
+    out << (k + 1 < fields.size() ? ",\n" : "\n");
+  }
+  out << "}\n";
+  return out.str();
+}
+
+// ---- reading -------------------------------------------------------------------------------
+
+class Reader {
+ public:
+  explicit Reader(const FileError& fail) : fail_(fail) {}
+
+  const json& member(const json& object, const std::string& key, const std::string& field) const {
+    if (!object.is_object()) fail_(parentOf(field), "is not an object");
+    const auto it = object.find(key);
+    if (it == object.end()) fail_(field, "is missing");
+    return *it;
+  }
+  std::string string(const json& v, const std::string& field) const {
+    if (!v.is_string()) fail_(field, "is not a string");
+    return v.get<std::string>();
+  }
+  double number(const json& v, const std::string& field) const {
+    if (!v.is_number()) fail_(field, "is not a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail_(field, "is not finite");
+    return d;
+  }
+  const json& array(const json& v, const std::string& field) const {
+    if (!v.is_array()) fail_(field, "is not an array");
+    return v;
+  }
+  Eigen::VectorXd vector(const json& v, const std::string& field, Eigen::Index expected = -1) const {
+    array(v, field);
+    if (expected >= 0 && static_cast<Eigen::Index>(v.size()) != expected)
+      fail_(field, "has " + str(v.size()) + " values, expected " + str(expected));
+    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out[static_cast<Eigen::Index>(i)] = number(v[i], field + "[" + str(i) + "]");
+    return out;
+  }
+  // Rows of equal length (`cols` when >= 0, else the first row's).
+  Eigen::MatrixXd rows(const json& v, const std::string& field, Eigen::Index cols = -1) const {
+    array(v, field);
+    if (cols < 0) cols = v.empty() ? 0 : static_cast<Eigen::Index>(array(v[0], field + "[0]").size());
+    Eigen::MatrixXd out(static_cast<Eigen::Index>(v.size()), cols);
+    for (std::size_t r = 0; r < v.size(); ++r)
+      out.row(static_cast<Eigen::Index>(r)) = vector(v[r], field + "[" + str(r) + "]", cols).transpose();
+    return out;
+  }
+  Eigen::Isometry3d pose(const json& v, const std::string& field) const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = vector(member(v, "translation", field + ".translation"), field + ".translation", 3);
+    const json& r = member(v, "rotation", field + ".rotation");
+    if (!r.is_array() || r.size() != 3) fail_(field + ".rotation", "is not 3 rows");
+    T.linear() = rows(r, field + ".rotation", 3);
+    return T;
+  }
+
+ private:
+  static std::string parentOf(const std::string& field) {
+    const auto dot = field.rfind('.');
+    return dot == std::string::npos ? "(document)" : field.substr(0, dot);
+  }
+  const FileError& fail_;
+};
+
+}  // namespace
+
+void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
+  const FileError fail(path);
+  if (path.empty()) throw std::runtime_error("saveShapeSpace: empty path");
+  checkModel(m, fail);
+  json latents = rowsJson(m.training_latents);
+  json basis = json::array();
+  for (Eigen::Index k = 0; k < m.w_basis.cols(); ++k) basis.push_back(vectorJson(m.w_basis.col(k)));
+  json grasps = json::array();
+  for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) {
+    const ControlPoses& c = m.canonical_grasps[i];
+    grasps.push_back({{"instance", m.training_instances[i]},
+                      {"left_pregrasp", poseJson(c.left_pregrasp)},
+                      {"left_grasp", poseJson(c.left_grasp)},
+                      {"right_pregrasp", poseJson(c.right_pregrasp)},
+                      {"right_grasp", poseJson(c.right_grasp)}});
+  }
+  const std::vector<std::pair<std::string, json>> fields = {
+      {"format", kFormat},
+      {"version", ShapeSpaceModel::kFormatVersion},
+      {"category", m.category},
+      {"canonical_instance", m.canonical_instance},
+      {"training_instances", m.training_instances},
+      {"canonical", rowsJson(m.canonical)},
+      {"beta", m.beta},
+      {"normalisation", {{"mean", vectorJson(m.normalisation.mean)}, {"scale", m.normalisation.scale}}},
+      {"w_mean", vectorJson(m.w_mean)},
+      {"w_basis", basis},
+      {"latent_variances", vectorJson(m.latent_variances)},
+      {"explained_ratio", vectorJson(m.explained_ratio)},
+      {"training_latents", latents},
+      {"regression_offset", vectorJson(m.regression_offset)},
+      {"regression_matrix", rowsJson(m.regression_matrix)},
+      {"canonical_grasps", grasps},
+  };
+  const std::string text = render(fields);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) fail.file("cannot open '" + tmp + "' for writing");
+    out << text;
+    out.flush();
+    if (!out) {
+      out.close();
+      std::remove(tmp.c_str());
+      fail.file("cannot write '" + tmp + "'");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    fail.file("cannot rename '" + tmp + "': " + ec.message());
+  }
+}
+
+ShapeSpaceModel loadShapeSpace(const std::string& path) {
+  const FileError fail(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail.file("cannot open (missing or unreadable)");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    fail.file(std::string("corrupt JSON (parse error): ") + e.what());
+  }
+  const Reader r(fail);
+  if (!doc.is_object()) fail("(document)", "is not a JSON object");
+  const std::string format = r.string(r.member(doc, "format", "format"), "format");
+  if (format != kFormat) fail("format", "is '" + format + "', expected '" + kFormat + "'");
+  const json& version = r.member(doc, "version", "version");
+  if (!version.is_number_integer()) fail("version", "is not an integer");
+  if (version.get<long long>() != ShapeSpaceModel::kFormatVersion)
+    fail("version", "is " + version.dump() + ", this program reads version " +
+                        std::to_string(ShapeSpaceModel::kFormatVersion));
+
+  ShapeSpaceModel m;
+  auto get = [&](const char* key) -> const json& { return r.member(doc, key, key); };
+  m.category = r.string(get("category"), "category");
+  m.canonical_instance = r.string(get("canonical_instance"), "canonical_instance");
+  const json& names = r.array(get("training_instances"), "training_instances");
+  for (std::size_t i = 0; i < names.size(); ++i)
+    m.training_instances.push_back(r.string(names[i], "training_instances[" + str(i) + "]"));
+  m.canonical = r.rows(get("canonical"), "canonical", 3);
+  m.beta = r.number(get("beta"), "beta");
+  const json& norm = get("normalisation");
+  m.normalisation.mean = r.vector(r.member(norm, "mean", "normalisation.mean"), "normalisation.mean", 3);
+  m.normalisation.scale = r.number(r.member(norm, "scale", "normalisation.scale"), "normalisation.scale");
+  const Eigen::Index M = m.canonical.rows();
+  m.w_mean = r.vector(get("w_mean"), "w_mean", 3 * M);
+  const json& basis = r.array(get("w_basis"), "w_basis");
+  if (basis.empty()) fail("w_basis", "has no columns");
+  m.w_basis.resize(3 * M, static_cast<Eigen::Index>(basis.size()));
+  for (std::size_t k = 0; k < basis.size(); ++k)
+    m.w_basis.col(static_cast<Eigen::Index>(k)) = r.vector(basis[k], "w_basis[" + str(k) + "]", 3 * M);
+  const Eigen::Index q = m.w_basis.cols();
+  m.latent_variances = r.vector(get("latent_variances"), "latent_variances", q);
+  m.explained_ratio = r.vector(get("explained_ratio"), "explained_ratio", q);
+  m.training_latents = r.rows(get("training_latents"), "training_latents", q);
+  m.regression_offset = r.vector(get("regression_offset"), "regression_offset", kDescriptorSize);
+  m.regression_matrix = r.rows(get("regression_matrix"), "regression_matrix", q);
+  const json& grasps = r.array(get("canonical_grasps"), "canonical_grasps");
+  for (std::size_t i = 0; i < grasps.size(); ++i) {
+    const std::string f = "canonical_grasps[" + str(i) + "]";
+    if (i < m.training_instances.size()) {
+      const std::string who = r.string(r.member(grasps[i], "instance", f + ".instance"), f + ".instance");
+      if (who != m.training_instances[i])
+        fail(f + ".instance", "is '" + who + "', expected '" + m.training_instances[i] + "' (training_instances order)");
+    }
+    ControlPoses c;
+    c.left_pregrasp = r.pose(r.member(grasps[i], "left_pregrasp", f + ".left_pregrasp"), f + ".left_pregrasp");
+    c.left_grasp = r.pose(r.member(grasps[i], "left_grasp", f + ".left_grasp"), f + ".left_grasp");
+    c.right_pregrasp = r.pose(r.member(grasps[i], "right_pregrasp", f + ".right_pregrasp"), f + ".right_pregrasp");
+    c.right_grasp = r.pose(r.member(grasps[i], "right_grasp", f + ".right_grasp"), f + ".right_grasp");
+    m.canonical_grasps.push_back(c);
+  }
+  checkModel(m, fail);  // the cross-field consistency (counts, orthonormality, rotations)
+  return m;
+}
+
+}  // namespace dualpick::shape

@@ -1,0 +1,254 @@
+// dualpick bench grasp-transfer: the RA-L protocol for category-level grasp transfer. Leave-two-
+// out cross-validation over the training split (each fold trains a shape space on the other
+// instances), every held-out instance fully observed and as one simulated Kinect v2 view with
+// noise, the initial pose's yaw perturbed uniformly by +-yaw_noise (D6.4 §4.2); then the test
+// split against a model of the whole training split. Baseline in the same run: plain non-rigid
+// CPD of the canonical cloud to the observed view, the canonical instance's grasp warped by
+// that field. Errors per case: the worst of the four control poses (both hands' pre-grasp and
+// grasp) against the instance's ground truth, and the chamfer distance of the reconstruction.
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/training_clouds.h"
+#include "dualpick/core/shape/gaussian_kernel.h"
+#include "dualpick/core/shape/registration.h"
+#include "dualpick/core/shape/shape_space.h"
+#include "dualpick/sim/partial_cloud.h"
+
+namespace dualpick::eval {
+namespace {
+
+Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  return M;
+}
+
+Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P) {
+  return (P * T.linear().transpose()).rowwise() + T.translation().transpose();
+}
+
+shape::ControlPoses groundTruth(const objects::ObjectInstance& o) {
+  return {o.left.T_object_pregrasp, o.left.T_object_grasp, o.right.T_object_pregrasp, o.right.T_object_grasp};
+}
+
+shape::ControlPoses moved(const Eigen::Isometry3d& T, const shape::ControlPoses& p) {
+  return {T * p.left_pregrasp, T * p.left_grasp, T * p.right_pregrasp, T * p.right_grasp};
+}
+
+// Worst position and rotation error over the four control poses.
+std::pair<double, double> poseErrors(const shape::ControlPoses& a, const shape::ControlPoses& b) {
+  double dp = 0.0, dr = 0.0;
+  const std::pair<const Eigen::Isometry3d*, const Eigen::Isometry3d*> pairs[] = {
+      {&a.left_pregrasp, &b.left_pregrasp}, {&a.left_grasp, &b.left_grasp},
+      {&a.right_pregrasp, &b.right_pregrasp}, {&a.right_grasp, &b.right_grasp}};
+  for (const auto& [x, y] : pairs) {
+    dp = std::max(dp, (x->translation() - y->translation()).norm());
+    dr = std::max(dr, Eigen::AngleAxisd(x->linear().transpose() * y->linear()).angle());
+  }
+  return {dp, dr};
+}
+
+// Symmetric mean nearest-neighbour distance.
+double chamfer(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  const Eigen::MatrixXd D2 = shape::squaredDistances(A, B);
+  return 0.5 * (D2.rowwise().minCoeff().cwiseSqrt().mean() + D2.colwise().minCoeff().cwiseSqrt().mean());
+}
+
+struct Case {
+  std::string group, instance;
+  double time_s = 0.0, error_m = 0.0, error_rad = 0.0, chamfer_m = 0.0;
+  std::string status;
+};
+
+struct Observation {
+  Eigen::MatrixXd full_base, partial_base;
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // true (settled)
+};
+
+struct Args {
+  std::string category = "watering_can", json;
+  double yaw_noise = 0.2;
+  unsigned seed = 1;
+  int folds = 0;  // 0: all leave-two-out folds
+  bool baseline = true;
+};
+
+Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& full_object, double yaw, unsigned seed) {
+  sim::PartialCloudOptions po;
+  po.yaw = yaw;
+  po.sim.kinect_noise.seed = seed;
+  const sim::PartialCloud view = sim::partialCloud(o, po);
+  if (view.status != sim::PartialCloudStatus::kOk)
+    throw std::runtime_error("bench grasp-transfer: Kinect view of '" + o.name + "': " + view.reason);
+  Observation obs;
+  obs.T_base_object = view.T_base_object;
+  obs.full_base = transformed(view.T_base_object, full_object);
+  obs.partial_base = transformed(view.T_base_object, toMatrix(view.points_object));
+  return obs;
+}
+
+void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance& o, const Observation& obs,
+              double yaw_error, const std::string& prefix, bool baseline, std::vector<Case>& out) {
+  Eigen::Isometry3d T_initial = obs.T_base_object;
+  T_initial.linear() = T_initial.linear() * Eigen::AngleAxisd(yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const shape::ControlPoses truth = moved(obs.T_base_object, groundTruth(o));
+  for (const bool partial : {false, true}) {
+    const Eigen::MatrixXd& view = partial ? obs.partial_base : obs.full_base;
+    const shape::RegistrationResult r = shape::registerView(model, view, T_initial);
+    Case c;
+    c.group = prefix + (partial ? "partial" : "full");
+    c.instance = o.name;
+    c.status = r.ok() ? shape::toString(r.status) : r.reason;
+    c.time_s = r.seconds;
+    std::tie(c.error_m, c.error_rad) = poseErrors(r.grasp_base, truth);
+    c.chamfer_m = chamfer(r.shape_base, obs.full_base);
+    out.push_back(c);
+  }
+  if (!baseline) return;
+  // Plain non-rigid CPD of the canonical cloud onto the partial view (initial object frame).
+  const Eigen::MatrixXd observed_object = transformed(T_initial.inverse(), obs.partial_base);
+  const shape::NonRigidCpdResult cpd = shape::nonRigidCpd(observed_object, model.canonical);
+  Case c;
+  c.group = prefix + "baseline_cpd_partial";
+  c.instance = o.name;
+  c.status = cpd.ok() ? shape::toString(cpd.status) : cpd.reason;
+  c.time_s = cpd.seconds;
+  if (cpd.ok()) {
+    const auto it = std::find(model.training_instances.begin(), model.training_instances.end(), model.canonical_instance);
+    const shape::ControlPoses& g = model.canonical_grasps[static_cast<size_t>(it - model.training_instances.begin())];
+    const shape::ControlPoses warped = {cpd.field.warpPose(g.left_pregrasp), cpd.field.warpPose(g.left_grasp),
+                                        cpd.field.warpPose(g.right_pregrasp), cpd.field.warpPose(g.right_grasp)};
+    std::tie(c.error_m, c.error_rad) = poseErrors(moved(T_initial, warped), truth);
+    c.chamfer_m = chamfer(transformed(T_initial, cpd.moved), obs.full_base);
+  } else {
+    c.error_m = c.error_rad = c.chamfer_m = std::nan("");
+  }
+  out.push_back(c);
+}
+
+nlohmann::json summarise(const std::vector<Case>& cases) {
+  std::map<std::string, std::vector<const Case*>> groups;
+  for (const auto& c : cases) groups[c.group].push_back(&c);
+  nlohmann::json s = nlohmann::json::object();
+  for (const auto& [name, list] : groups) {
+    std::vector<double> t, em, er, ch;
+    int within = 0;
+    for (const Case* c : list) {
+      t.push_back(c->time_s);
+      em.push_back(c->error_m);
+      er.push_back(c->error_rad);
+      ch.push_back(c->chamfer_m);
+      within += (c->error_m <= 0.01 && c->error_rad <= 0.1) ? 1 : 0;
+    }
+    s[name] = {{"n", list.size()},
+               {"time_s", {{"median", percentile(t, 0.5)}, {"p95", percentile(t, 0.95)}}},
+               {"control_pose_error_m", {{"median", percentile(em, 0.5)}, {"p90", percentile(em, 0.9)}}},
+               {"control_pose_error_rad", {{"median", percentile(er, 0.5)}, {"p90", percentile(er, 0.9)}}},
+               {"chamfer_m", {{"median", percentile(ch, 0.5)}}},
+               {"within_1cm_0.1rad", static_cast<double>(within) / static_cast<double>(list.size())}};
+  }
+  return s;
+}
+
+std::vector<shape::TrainingInstance> trainingSet(const std::vector<objects::ObjectInstance>& instances,
+                                                 const std::vector<Eigen::MatrixXd>& clouds,
+                                                 const std::vector<size_t>& indices) {
+  std::vector<shape::TrainingInstance> set;
+  for (const size_t i : indices) set.push_back({instances[i].name, clouds[i], groundTruth(instances[i])});
+  return set;
+}
+
+}  // namespace
+
+Runner setupBenchGraspTransfer(CLI::App& app) {
+  auto a = std::make_shared<Args>();
+  std::vector<std::string> names;
+  for (const auto& c : objects::categories()) names.push_back(c.name);
+  app.add_option("--category", a->category, "Object category")->check(CLI::IsMember(names));
+  app.add_option("--json", a->json, "Write cases and summary as JSON to this file");
+  app.add_option("--yaw-noise", a->yaw_noise, "rad, uniform noise on the initial yaw")->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", a->seed, "Seed of the yaw noise and the Kinect noise");
+  app.add_option("--folds", a->folds, "Cross-validation folds to run (0: all)")->check(CLI::NonNegativeNumber);
+  app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
+  return [a]() {
+    const auto& category = objects::category(a->category);
+    const objects::GenerateOptions gen;
+    const auto train = objects::generateSplit(category, gen, objects::Split::kTrain);
+    const auto test = objects::generateSplit(category, gen, objects::Split::kTest);
+    auto fullClouds = [](const std::vector<objects::ObjectInstance>& list) {
+      std::vector<Eigen::MatrixXd> out;
+      for (const auto& o : list) out.push_back(toMatrix(objects::fullCloud(o.surface)));
+      return out;
+    };
+    const auto train_clouds = fullClouds(train), test_clouds = fullClouds(test);
+    std::mt19937 rng(a->seed);
+    std::uniform_real_distribution<double> yaw_error(-a->yaw_noise, a->yaw_noise);
+    const double yaws[] = {0.25, 0.0, -0.25};  // the object's yaw on the table, cycled
+    int view_index = 0;
+    std::vector<Case> cases;
+    nlohmann::json training = nlohmann::json::array();
+
+    auto run = [&](const std::vector<size_t>& train_idx, const std::vector<objects::ObjectInstance>& held,
+                   const std::vector<Eigen::MatrixXd>& held_clouds, const std::vector<size_t>& held_idx,
+                   const std::string& prefix) {
+      const shape::TrainResult tr = shape::trainShapeSpace(a->category, trainingSet(train, train_clouds, train_idx));
+      if (!tr.ok()) throw std::runtime_error("bench grasp-transfer: training failed: " + tr.reason);
+      training.push_back({{"held_out", nlohmann::json::array()}, {"seconds", tr.seconds},
+                          {"latent_dimension", tr.model.latentDimension()}});
+      for (const size_t i : held_idx) {
+        training.back()["held_out"].push_back(held[i].name);
+        const double yaw = yaws[view_index % 3];
+        const Observation obs = observe(held[i], held_clouds[i], yaw, a->seed + static_cast<unsigned>(view_index));
+        ++view_index;
+        evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, cases);
+        const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
+        spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad, chamfer {:.1f} mm", prefix,
+                     held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.chamfer_m);
+      }
+    };
+
+    const size_t n = train.size();
+    const size_t folds = a->folds > 0 ? std::min(static_cast<size_t>(a->folds), n / 2) : n / 2;
+    for (size_t f = 0; f < folds; ++f) {
+      std::vector<size_t> train_idx, held_idx = {2 * f, 2 * f + 1};
+      for (size_t i = 0; i < n; ++i)
+        if (i != 2 * f && i != 2 * f + 1) train_idx.push_back(i);
+      run(train_idx, train, train_clouds, held_idx, "");
+    }
+    std::vector<size_t> all(n), test_idx(test.size());
+    for (size_t i = 0; i < n; ++i) all[i] = i;
+    for (size_t i = 0; i < test.size(); ++i) test_idx[i] = i;
+    run(all, test, test_clouds, test_idx, "test_");
+
+    const nlohmann::json summary = summarise(cases);
+    std::printf("%-28s %4s %10s %10s %12s %12s %12s %12s %11s %8s\n", "group", "n", "median s", "p95 s", "pose mm med",
+                "pose mm p90", "pose rad med", "pose rad p90", "chamfer mm", "<=1cm");
+    for (const auto& [name, s] : summary.items()) {
+      std::printf("%-28s %4d %10.3f %10.3f %12.1f %12.1f %12.3f %12.3f %11.1f %7.0f%%\n", name.c_str(),
+                  s["n"].get<int>(), s["time_s"]["median"].get<double>(), s["time_s"]["p95"].get<double>(),
+                  1e3 * s["control_pose_error_m"]["median"].get<double>(), 1e3 * s["control_pose_error_m"]["p90"].get<double>(),
+                  s["control_pose_error_rad"]["median"].get<double>(), s["control_pose_error_rad"]["p90"].get<double>(),
+                  1e3 * s["chamfer_m"]["median"].get<double>(), 100.0 * s["within_1cm_0.1rad"].get<double>());
+    }
+    if (!a->json.empty()) {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& c : cases)
+        list.push_back({{"group", c.group}, {"instance", c.instance}, {"status", c.status}, {"time_s", c.time_s},
+                        {"control_pose_error_m", c.error_m}, {"control_pose_error_rad", c.error_rad},
+                        {"chamfer_m", c.chamfer_m}});
+      writeJson(a->json, {{"category", a->category}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
+                          {"training", training}, {"summary", summary}, {"cases", list}});
+    }
+    return 0;
+  };
+}
+
+}  // namespace dualpick::eval

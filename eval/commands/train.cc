@@ -1,0 +1,120 @@
+// dualpick train shape-space: trains a category's shape space (RA-L 2018, shape_space.h) on the
+// category's generated training split and writes the versioned model file.
+// Training data: objects::generateSplit(category, {seed}, kTrain), each instance's surface ray
+// cast into a full cloud (objects::fullCloud, default options: 42 views, 5 mm voxels), its
+// control poses from the instance's HandGrasp (object frame).
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/training_clouds.h"
+#include "dualpick/core/shape/shape_space.h"
+
+namespace dualpick::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o) {
+  shape::TrainingInstance t;
+  t.name = o.name;
+  const std::vector<Eigen::Vector3d> cloud = objects::fullCloud(o.surface);
+  t.cloud.resize(static_cast<Eigen::Index>(cloud.size()), 3);
+  for (std::size_t i = 0; i < cloud.size(); ++i) t.cloud.row(static_cast<Eigen::Index>(i)) = cloud[i].transpose();
+  t.grasp.left_pregrasp = o.left.T_object_pregrasp;
+  t.grasp.left_grasp = o.left.T_object_grasp;
+  t.grasp.right_pregrasp = o.right.T_object_pregrasp;
+  t.grasp.right_grasp = o.right.T_object_grasp;
+  return t;
+}
+
+Runner setupShapeSpace(CLI::App& app) {
+  struct Args {
+    std::string category, out;
+    objects::GenerateOptions generate;
+    shape::ShapeSpaceOptions options;
+  };
+  auto a = std::make_shared<Args>();
+  std::string names;
+  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  app.add_option("--category", a->category, names)->required();
+  app.add_option("--out", a->out, "Model file to write (JSON, e.g. models/shape_spaces/NAME.json)")->required();
+  app.add_option("--seed", a->generate.seed, "The family's seed of the training instances (as objects generate)");
+  app.add_option("--canonical-points", a->options.canonical_points, "Points of the down-sampled canonical cloud")
+      ->check(CLI::Range(4, 100000));
+
+  return [a]() {
+    const Clock::time_point start = Clock::now();
+    const objects::Category& category = objects::category(a->category);  // throws listing the names
+    const std::vector<objects::ObjectInstance> split =
+        objects::generateSplit(category, a->generate, objects::Split::kTrain);
+    std::vector<shape::TrainingInstance> data;
+    for (const auto& o : split) {
+      const Clock::time_point t0 = Clock::now();
+      data.push_back(trainingInstance(o));
+      spdlog::info("{}: full cloud {} points ({:.2f} s)", o.name, data.back().cloud.rows(),
+                   std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    const double data_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    a->options.progress = [&data](int i, const std::string& name, double seconds) {
+      if (seconds > 0.0)
+        spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, data.size(), name, seconds);
+      else
+        spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, data.size(), name);
+    };
+    const shape::TrainResult r = shape::trainShapeSpace(category.name, data, a->options);
+    if (!r.ok()) throw std::runtime_error("train shape-space: " + r.reason);
+    const shape::ShapeSpaceModel& m = r.model;
+
+    const std::filesystem::path parent = std::filesystem::path(a->out).parent_path();
+    if (!parent.empty()) makeDirectories(parent.string());
+    shape::saveShapeSpace(m, a->out);
+
+    double cpd_total = 0.0, cpd_max = 0.0, inverse_m = 0.0, inverse_rad = 0.0;
+    int cpd_count = 0;
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      if (r.cpd_seconds[i] > 0.0) {
+        cpd_total += r.cpd_seconds[i];
+        cpd_max = std::max(cpd_max, r.cpd_seconds[i]);
+        ++cpd_count;
+      }
+      inverse_m = std::max(inverse_m, r.inverse_error_m[i]);
+      inverse_rad = std::max(inverse_rad, r.inverse_error_rad[i]);
+    }
+    std::string ratios;
+    for (int k = 0; k < m.latentDimension(); ++k) ratios += fmt::format("{}{:.3f}", k ? " " : "", m.explained_ratio[k]);
+    spdlog::info("{}: {} training instances, canonical {} ({} points, beta {:.4f} m)", category.name, data.size(),
+                 m.canonical_instance, m.canonical.rows(), m.beta);
+    spdlog::info("latent dimension {}, explained variance {:.4f} (per component: {})", m.latentDimension(),
+                 m.explained_ratio.sum(), ratios);
+    spdlog::info("CPD per instance: mean {:.2f} s, max {:.2f} s; training {:.1f} s, with the clouds {:.1f} s",
+                 cpd_count ? cpd_total / cpd_count : 0.0, cpd_max, r.seconds, r.seconds + data_seconds);
+    spdlog::info("control poses into canonical space: warp(inverse) residual at most {:.2e} m, {:.2e} rad", inverse_m,
+                 inverse_rad);
+    spdlog::info("wrote {} ({} bytes)", a->out, std::filesystem::file_size(a->out));
+    return 0;
+  };
+}
+
+}  // namespace
+
+Runner setupTrain(CLI::App& app) {
+  app.require_subcommand(1);
+  auto runners = std::make_shared<std::map<CLI::App*, Runner>>();
+  CLI::App* sub = app.add_subcommand("shape-space", "Train a category's shape space (CPD, PCA-EM, grasp regression)");
+  (*runners)[sub] = setupShapeSpace(*sub);
+  return [runners]() {
+    for (const auto& [s, run] : *runners)
+      if (s->parsed()) return run();
+    return 1;
+  };
+}
+
+}  // namespace dualpick::eval
