@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -146,9 +147,12 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
       const Eigen::MatrixXd WJ = weight3.asDiagonal() * J;
       Eigen::MatrixXd H = (J.transpose() * WJ) / s.sigma2;
       Eigen::VectorXd g = (WJ.transpose() * e) / s.sigma2;
+      // The prior counts like latent_prior * Np observed points, so it keeps its weight as
+      // sigma shrinks (a fixed weight vanishes against the 1/sigma^2 data term).
+      const double prior = o.latent_prior * Np;
       for (int k = 0; k < q; ++k) {
-        H(nr + 3 + k, nr + 3 + k) += o.latent_prior * inv_var[k];
-        g[nr + 3 + k] -= o.latent_prior * inv_var[k] * s.x[k];
+        H(nr + 3 + k, nr + 3 + k) += prior * inv_var[k];
+        g[nr + 3 + k] -= prior * inv_var[k] * s.x[k];
       }
       const Eigen::VectorXd delta = H.ldlt().solve(g);
       if (!delta.allFinite()) break;
@@ -156,6 +160,12 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
       if (rot.norm() > 0.0) s.R = Eigen::AngleAxisd(rot.norm(), rot.normalized()).toRotationMatrix() * s.R;
       s.t += delta.segment<3>(nr);
       s.x += delta.tail(q);
+      // Inside the training distribution: the fields are only meaningful near it, and off the
+      // surface (the pre-grasps) an extrapolated field folds.
+      for (int k = 0; k < q; ++k) {
+        const double bound = o.max_latent_sigmas / std::sqrt(inv_var[k]);
+        s.x[k] = std::clamp(s.x[k], -bound, bound);
+      }
       Y = shape.at(s.x);
     }
     // sigma^2 as in CPD: the posterior-weighted mean squared residual.
@@ -191,6 +201,7 @@ std::string invalidInput(const ShapeSpaceModel& model, const Eigen::MatrixXd& ob
   if (o.yaw_starts.empty()) return "options: yaw_starts is empty";
   if (o.max_observed_points < 3) return "options: max_observed_points must be >= 3";
   if (!(o.selection_sigma > 0.0) || !(o.latent_prior >= 0.0)) return "options: selection_sigma > 0, latent_prior >= 0";
+  if (!(o.max_latent_sigmas > 0.0)) return "options: max_latent_sigmas must be > 0";
   return {};
 }
 

@@ -78,6 +78,7 @@ struct Args {
   double yaw_noise = 0.2;
   unsigned seed = 1;
   int folds = 0;  // 0: all leave-two-out folds
+  bool test_only = false;
   bool baseline = true;
 };
 
@@ -178,6 +179,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--seed", a->seed, "Seed of the yaw noise and the Kinect noise");
   app.add_option("--folds", a->folds, "Cross-validation folds to run (0: all)")->check(CLI::NonNegativeNumber);
   app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
+  app.add_flag("--test-only", a->test_only, "Only the test split (no cross-validation)");
   return [a]() {
     const auto& category = objects::category(a->category);
     const objects::GenerateOptions gen;
@@ -216,7 +218,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
     };
 
     const size_t n = train.size();
-    const size_t folds = a->folds > 0 ? std::min(static_cast<size_t>(a->folds), n / 2) : n / 2;
+    const size_t folds = a->test_only ? 0 : a->folds > 0 ? std::min(static_cast<size_t>(a->folds), n / 2) : n / 2;
     for (size_t f = 0; f < folds; ++f) {
       std::vector<size_t> train_idx, held_idx = {2 * f, 2 * f + 1};
       for (size_t i = 0; i < n; ++i)

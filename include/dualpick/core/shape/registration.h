@@ -38,7 +38,10 @@ struct RegistrationOptions {
   int screen_iterations = 10;  // every start runs this many; only the lowest-energy one goes on
   int gauss_newton_steps = 2;  // per M-step
   double tolerance = 1e-5;     // relative change of sigma^2 between iterations
-  double latent_prior = 1.0;   // weight of 1/2 sum x_k^2 / var_k (in units of the data term)
+  // Gaussian prior 1/2 w sum x_k^2 / var_k with w = latent_prior times the posterior mass (so it
+  // weighs like that many observed points at any sigma).
+  double latent_prior = 0.05;
+  double max_latent_sigmas = 3.0;  // |x_k| clamped to this many training standard deviations
   // Rotation: yaw about the initial pose's z (the table normal) only, or all three axes.
   bool yaw_only = true;
   std::vector<double> yaw_starts = {-0.35, 0.0, 0.35};  // rad, added to the initial yaw
