@@ -37,37 +37,8 @@ Termination limit(double seconds) {
   return t;
 }
 
-Eigen::Isometry3d palmPose(const DualArmProblem& p, const Eigen::VectorXd& theta, const std::string& link) {
-  Eigen::VectorXd q = p.fixed_q;
-  for (size_t i = 0; i < p.joints.size(); ++i)
-    q[robot().joints()[robot().jointIndex(p.joints[i])].q_index] = theta[static_cast<Eigen::Index>(i)];
-  return kinematics::linkPose(robot(), q, robot().linkIndex(link));
-}
 
-// Link-origin distance to a sphere, for the left palm only.
-class PalmSphere : public ObstacleDistance {
- public:
-  PalmSphere(Eigen::Vector3d c, double r) : c_(c), r_(r) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    const int palm = robot().linkIndex("left_hand_palm");
-    d[palm] = (T[palm].translation() - c_).norm() - r_;
-  }
-  Eigen::Vector3d c_;
-  double r_;
-};
 
-// A horizontal slab the left palm can never pass (infinite in x and y).
-class PalmSlab : public ObstacleDistance {
- public:
-  PalmSlab(double z, double half) : z_(z), half_(half) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    const int palm = robot().linkIndex("left_hand_palm");
-    d[palm] = std::abs(T[palm].translation().z() - z_) - half_;
-  }
-  double z_, half_;
-};
 
 // A valid answer: the common dense check passes, the keyframes and the timed trajectory run from
 // the start to the goal.
@@ -107,7 +78,7 @@ TEST(OmplRrtConnect, Table1WithoutClosure) {
 
 TEST(OmplRrtConnect, AvoidsASphereOnTheStraightPath) {
   auto p = test::table1Problem(robot(), false);
-  PalmSphere sphere(palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04);
+  test::PalmSphere sphere(robot(), test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04);
   p.obstacles = &sphere;
   PlanningOptions o;
   o.seed = 3;
@@ -145,7 +116,7 @@ TEST(OmplProjected, ClosureAroundASphereOnTheStraightPath) {
   // On the manifold's straight-ahead path (what simplification returns without the sphere).
   Eigen::VectorXd theta_mid = 0.5 * (p.start + p.goal);
   DualArmCosts(p).projectClosure(theta_mid, 20);
-  PalmSphere sphere(palmPose(p, theta_mid, "left_hand_palm").translation(), 0.03);
+  test::PalmSphere sphere(robot(), test::palmPose(p, theta_mid, "left_hand_palm").translation(), 0.03);
   p.obstacles = &sphere;
   std::vector<double> times;
   int solved = 0;
@@ -190,7 +161,7 @@ TEST(OmplPlanners, InvalidOptionsAndGoal) {
 
 TEST(OmplRrtConnect, SameSeedSameKeyframes) {
   auto p = test::table1Problem(robot(), false);
-  PalmSphere sphere(palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04);
+  test::PalmSphere sphere(robot(), test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04);
   p.obstacles = &sphere;
   PlanningOptions o;
   o.seed = 11;
@@ -210,9 +181,9 @@ TEST(OmplRrtConnect, SameSeedSameKeyframes) {
 
 TEST(OmplPlanners, BlockedProblemTimesOutOrIsCancelled) {
   auto p = test::table1Problem(robot(), false);
-  const double z0 = palmPose(p, p.start, "left_hand_palm").translation().z();
-  const double z1 = palmPose(p, p.goal, "left_hand_palm").translation().z();
-  PalmSlab slab(0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
+  const double z0 = test::palmPose(p, p.start, "left_hand_palm").translation().z();
+  const double z1 = test::palmPose(p, p.goal, "left_hand_palm").translation().z();
+  test::PalmSlab slab(robot(), 0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
   p.obstacles = &slab;
   constexpr double kTinyLimit = 0.2;  // s
   PlanResult r = solveOmplRrtConnect(p, {}, {}, limit(kTinyLimit));

@@ -153,16 +153,10 @@ TEST(StompNew, GoalBreakingTheClosureIsRejected) {
   EXPECT_NE(r.reason.find("closure"), std::string::npos) << r.reason;
 }
 
-Eigen::Isometry3d palmPose(const DualArmProblem& p, const Eigen::VectorXd& theta, const std::string& link) {
-  Eigen::VectorXd q = p.fixed_q;
-  for (size_t i = 0; i < p.joints.size(); ++i)
-    q[robot().joints()[robot().jointIndex(p.joints[i])].q_index] = theta[static_cast<Eigen::Index>(i)];
-  return kinematics::linkPose(robot(), q, robot().linkIndex(link));
-}
 
 TEST(StompNew, StartViolatingOrientationConstraintIsRejected) {
   auto p = test::table1Problem(robot(), false);
-  const Eigen::Matrix3d R = palmPose(p, p.start, "left_hand_palm").linear();
+  const Eigen::Matrix3d R = test::palmPose(p, p.start, "left_hand_palm").linear();
   // Palm normal must point along -x of its start direction: violated at the start.
   p.orientation.push_back({"left_hand_palm", Eigen::Vector3d::UnitX(), -R.col(0), 0.1});
   const PlanResult r = solveStompNew(p, {}, {});
@@ -170,34 +164,11 @@ TEST(StompNew, StartViolatingOrientationConstraintIsRejected) {
   EXPECT_NE(r.reason.find("orientation"), std::string::npos) << r.reason;
 }
 
-// Link-origin distance to a sphere, for the left palm only.
-class PalmSphere : public ObstacleDistance {
- public:
-  PalmSphere(Eigen::Vector3d c, double r) : c_(c), r_(r) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    const int palm = robot().linkIndex("left_hand_palm");
-    d[palm] = (T[palm].translation() - c_).norm() - r_;
-  }
-  Eigen::Vector3d c_;
-  double r_;
-};
 
-// A horizontal slab the left palm can never pass (infinite in x and y).
-class PalmSlab : public ObstacleDistance {
- public:
-  PalmSlab(double z, double half) : z_(z), half_(half) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    const int palm = robot().linkIndex("left_hand_palm");
-    d[palm] = std::abs(T[palm].translation().z() - z_) - half_;
-  }
-  double z_, half_;
-};
 
 TEST(StompNew, StartInsideObstacleIsRejected) {
   auto p = test::table1Problem(robot(), false);
-  PalmSphere sphere(palmPose(p, p.start, "left_hand_palm").translation(), 0.05);
+  test::PalmSphere sphere(robot(), test::palmPose(p, p.start, "left_hand_palm").translation(), 0.05);
   p.obstacles = &sphere;
   const PlanResult r = solveStompNew(p, {}, {});
   EXPECT_EQ(r.status, PlannerStatus::kInvalidStart);
@@ -206,8 +177,8 @@ TEST(StompNew, StartInsideObstacleIsRejected) {
 
 TEST(StompNew, AvoidsASphereOnTheStraightPath) {
   auto p = test::table1Problem(robot(), false);
-  const Eigen::Vector3d mid = palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
-  PalmSphere sphere(mid, 0.04);
+  const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
+  test::PalmSphere sphere(robot(), mid, 0.04);
   p.obstacles = &sphere;
   int solved = 0;
   constexpr int kObstacleSeeds = 10;
@@ -229,9 +200,9 @@ TEST(StompNew, AvoidsASphereOnTheStraightPath) {
 
 TEST(StompNew, TimeLimitGivesTimeout) {
   auto p = test::table1Problem(robot(), false);
-  const double z0 = palmPose(p, p.start, "left_hand_palm").translation().z();
-  const double z1 = palmPose(p, p.goal, "left_hand_palm").translation().z();
-  PalmSlab slab(0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
+  const double z0 = test::palmPose(p, p.start, "left_hand_palm").translation().z();
+  const double z1 = test::palmPose(p, p.goal, "left_hand_palm").translation().z();
+  test::PalmSlab slab(robot(), 0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
   p.obstacles = &slab;
   PlanningOptions o;
   Termination t{0.2, 1 << 30, nullptr};
@@ -268,8 +239,8 @@ TEST(StompNew, ClosureAroundASphereOnTheStraightPath) {
   // On the path the initial (projected) trajectory takes, so the optimiser has to work.
   Eigen::VectorXd theta_mid = 0.5 * (p.start + p.goal);
   DualArmCosts(p).projectClosure(theta_mid, 20);
-  const Eigen::Vector3d mid = palmPose(p, theta_mid, "left_hand_palm").translation();
-  PalmSphere sphere(mid, 0.03);
+  const Eigen::Vector3d mid = test::palmPose(p, theta_mid, "left_hand_palm").translation();
+  test::PalmSphere sphere(robot(), mid, 0.03);
   p.obstacles = &sphere;
   int solved = 0;
   constexpr int kObstacleSeeds = 10;

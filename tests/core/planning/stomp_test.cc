@@ -35,26 +35,8 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-Eigen::Vector3d palmPosition(const DualArmProblem& p, const Eigen::VectorXd& theta) {
-  Eigen::VectorXd q = p.fixed_q;
-  for (size_t i = 0; i < p.joints.size(); ++i)
-    q[robot().joints()[robot().jointIndex(p.joints[i])].q_index] = theta[static_cast<Eigen::Index>(i)];
-  return kinematics::linkPose(robot(), q, robot().linkIndex("left_hand_palm")).translation();
-}
-
-// Link-origin distance to a sphere, for the left palm only: on the straight path, so that the
-// optimiser has to work (table1 alone is solved by the initial linear interpolation).
-class PalmSphere : public ObstacleDistance {
- public:
-  PalmSphere(Eigen::Vector3d c, double r) : c_(c), r_(r) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    const int palm = robot().linkIndex("left_hand_palm");
-    d[palm] = (T[palm].translation() - c_).norm() - r_;
-  }
-  Eigen::Vector3d c_;
-  double r_;
-};
+// A sphere on the palm's straight path, so that the optimiser has to work (table1 alone is
+// solved by the initial linear interpolation).
 constexpr double kSphereRadius = 0.12;  // m; the palm starts and ends 0.15 m from its middle
 
 // Every valid answer: ends at start and goal, passes the common dense check.
@@ -93,7 +75,7 @@ TEST(Stomp, Table1WithoutClosureSolvedForMostSeeds) {
 
 TEST(Stomp, Table1AroundASphereOnTheStraightPath) {
   auto p = test::table1Problem(robot(), false);
-  PalmSphere sphere(palmPosition(p, 0.5 * (p.start + p.goal)), kSphereRadius);
+  test::PalmSphere sphere(robot(), test::palmPose(p, 0.5 * (p.start + p.goal)).translation(), kSphereRadius);
   p.obstacles = &sphere;
   std::vector<double> times;
   std::vector<int> iterations;
@@ -199,7 +181,7 @@ TEST(Stomp, NoiseCovarianceIsScaledInverseControlMatrix) {
 
 TEST(Stomp, SameSeedSameResult) {
   auto p = test::table1Problem(robot(), false);
-  PalmSphere sphere(palmPosition(p, 0.5 * (p.start + p.goal)), kSphereRadius);
+  test::PalmSphere sphere(robot(), test::palmPose(p, 0.5 * (p.start + p.goal)).translation(), kSphereRadius);
   p.obstacles = &sphere;
   PlanningOptions o;
   o.seed = 11;

@@ -1,9 +1,13 @@
 // The `table1` problem of DESIGN.md (both hands 0.40 m apart in front of the chest, palms
-// facing, lifted 0.30 m), shared by the planning tests.
+// facing, lifted 0.30 m) and the toy obstacles the planning tests put on its path.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+#include <vector>
 
+#include "dualpick/core/kinematics/forward_kinematics.h"
 #include "dualpick/core/planning/problem.h"
 
 namespace dualpick::test {
@@ -21,5 +25,46 @@ inline planning::DualArmProblem table1Problem(const kinematics::RobotModel& mode
   p.closure = closure;
   return p;
 }
+
+// Pose of `link` at the planned joints theta (the problem's fixed_q elsewhere).
+inline Eigen::Isometry3d palmPose(const planning::DualArmProblem& p, const Eigen::VectorXd& theta,
+                                  const std::string& link = "left_hand_palm") {
+  const auto& model = *p.model;
+  Eigen::VectorXd q = p.fixed_q;
+  for (size_t i = 0; i < p.joints.size(); ++i)
+    q[model.joints()[model.jointIndex(p.joints[i])].q_index] = theta[static_cast<Eigen::Index>(i)];
+  return kinematics::linkPose(model, q, model.linkIndex(link));
+}
+
+// Link-origin distance to a sphere, for the left palm only.
+class PalmSphere : public planning::ObstacleDistance {
+ public:
+  PalmSphere(const kinematics::RobotModel& model, Eigen::Vector3d c, double r)
+      : palm_(model.linkIndex("left_hand_palm")), c_(std::move(c)), r_(r) {}
+  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
+    d.assign(T.size(), 1.0);
+    d[palm_] = (T[palm_].translation() - c_).norm() - r_;
+  }
+
+ private:
+  int palm_;
+  Eigen::Vector3d c_;
+  double r_;
+};
+
+// A horizontal slab the left palm can never pass (infinite in x and y).
+class PalmSlab : public planning::ObstacleDistance {
+ public:
+  PalmSlab(const kinematics::RobotModel& model, double z, double half)
+      : palm_(model.linkIndex("left_hand_palm")), z_(z), half_(half) {}
+  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
+    d.assign(T.size(), 1.0);
+    d[palm_] = std::abs(T[palm_].translation().z() - z_) - half_;
+  }
+
+ private:
+  int palm_;
+  double z_, half_;
+};
 
 }  // namespace dualpick::test
