@@ -43,13 +43,16 @@ shape::ControlPoses moved(const Eigen::Isometry3d& T, const shape::ControlPoses&
   return {T * p.left_pregrasp, T * p.left_grasp, T * p.right_pregrasp, T * p.right_grasp};
 }
 
-// Worst position and rotation error over the four control poses.
-std::pair<double, double> poseErrors(const shape::ControlPoses& a, const shape::ControlPoses& b) {
+// Worst position and rotation error over the four control poses (or over the two grasps only:
+// on the surface, where the field is fitted, unlike the pre-grasps ~10 cm off it).
+std::pair<double, double> poseErrors(const shape::ControlPoses& a, const shape::ControlPoses& b,
+                                     bool grasps_only = false) {
   double dp = 0.0, dr = 0.0;
   const std::pair<const Eigen::Isometry3d*, const Eigen::Isometry3d*> pairs[] = {
-      {&a.left_pregrasp, &b.left_pregrasp}, {&a.left_grasp, &b.left_grasp},
-      {&a.right_pregrasp, &b.right_pregrasp}, {&a.right_grasp, &b.right_grasp}};
-  for (const auto& [x, y] : pairs) {
+      {&a.left_grasp, &b.left_grasp}, {&a.right_grasp, &b.right_grasp},
+      {&a.left_pregrasp, &b.left_pregrasp}, {&a.right_pregrasp, &b.right_pregrasp}};
+  for (int k = 0; k < (grasps_only ? 2 : 4); ++k) {
+    const auto& [x, y] = pairs[k];
     dp = std::max(dp, (x->translation() - y->translation()).norm());
     dr = std::max(dr, Eigen::AngleAxisd(x->linear().transpose() * y->linear()).angle());
   }
@@ -65,6 +68,7 @@ double chamfer(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
 struct Case {
   std::string group, instance;
   double time_s = 0.0, error_m = 0.0, error_rad = 0.0, chamfer_m = 0.0;
+  double grasp_error_m = 0.0, grasp_error_rad = 0.0;  // the two grasps only
   std::string status;
 };
 
@@ -110,6 +114,7 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     c.status = r.ok() ? shape::toString(r.status) : r.reason;
     c.time_s = r.seconds;
     std::tie(c.error_m, c.error_rad) = poseErrors(r.grasp_base, truth);
+    std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(r.grasp_base, truth, true);
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
     out.push_back(c);
   }
@@ -128,9 +133,10 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     const shape::ControlPoses warped = {cpd.field.warpPose(g.left_pregrasp), cpd.field.warpPose(g.left_grasp),
                                         cpd.field.warpPose(g.right_pregrasp), cpd.field.warpPose(g.right_grasp)};
     std::tie(c.error_m, c.error_rad) = poseErrors(moved(T_initial, warped), truth);
+    std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(moved(T_initial, warped), truth, true);
     c.chamfer_m = chamfer(transformed(T_initial, cpd.moved), obs.full_base);
   } else {
-    c.error_m = c.error_rad = c.chamfer_m = std::nan("");
+    c.error_m = c.error_rad = c.chamfer_m = c.grasp_error_m = c.grasp_error_rad = std::nan("");
   }
   out.push_back(c);
 }
@@ -140,13 +146,15 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
   for (const auto& c : cases) groups[c.group].push_back(&c);
   nlohmann::json s = nlohmann::json::object();
   for (const auto& [name, list] : groups) {
-    std::vector<double> t, em, er, ch;
+    std::vector<double> t, em, er, ch, gm, gr;
     int within = 0;
     for (const Case* c : list) {
       t.push_back(c->time_s);
       em.push_back(c->error_m);
       er.push_back(c->error_rad);
       ch.push_back(c->chamfer_m);
+      gm.push_back(c->grasp_error_m);
+      gr.push_back(c->grasp_error_rad);
       within += (c->error_m <= 0.01 && c->error_rad <= 0.1) ? 1 : 0;
     }
     s[name] = {{"n", list.size()},
@@ -154,6 +162,8 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
                {"control_pose_error_m", {{"median", percentile(em, 0.5)}, {"p90", percentile(em, 0.9)}}},
                {"control_pose_error_rad", {{"median", percentile(er, 0.5)}, {"p90", percentile(er, 0.9)}}},
                {"chamfer_m", {{"median", percentile(ch, 0.5)}}},
+               {"grasp_only_error_m", {{"median", percentile(gm, 0.5)}, {"p90", percentile(gm, 0.9)}}},
+               {"grasp_only_error_rad", {{"median", percentile(gr, 0.5)}, {"p90", percentile(gr, 0.9)}}},
                {"within_1cm_0.1rad", static_cast<double>(within) / static_cast<double>(list.size())}};
   }
   return s;
@@ -231,21 +241,23 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
     run(all, test, test_clouds, test_idx, "test_");
 
     const nlohmann::json summary = summarise(cases);
-    std::printf("%-28s %4s %10s %10s %12s %12s %12s %12s %11s %8s\n", "group", "n", "median s", "p95 s", "pose mm med",
-                "pose mm p90", "pose rad med", "pose rad p90", "chamfer mm", "<=1cm");
+    std::printf("%-28s %4s %10s %10s %12s %12s %12s %12s %11s %8s %14s\n", "group", "n", "median s", "p95 s", "pose mm med",
+                "pose mm p90", "pose rad med", "pose rad p90", "chamfer mm", "<=1cm", "grasps mm/rad");
     for (const auto& [name, s] : summary.items()) {
-      std::printf("%-28s %4d %10.3f %10.3f %12.1f %12.1f %12.3f %12.3f %11.1f %7.0f%%\n", name.c_str(),
+      std::printf("%-28s %4d %10.3f %10.3f %12.1f %12.1f %12.3f %12.3f %11.1f %7.0f%% %7.1f/%.3f\n", name.c_str(),
                   s["n"].get<int>(), s["time_s"]["median"].get<double>(), s["time_s"]["p95"].get<double>(),
                   1e3 * s["control_pose_error_m"]["median"].get<double>(), 1e3 * s["control_pose_error_m"]["p90"].get<double>(),
                   s["control_pose_error_rad"]["median"].get<double>(), s["control_pose_error_rad"]["p90"].get<double>(),
-                  1e3 * s["chamfer_m"]["median"].get<double>(), 100.0 * s["within_1cm_0.1rad"].get<double>());
+                  1e3 * s["chamfer_m"]["median"].get<double>(), 100.0 * s["within_1cm_0.1rad"].get<double>(),
+                  1e3 * s["grasp_only_error_m"]["median"].get<double>(), s["grasp_only_error_rad"]["median"].get<double>());
     }
     if (!a->json.empty()) {
       nlohmann::json list = nlohmann::json::array();
       for (const auto& c : cases)
         list.push_back({{"group", c.group}, {"instance", c.instance}, {"status", c.status}, {"time_s", c.time_s},
                         {"control_pose_error_m", c.error_m}, {"control_pose_error_rad", c.error_rad},
-                        {"chamfer_m", c.chamfer_m}});
+                        {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
+                        {"grasp_only_error_rad", c.grasp_error_rad}});
       writeJson(a->json, {{"category", a->category}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
                           {"training", training}, {"summary", summary}, {"cases", list}});
     }
