@@ -210,4 +210,8 @@ Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius) {
   return right_hand ? Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.095) : Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
 }
 
+Eigen::Vector3d graspAnchor(const HandGrasp& grasp, bool right_hand) {
+  return grasp.T_object_grasp * barCentreInPalm(right_hand, 0.0);
+}
+
 }  // namespace dualpick::objects

@@ -154,4 +154,23 @@ Eigen::Isometry3d DeformationField::inverseWarpPose(const Eigen::Isometry3d& pos
   return poseFromStencil(inverseWarpPoints(poseStencil(pose, axis_length), options), axis_length);
 }
 
+Eigen::Matrix3d DeformationField::localRotation(const Eigen::Vector3d& z, double radius) const {
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument("DeformationField::localRotation: radius must be positive, got " + std::to_string(radius));
+  if (empty()) return Eigen::Matrix3d::Identity();
+  const Eigen::VectorXd d2 = (points_.rowwise() - z.transpose()).rowwise().squaredNorm();
+  // Weights relative to the nearest point, so a z far from the template still has some.
+  const Eigen::VectorXd w = (-(d2.array() - d2.minCoeff()) / (2.0 * radius * radius)).exp().matrix();
+  const double total = w.sum();
+  const Eigen::RowVector3d a_mean = (w.transpose() * points_) / total;
+  const Eigen::RowVector3d b_mean = (w.transpose() * warped_template_) / total;
+  const Eigen::MatrixXd A = points_.rowwise() - a_mean;
+  const Eigen::MatrixXd B = warped_template_.rowwise() - b_mean;
+  const Eigen::Matrix3d H = B.transpose() * w.asDiagonal() * A;  // sum w b a^T: R maps a to b
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU();
+  if ((U * svd.matrixV().transpose()).determinant() < 0.0) U.col(2) *= -1.0;
+  return U * svd.matrixV().transpose();
+}
+
 }  // namespace dualpick::shape

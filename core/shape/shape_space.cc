@@ -9,7 +9,8 @@ namespace dualpick::shape {
 namespace {
 
 constexpr int kPoseValues = 9;  // translation, x axis, z axis
-constexpr int kDescriptorSize = 4 * kPoseValues;
+constexpr int kOffsetsAt = 4 * kPoseValues;
+static_assert(kOffsetsAt + 12 == kGraspDescriptorSize, "four poses and four offsets");
 
 Eigen::Matrix3d nearestRotation(const Eigen::Matrix3d& A) {
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -45,20 +46,63 @@ Eigen::MatrixXd unflatten(const Eigen::VectorXd& w) {
 
 }  // namespace
 
-Eigen::VectorXd toDescriptor(const ControlPoses& p) {
-  Eigen::VectorXd d(kDescriptorSize);
-  putPose(p.left_pregrasp, d, 0);
-  putPose(p.left_grasp, d, kPoseValues);
-  putPose(p.right_pregrasp, d, 2 * kPoseValues);
-  putPose(p.right_grasp, d, 3 * kPoseValues);
+AnchoredGrasp anchorGrasp(const ControlPoses& hands, const Eigen::Vector3d& left_anchor,
+                          const Eigen::Vector3d& right_anchor) {
+  AnchoredGrasp g;
+  const Eigen::Isometry3d* in[4] = {&hands.left_pregrasp, &hands.left_grasp, &hands.right_pregrasp, &hands.right_grasp};
+  Eigen::Isometry3d* out[4] = {&g.anchors.left_pregrasp, &g.anchors.left_grasp, &g.anchors.right_pregrasp,
+                               &g.anchors.right_grasp};
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d& a = k < 2 ? left_anchor : right_anchor;
+    *out[k] = *in[k];
+    out[k]->translation() = a;
+    g.anchor_in_hand[static_cast<std::size_t>(k)] = in[k]->inverse() * a;
+  }
+  return g;
+}
+
+ControlPoses handPoses(const AnchoredGrasp& g) {
+  auto hand = [&](const Eigen::Isometry3d& anchor, int k) {
+    Eigen::Isometry3d T = anchor;
+    T.translation() -= anchor.linear() * g.anchor_in_hand[static_cast<std::size_t>(k)];
+    return T;
+  };
+  return {hand(g.anchors.left_pregrasp, 0), hand(g.anchors.left_grasp, 1), hand(g.anchors.right_pregrasp, 2),
+          hand(g.anchors.right_grasp, 3)};
+}
+
+AnchoredGrasp warpGrasp(const DeformationField& f, const AnchoredGrasp& g, double rotation_radius, double h) {
+  auto warp = [&](const Eigen::Isometry3d& T) {
+    if (rotation_radius <= 0.0) return f.warpPose(T, h);
+    Eigen::Isometry3d W = T;
+    W.translation() = f.warp(T.translation());
+    W.linear() = f.localRotation(T.translation(), rotation_radius) * T.linear();
+    return W;
+  };
+  AnchoredGrasp w = g;
+  w.anchors = {warp(g.anchors.left_pregrasp), warp(g.anchors.left_grasp), warp(g.anchors.right_pregrasp),
+               warp(g.anchors.right_grasp)};
+  return w;
+}
+
+Eigen::VectorXd toDescriptor(const AnchoredGrasp& g) {
+  Eigen::VectorXd d(kGraspDescriptorSize);
+  putPose(g.anchors.left_pregrasp, d, 0);
+  putPose(g.anchors.left_grasp, d, kPoseValues);
+  putPose(g.anchors.right_pregrasp, d, 2 * kPoseValues);
+  putPose(g.anchors.right_grasp, d, 3 * kPoseValues);
+  for (int k = 0; k < 4; ++k) d.segment<3>(kOffsetsAt + 3 * k) = g.anchor_in_hand[static_cast<std::size_t>(k)];
   return d;
 }
 
-ControlPoses fromDescriptor(const Eigen::VectorXd& d) {
-  if (d.size() != kDescriptorSize)
+AnchoredGrasp fromDescriptor(const Eigen::VectorXd& d) {
+  if (d.size() != kGraspDescriptorSize)
     throw std::invalid_argument("fromDescriptor: descriptor has " + std::to_string(d.size()) + " values, expected " +
-                                std::to_string(kDescriptorSize));
-  return {getPose(d, 0), getPose(d, kPoseValues), getPose(d, 2 * kPoseValues), getPose(d, 3 * kPoseValues)};
+                                std::to_string(kGraspDescriptorSize));
+  AnchoredGrasp g;
+  g.anchors = {getPose(d, 0), getPose(d, kPoseValues), getPose(d, 2 * kPoseValues), getPose(d, 3 * kPoseValues)};
+  for (int k = 0; k < 4; ++k) g.anchor_in_hand[static_cast<std::size_t>(k)] = d.segment<3>(kOffsetsAt + 3 * k);
+  return g;
 }
 
 Eigen::MatrixXd ShapeSpaceModel::weights(const Eigen::VectorXd& x) const {
@@ -72,7 +116,7 @@ DeformationField ShapeSpaceModel::field(const Eigen::VectorXd& x) const { return
 
 Eigen::MatrixXd ShapeSpaceModel::shape(const Eigen::VectorXd& x) const { return field(x).warpedTemplate(); }
 
-ControlPoses ShapeSpaceModel::canonicalGrasp(const Eigen::VectorXd& x) const {
+AnchoredGrasp ShapeSpaceModel::canonicalGrasp(const Eigen::VectorXd& x) const {
   if (x.size() != latentDimension())
     throw std::invalid_argument("ShapeSpaceModel::canonicalGrasp: latent has " + std::to_string(x.size()) +
                                 " values, the model " + std::to_string(latentDimension()));
@@ -80,10 +124,7 @@ ControlPoses ShapeSpaceModel::canonicalGrasp(const Eigen::VectorXd& x) const {
 }
 
 ControlPoses ShapeSpaceModel::transferGrasp(const Eigen::VectorXd& x, double axis_length) const {
-  const DeformationField f = field(x);
-  const ControlPoses c = canonicalGrasp(x);
-  return {f.warpPose(c.left_pregrasp, axis_length), f.warpPose(c.left_grasp, axis_length),
-          f.warpPose(c.right_pregrasp, axis_length), f.warpPose(c.right_grasp, axis_length)};
+  return handPoses(warpGrasp(field(x), canonicalGrasp(x), rotation_radius, axis_length));
 }
 
 }  // namespace dualpick::shape

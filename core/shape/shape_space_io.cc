@@ -1,15 +1,17 @@
-// The shape-space file: versioned JSON (format "dualpick-shape-space", version 1).
+// The shape-space file: versioned JSON (format "dualpick-shape-space", version 2).
 //
 // Layout (top-level keys in this order; each row of a matrix on its own line):
 //   format, version, category, canonical_instance, training_instances (n names),
-//   canonical: M rows [x, y, z] (m, object frame), beta (m),
+//   canonical: M rows [x, y, z] (m, object frame), beta (m), rotation_radius (m),
 //   normalisation: {"mean": [x, y, z], "scale": s},
 //   w_mean: 3M values (row-major x y z per canonical point),
 //   w_basis: q COLUMNS, each a list of 3M values (column k = principal axis k),
 //   latent_variances: q, explained_ratio: q, training_latents: n rows of q,
-//   regression_offset: 36, regression_matrix: 36 rows of q (descriptor = offset + matrix x),
+//   regression_offset: 48, regression_matrix: 48 rows of q (descriptor = offset + matrix x),
 //   canonical_grasps: n objects {"instance", "left_pregrasp", "left_grasp", "right_pregrasp",
-//     "right_grasp"}, each pose {"translation": [x, y, z], "rotation": 3 rows of 3}.
+//     "right_grasp"}, each an anchored pose {"translation": [x, y, z], "rotation": 3 rows of 3,
+//     "anchor_in_hand": [x, y, z]} (AnchoredGrasp).
+// Version 1 (hand poses without anchors) is refused: retrain (models/shape_spaces/README.md).
 // Doubles are written by nlohmann's shortest round-trip formatting (17 significant digits at
 // most), so a load returns bit-identical values. Non-finite values are refused on save (JSON
 // has none). Loading checks every field's presence, type and size and their consistency, and
@@ -32,7 +34,8 @@ namespace {
 using nlohmann::json;
 
 constexpr const char* kFormat = "dualpick-shape-space";
-constexpr int kDescriptorSize = 36;
+constexpr int kDescriptorSize = kGraspDescriptorSize;
+const std::string kPoseNames[4] = {"left_pregrasp", "left_grasp", "right_pregrasp", "right_grasp"};
 
 class FileError {
  public:
@@ -78,6 +81,8 @@ void checkModel(const ShapeSpaceModel& m, const FileError& fail) {
   if (m.canonical.cols() != 3) fail("canonical", "has " + str(m.canonical.cols()) + " columns, expected 3");
   checkFinite(fail, "canonical", m.canonical);
   if (!(m.beta > 0.0) || !std::isfinite(m.beta)) fail("beta", "must be positive and finite");
+  if (!(m.rotation_radius >= 0.0) || !std::isfinite(m.rotation_radius))
+    fail("rotation_radius", "must be >= 0 and finite");
   checkFinite(fail, "normalisation.mean", m.normalisation.mean);
   if (!(m.normalisation.scale > 0.0) || !std::isfinite(m.normalisation.scale))
     fail("normalisation.scale", "must be positive and finite");
@@ -106,22 +111,24 @@ void checkModel(const ShapeSpaceModel& m, const FileError& fail) {
                                  ", expected " + str(n) + " x " + str(q) + " (training_instances x w_basis columns)");
   checkFinite(fail, "training_latents", m.training_latents);
   if (m.regression_offset.size() != kDescriptorSize)
-    fail("regression_offset", "has " + str(m.regression_offset.size()) + " values, expected 36");
+    fail("regression_offset", "has " + str(m.regression_offset.size()) + " values, expected " + str(static_cast<Eigen::Index>(kDescriptorSize)));
   checkFinite(fail, "regression_offset", m.regression_offset);
   if (m.regression_matrix.rows() != kDescriptorSize || m.regression_matrix.cols() != q)
     fail("regression_matrix", "is " + str(m.regression_matrix.rows()) + " x " + str(m.regression_matrix.cols()) +
-                                  ", expected 36 x " + str(q) + " (w_basis columns)");
+                                  ", expected " + str(static_cast<Eigen::Index>(kDescriptorSize)) + " x " + str(q) + " (w_basis columns)");
   checkFinite(fail, "regression_matrix", m.regression_matrix);
   if (static_cast<Eigen::Index>(m.canonical_grasps.size()) != n)
     fail("canonical_grasps", "has " + str(m.canonical_grasps.size()) + " entries, expected " + str(n) +
                                  " (training_instances)");
   for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) {
     const std::string f = "canonical_grasps[" + str(i) + "].";
-    const ControlPoses& c = m.canonical_grasps[i];
+    const ControlPoses& c = m.canonical_grasps[i].anchors;
     checkPose(fail, f + "left_pregrasp", c.left_pregrasp);
     checkPose(fail, f + "left_grasp", c.left_grasp);
     checkPose(fail, f + "right_pregrasp", c.right_pregrasp);
     checkPose(fail, f + "right_grasp", c.right_grasp);
+    for (std::size_t k = 0; k < 4; ++k)
+      checkFinite(fail, f + kPoseNames[k] + ".anchor_in_hand", m.canonical_grasps[i].anchor_in_hand[k]);
   }
 }
 
@@ -236,12 +243,16 @@ void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
   for (Eigen::Index k = 0; k < m.w_basis.cols(); ++k) basis.push_back(vectorJson(m.w_basis.col(k)));
   json grasps = json::array();
   for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) {
-    const ControlPoses& c = m.canonical_grasps[i];
-    grasps.push_back({{"instance", m.training_instances[i]},
-                      {"left_pregrasp", poseJson(c.left_pregrasp)},
-                      {"left_grasp", poseJson(c.left_grasp)},
-                      {"right_pregrasp", poseJson(c.right_pregrasp)},
-                      {"right_grasp", poseJson(c.right_grasp)}});
+    const AnchoredGrasp& g = m.canonical_grasps[i];
+    const Eigen::Isometry3d* poses[4] = {&g.anchors.left_pregrasp, &g.anchors.left_grasp, &g.anchors.right_pregrasp,
+                                         &g.anchors.right_grasp};
+    json entry = {{"instance", m.training_instances[i]}};
+    for (std::size_t k = 0; k < 4; ++k) {
+      json pose = poseJson(*poses[k]);
+      pose["anchor_in_hand"] = vectorJson(g.anchor_in_hand[k]);
+      entry[kPoseNames[k]] = pose;
+    }
+    grasps.push_back(entry);
   }
   const std::vector<std::pair<std::string, json>> fields = {
       {"format", kFormat},
@@ -251,6 +262,7 @@ void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
       {"training_instances", m.training_instances},
       {"canonical", rowsJson(m.canonical)},
       {"beta", m.beta},
+      {"rotation_radius", m.rotation_radius},
       {"normalisation", {{"mean", vectorJson(m.normalisation.mean)}, {"scale", m.normalisation.scale}}},
       {"w_mean", vectorJson(m.w_mean)},
       {"w_basis", basis},
@@ -311,6 +323,7 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
     m.training_instances.push_back(r.string(names[i], "training_instances[" + str(i) + "]"));
   m.canonical = r.rows(get("canonical"), "canonical", 3);
   m.beta = r.number(get("beta"), "beta");
+  m.rotation_radius = r.number(get("rotation_radius"), "rotation_radius");
   const json& norm = get("normalisation");
   m.normalisation.mean = r.vector(r.member(norm, "mean", "normalisation.mean"), "normalisation.mean", 3);
   m.normalisation.scale = r.number(r.member(norm, "scale", "normalisation.scale"), "normalisation.scale");
@@ -335,12 +348,17 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
       if (who != m.training_instances[i])
         fail(f + ".instance", "is '" + who + "', expected '" + m.training_instances[i] + "' (training_instances order)");
     }
-    ControlPoses c;
-    c.left_pregrasp = r.pose(r.member(grasps[i], "left_pregrasp", f + ".left_pregrasp"), f + ".left_pregrasp");
-    c.left_grasp = r.pose(r.member(grasps[i], "left_grasp", f + ".left_grasp"), f + ".left_grasp");
-    c.right_pregrasp = r.pose(r.member(grasps[i], "right_pregrasp", f + ".right_pregrasp"), f + ".right_pregrasp");
-    c.right_grasp = r.pose(r.member(grasps[i], "right_grasp", f + ".right_grasp"), f + ".right_grasp");
-    m.canonical_grasps.push_back(c);
+    AnchoredGrasp g;
+    Eigen::Isometry3d* poses[4] = {&g.anchors.left_pregrasp, &g.anchors.left_grasp, &g.anchors.right_pregrasp,
+                                   &g.anchors.right_grasp};
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::string field = f + "." + kPoseNames[k];
+      const json& pose = r.member(grasps[i], kPoseNames[k], field);
+      *poses[k] = r.pose(pose, field);
+      g.anchor_in_hand[k] = r.vector(r.member(pose, "anchor_in_hand", field + ".anchor_in_hand"),
+                                     field + ".anchor_in_hand", 3);
+    }
+    m.canonical_grasps.push_back(g);
   }
   checkModel(m, fail);  // the cross-field consistency (counts, orthonormality, rotations)
   return m;

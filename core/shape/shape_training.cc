@@ -17,8 +17,8 @@
 //    canonical contributes W = 0.
 //  - Latent space: PCA-EM of the n x 3M matrix with q = n - 1 (the rank of centred data), then
 //    the fewest components holding options.variance_fraction of the variance are kept.
-//  - Grasp knowledge: control poses into canonical space with each instance's own CPD field:
-//    Eq. 11 (options.inverse) as the start of a Levenberg-Marquardt solve of warp(z) = o, the
+//  - Grasp knowledge: control poses anchored at the points their hands hold (AnchoredGrasp), the
+//    anchors into canonical space with each instance's own CPD field: Eq. 11 (options.inverse) as the start of a Levenberg-Marquardt solve of warp(z) = o, the
 //    rotation refined so that warpPose gives back the instance's pose (shape_space.h,
 //    ShapeSpaceOptions); then descriptor = offset + A x by ridge least squares.
 #include <Eigen/Cholesky>
@@ -322,6 +322,8 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
       return invalid("trainShapeSpace: " + who + ": cloud has " + std::to_string(t.cloud.cols()) + " columns, expected 3");
     if (!t.cloud.allFinite()) return invalid("trainShapeSpace: " + who + ": cloud has non-finite values");
     if (!finitePoses(t.grasp)) return invalid("trainShapeSpace: " + who + ": control poses have non-finite values");
+    if (!t.left_anchor.allFinite() || !t.right_anchor.allFinite())
+      return invalid("trainShapeSpace: " + who + ": grasp anchors have non-finite values");
   }
   if (options.canonical_points < 4)
     return invalid("trainShapeSpace: options.canonical_points must be >= 4, got " + std::to_string(options.canonical_points));
@@ -331,6 +333,8 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
   if (!(options.pose_axis_length > 0.0) || !std::isfinite(options.pose_axis_length))
     return invalid("trainShapeSpace: options.pose_axis_length must be positive, got " +
                    std::to_string(options.pose_axis_length));
+  if (!(options.rotation_radius >= 0.0) || !std::isfinite(options.rotation_radius))
+    return invalid("trainShapeSpace: options.rotation_radius must be >= 0, got " + std::to_string(options.rotation_radius));
   if (!(options.regression_ridge >= 0.0) || !std::isfinite(options.regression_ridge))
     return invalid("trainShapeSpace: options.regression_ridge must be >= 0, got " +
                    std::to_string(options.regression_ridge));
@@ -375,6 +379,7 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
   if (!(norm.scale > 0.0))
     return invalid("trainShapeSpace: canonical instance '" + model.canonical_instance + "' has a degenerate cloud");
   model.beta = options.cpd.beta * norm.scale;
+  model.rotation_radius = options.rotation_radius;
   auto normalised = [&](const Eigen::MatrixXd& P) -> Eigen::MatrixXd {
     return (P.rowwise() - norm.mean.transpose()) / norm.scale;
   };
@@ -412,20 +417,29 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
   model.explained_ratio = pca.explained_ratio.head(q);
   model.training_latents = (Y.rowwise() - pca.mean.transpose()) * model.w_basis;
 
-  // Grasp knowledge: every instance's control poses in canonical space by its own field.
-  Eigen::MatrixXd D(n, 36);
+  // Grasp knowledge: every instance's anchored control poses in canonical space by its own field.
+  Eigen::MatrixXd D(n, kGraspDescriptorSize);
   for (int i = 0; i < n; ++i) {
     const TrainingInstance& t = instances[static_cast<std::size_t>(i)];
     Eigen::MatrixXd W(M, 3);
     for (Eigen::Index m = 0; m < M; ++m) W.row(m) = Y.block<1, 3>(i, 3 * m);
     const DeformationField field(C, W, model.beta);
-    const Eigen::Isometry3d* in[4] = {&t.grasp.left_pregrasp, &t.grasp.left_grasp, &t.grasp.right_pregrasp,
-                                      &t.grasp.right_grasp};
-    ControlPoses c;
-    Eigen::Isometry3d* out[4] = {&c.left_pregrasp, &c.left_grasp, &c.right_pregrasp, &c.right_grasp};
+    const AnchoredGrasp g = anchorGrasp(t.grasp, t.left_anchor, t.right_anchor);
+    AnchoredGrasp c = g;
+    const Eigen::Isometry3d* in[4] = {&g.anchors.left_pregrasp, &g.anchors.left_grasp, &g.anchors.right_pregrasp,
+                                      &g.anchors.right_grasp};
+    Eigen::Isometry3d* out[4] = {&c.anchors.left_pregrasp, &c.anchors.left_grasp, &c.anchors.right_pregrasp,
+                                 &c.anchors.right_grasp};
     for (int k = 0; k < 4; ++k) {
       *out[k] = canonicalPose(field, *in[k], options);
-      const Eigen::Isometry3d back = field.warpPose(*out[k], options.pose_axis_length);
+      if (options.rotation_radius > 0.0)  // the exact inverse of warpGrasp's turn
+        out[k]->linear() = field.localRotation(out[k]->translation(), options.rotation_radius).transpose() * in[k]->linear();
+    }
+    const AnchoredGrasp back_grasp = warpGrasp(field, c, options.rotation_radius, options.pose_axis_length);
+    const Eigen::Isometry3d* backs[4] = {&back_grasp.anchors.left_pregrasp, &back_grasp.anchors.left_grasp,
+                                         &back_grasp.anchors.right_pregrasp, &back_grasp.anchors.right_grasp};
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Isometry3d& back = *backs[k];
       auto& em = result.inverse_error_m[static_cast<std::size_t>(i)];
       auto& er = result.inverse_error_rad[static_cast<std::size_t>(i)];
       em = std::max(em, (back.translation() - in[k]->translation()).norm());
@@ -445,7 +459,7 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
   const double lambda = options.regression_ridge * XtX.trace() / static_cast<double>(q);
   XtX.diagonal().array() += std::max(lambda, 1e-15 * XtX.trace());
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(XtX);
-  const Eigen::MatrixXd At = ldlt.solve(Xc.transpose() * Dc);  // q x 36
+  const Eigen::MatrixXd At = ldlt.solve(Xc.transpose() * Dc);  // q x kGraspDescriptorSize
   if (ldlt.info() != Eigen::Success || !At.allFinite())
     return failed(std::move(result), "trainShapeSpace: the grasp regression is singular");
   model.regression_matrix = At.transpose();

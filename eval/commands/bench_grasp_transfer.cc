@@ -25,12 +25,6 @@
 namespace dualpick::eval {
 namespace {
 
-Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points) {
-  Eigen::MatrixXd M(static_cast<Eigen::Index>(points.size()), 3);
-  for (size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  return M;
-}
-
 Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P) {
   return (P * T.linear().transpose()).rowwise() + T.translation().transpose();
 }
@@ -69,6 +63,7 @@ struct Case {
   std::string group, instance;
   double time_s = 0.0, error_m = 0.0, error_rad = 0.0, chamfer_m = 0.0;
   double grasp_error_m = 0.0, grasp_error_rad = 0.0;  // the two grasps only
+  double object_error_m = 0.0, object_error_rad = 0.0;  // the registered object pose against the true one
   std::string status;
 };
 
@@ -116,6 +111,8 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     std::tie(c.error_m, c.error_rad) = poseErrors(r.grasp_base, truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(r.grasp_base, truth, true);
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
+    c.object_error_m = (r.T_base_object.translation() - obs.T_base_object.translation()).norm();
+    c.object_error_rad = Eigen::AngleAxisd(r.T_base_object.linear().transpose() * obs.T_base_object.linear()).angle();
     out.push_back(c);
   }
   if (!baseline) return;
@@ -129,9 +126,8 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
   c.time_s = cpd.seconds;
   if (cpd.ok()) {
     const auto it = std::find(model.training_instances.begin(), model.training_instances.end(), model.canonical_instance);
-    const shape::ControlPoses& g = model.canonical_grasps[static_cast<size_t>(it - model.training_instances.begin())];
-    const shape::ControlPoses warped = {cpd.field.warpPose(g.left_pregrasp), cpd.field.warpPose(g.left_grasp),
-                                        cpd.field.warpPose(g.right_pregrasp), cpd.field.warpPose(g.right_grasp)};
+    const shape::AnchoredGrasp& g = model.canonical_grasps[static_cast<size_t>(it - model.training_instances.begin())];
+    const shape::ControlPoses warped = shape::handPoses(shape::warpGrasp(cpd.field, g, model.rotation_radius));
     std::tie(c.error_m, c.error_rad) = poseErrors(moved(T_initial, warped), truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(moved(T_initial, warped), truth, true);
     c.chamfer_m = chamfer(transformed(T_initial, cpd.moved), obs.full_base);
@@ -173,7 +169,7 @@ std::vector<shape::TrainingInstance> trainingSet(const std::vector<objects::Obje
                                                  const std::vector<Eigen::MatrixXd>& clouds,
                                                  const std::vector<size_t>& indices) {
   std::vector<shape::TrainingInstance> set;
-  for (const size_t i : indices) set.push_back({instances[i].name, clouds[i], groundTruth(instances[i])});
+  for (const size_t i : indices) set.push_back(trainingInstance(instances[i], clouds[i]));
   return set;
 }
 
@@ -222,8 +218,10 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
         ++view_index;
         evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, cases);
         const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
-        spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad, chamfer {:.1f} mm", prefix,
-                     held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.chamfer_m);
+        spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad (grasps {:.1f} mm / {:.3f} "
+                     "rad), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad",
+                     prefix, held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.grasp_error_m,
+                     c.grasp_error_rad, 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad);
       }
     };
 
@@ -257,7 +255,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
         list.push_back({{"group", c.group}, {"instance", c.instance}, {"status", c.status}, {"time_s", c.time_s},
                         {"control_pose_error_m", c.error_m}, {"control_pose_error_rad", c.error_rad},
                         {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
-                        {"grasp_only_error_rad", c.grasp_error_rad}});
+                        {"grasp_only_error_rad", c.grasp_error_rad}, {"object_pose_error_m", c.object_error_m},
+                        {"object_pose_error_rad", c.object_error_rad}});
       writeJson(a->json, {{"category", a->category}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
                           {"training", training}, {"summary", summary}, {"cases", list}});
     }

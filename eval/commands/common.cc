@@ -39,4 +39,20 @@ double percentile(std::vector<double> v, double p) {
   return v[lo] + (idx - static_cast<double>(lo)) * (v[hi] - v[lo]);
 }
 
+Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points) {
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) M.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  return M;
+}
+
+shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen::MatrixXd cloud) {
+  shape::TrainingInstance t;
+  t.name = o.name;
+  t.cloud = std::move(cloud);
+  t.grasp = {o.left.T_object_pregrasp, o.left.T_object_grasp, o.right.T_object_pregrasp, o.right.T_object_grasp};
+  t.left_anchor = objects::graspAnchor(o.left, false);
+  t.right_anchor = objects::graspAnchor(o.right, true);
+  return t;
+}
+
 }  // namespace dualpick::eval

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "dualpick/core/objects/object_instance.h"
+#include "dualpick/core/shape/shape_space.h"
 #include "dualpick/sim/sim_options.h"
 
 namespace dualpick::eval {
@@ -17,5 +19,11 @@ void writeJson(const std::string& path, const nlohmann::json& value);
 void makeDirectories(const std::string& dir);
 // The p-quantile (0..1) of v, linear between order statistics; NaN when v is empty.
 double percentile(std::vector<double> v, double p);
+
+// Points as the rows of an N x 3 matrix.
+Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points);
+// The shape-space training record of an instance: its name, `cloud` (object frame), its
+// HandGrasp control poses and their anchors (objects::graspAnchor).
+shape::TrainingInstance trainingInstance(const objects::ObjectInstance& instance, Eigen::MatrixXd cloud);
 
 }  // namespace dualpick::eval

@@ -22,19 +22,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o) {
-  shape::TrainingInstance t;
-  t.name = o.name;
-  const std::vector<Eigen::Vector3d> cloud = objects::fullCloud(o.surface);
-  t.cloud.resize(static_cast<Eigen::Index>(cloud.size()), 3);
-  for (std::size_t i = 0; i < cloud.size(); ++i) t.cloud.row(static_cast<Eigen::Index>(i)) = cloud[i].transpose();
-  t.grasp.left_pregrasp = o.left.T_object_pregrasp;
-  t.grasp.left_grasp = o.left.T_object_grasp;
-  t.grasp.right_pregrasp = o.right.T_object_pregrasp;
-  t.grasp.right_grasp = o.right.T_object_grasp;
-  return t;
-}
-
 Runner setupShapeSpace(CLI::App& app) {
   struct Args {
     std::string category, out;
@@ -58,7 +45,7 @@ Runner setupShapeSpace(CLI::App& app) {
     std::vector<shape::TrainingInstance> data;
     for (const auto& o : split) {
       const Clock::time_point t0 = Clock::now();
-      data.push_back(trainingInstance(o));
+      data.push_back(trainingInstance(o, toMatrix(objects::fullCloud(o.surface))));
       spdlog::info("{}: full cloud {} points ({:.2f} s)", o.name, data.back().cloud.rows(),
                    std::chrono::duration<double>(Clock::now() - t0).count());
     }

@@ -192,5 +192,29 @@ TEST(DeformationField, BadArgumentsThrowNamingThem) {
   throwsNaming([&] { f.warpPose(Eigen::Isometry3d::Identity(), 0.0); }, "axis_length");
 }
 
+TEST(DeformationField, LocalRotationFollowsARotatingField) {
+  // The template rotated rigidly by R about its centroid: W solves G W = (R - I) y per point, the
+  // local rotation anywhere on the template is R.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  Eigen::MatrixXd C(60, 3);
+  for (Eigen::Index i = 0; i < C.rows(); ++i) C.row(i) = Eigen::RowVector3d(u(rng), u(rng), 0.5 * u(rng));
+  C.rowwise() -= C.colwise().mean();
+  const double beta = 0.08;
+  Eigen::MatrixXd G(C.rows(), C.rows());
+  for (Eigen::Index a = 0; a < C.rows(); ++a)
+    for (Eigen::Index b = 0; b < C.rows(); ++b)
+      G(a, b) = std::exp(-(C.row(a) - C.row(b)).squaredNorm() / (2.0 * beta * beta));
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, 0.3, 1.0).normalized()).toRotationMatrix();
+  const Eigen::MatrixXd target = C * R.transpose();
+  const Eigen::MatrixXd W = G.ldlt().solve(Eigen::MatrixXd(target - C));
+  const DeformationField f(C, W, beta);
+  constexpr double kRotation = 1e-6;  // the warped template is the rotated one to the solve's accuracy
+  for (const double radius : {0.03, 1.0})
+    EXPECT_LT((f.localRotation(C.row(7).transpose(), radius) - R).cwiseAbs().maxCoeff(), kRotation) << radius;
+  EXPECT_TRUE(DeformationField().localRotation(Eigen::Vector3d::Zero(), 0.05).isIdentity());
+  EXPECT_THROW(f.localRotation(Eigen::Vector3d::Zero(), 0.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace dualpick::shape

@@ -81,7 +81,8 @@ ShapeSpaceModel syntheticModel() {
   g.left_grasp = pose(0.07, -1.0);
   g.right_pregrasp = pose(-0.15, 1.0);
   g.right_grasp = pose(-0.07, 1.0);
-  m.regression_offset = toDescriptor(g);
+  // Anchored at the hands' own origins (a zero offset): the test is of registration, not anchors.
+  m.regression_offset = toDescriptor(anchorGrasp(g, g.left_grasp.translation(), g.right_grasp.translation()));
   m.regression_matrix = Eigen::MatrixXd::Zero(m.regression_offset.size(), 2);
   return m;
 }

@@ -55,10 +55,14 @@ ShapeSpaceModel randomModel(int M = 40, int q = 3, int n = 5) {
   m.latent_variances = random(q, 1).cwiseAbs();
   m.explained_ratio = random(q, 1).cwiseAbs() / 10.0;
   m.training_latents = random(n, q);
-  m.regression_offset = random(36, 1);
-  m.regression_matrix = random(36, q);
-  for (int i = 0; i < n; ++i)
-    m.canonical_grasps.push_back({randomPose(rng), randomPose(rng), randomPose(rng), randomPose(rng)});
+  m.regression_offset = random(kGraspDescriptorSize, 1);
+  m.regression_matrix = random(kGraspDescriptorSize, q);
+  for (int i = 0; i < n; ++i) {
+    AnchoredGrasp grasp;
+    grasp.anchors = {randomPose(rng), randomPose(rng), randomPose(rng), randomPose(rng)};
+    for (auto& a : grasp.anchor_in_hand) a = random(3, 1);
+    m.canonical_grasps.push_back(grasp);
+  }
   return m;
 }
 
@@ -67,6 +71,11 @@ void expectPosesEqual(const ControlPoses& a, const ControlPoses& b) {
   EXPECT_EQ(a.left_grasp.matrix(), b.left_grasp.matrix());
   EXPECT_EQ(a.right_pregrasp.matrix(), b.right_pregrasp.matrix());
   EXPECT_EQ(a.right_grasp.matrix(), b.right_grasp.matrix());
+}
+
+void expectGraspsEqual(const AnchoredGrasp& a, const AnchoredGrasp& b) {
+  expectPosesEqual(a.anchors, b.anchors);
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_EQ(a.anchor_in_hand[k], b.anchor_in_hand[k]);
 }
 
 std::string readText(const std::string& path) {
@@ -129,7 +138,7 @@ TEST_F(ShapeSpaceIo, RoundTripIsExact) {
   EXPECT_EQ(l.regression_offset, m.regression_offset);
   EXPECT_EQ(l.regression_matrix, m.regression_matrix);
   ASSERT_EQ(l.canonical_grasps.size(), m.canonical_grasps.size());
-  for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) expectPosesEqual(l.canonical_grasps[i], m.canonical_grasps[i]);
+  for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) expectGraspsEqual(l.canonical_grasps[i], m.canonical_grasps[i]);
   // Saving the loaded model gives the same bytes; no temp file is left behind.
   const std::string again = dir_ + "/again.json";
   saveShapeSpace(l, again);
@@ -137,10 +146,10 @@ TEST_F(ShapeSpaceIo, RoundTripIsExact) {
   EXPECT_FALSE(std::filesystem::exists(again + ".tmp"));
   // The layout the header documents.
   EXPECT_EQ(doc_["format"], "dualpick-shape-space");
-  EXPECT_EQ(doc_["version"], 1);
+  EXPECT_EQ(doc_["version"], 2);
   EXPECT_EQ(doc_["w_basis"].size(), 3u);          // columns
   EXPECT_EQ(doc_["w_basis"][0].size(), 120u);     // 3M each
-  EXPECT_EQ(doc_["regression_matrix"].size(), 36u);
+  EXPECT_EQ(doc_["regression_matrix"].size(), static_cast<std::size_t>(kGraspDescriptorSize));
   EXPECT_EQ(doc_["canonical_grasps"][1]["instance"], m.training_instances[1]);
 }
 
@@ -174,7 +183,7 @@ TEST_F(ShapeSpaceIo, WrongFormatAndVersion) {
   d["format"] = "dualpick-objects";
   expectLoadError(variant("format", d), "format");
   d = doc_;
-  d["version"] = 2;
+  d["version"] = 1;  // hand poses without anchors
   expectLoadError(variant("version", d), "version");
   d = doc_;
   d["version"] = "1";
@@ -193,6 +202,9 @@ TEST_F(ShapeSpaceIo, EveryMissingFieldIsNamed) {
   d = doc_;
   d["canonical_grasps"][3].erase("right_grasp");
   expectLoadError(variant("missing_pose", d), "canonical_grasps[3].right_grasp");
+  d = doc_;
+  d["canonical_grasps"][2]["left_grasp"].erase("anchor_in_hand");
+  expectLoadError(variant("missing_anchor", d), "canonical_grasps[2].left_grasp.anchor_in_hand");
 }
 
 TEST_F(ShapeSpaceIo, InconsistentSizesAreNamed) {
@@ -216,6 +228,8 @@ TEST_F(ShapeSpaceIo, InconsistentSizesAreNamed) {
       {"canonical_grasps", [&](json& d) { drop(d["canonical_grasps"]); }},
       {"canonical_grasps[0].left_grasp.rotation", [&](json& d) { d["canonical_grasps"][0]["left_grasp"]["rotation"][0][0] = 2.0; }},
       {"canonical_grasps[1].instance", [&](json& d) { d["canonical_grasps"][1]["instance"] = "other"; }},
+      {"canonical_grasps[0].right_pregrasp.anchor_in_hand",
+       [&](json& d) { drop(d["canonical_grasps"][0]["right_pregrasp"]["anchor_in_hand"]); }},
       {"normalisation.mean", [&](json& d) { drop(d["normalisation"]["mean"]); }},
       {"canonical_instance", [&](json& d) { d["canonical_instance"] = "not_trained"; }},
       {"beta", [&](json& d) { d["beta"] = -1.0; }},
@@ -234,7 +248,7 @@ TEST_F(ShapeSpaceIo, InconsistentSizesAreNamed) {
 TEST_F(ShapeSpaceIo, SaveRefusesAnInconsistentModelAndKeepsTheOldFile) {
   const std::string before = readText(good_);
   ShapeSpaceModel m = randomModel();
-  m.regression_matrix.resize(36, 2);
+  m.regression_matrix.resize(kGraspDescriptorSize, 2);
   m.regression_matrix.setZero();
   try {
     saveShapeSpace(m, good_);

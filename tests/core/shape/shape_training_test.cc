@@ -54,6 +54,8 @@ TrainingInstance instance(int i, int points = 300) {
   t.grasp.left_pregrasp = pose(left + Eigen::Vector3d(0, 0.04, 0), -Eigen::Vector3d::UnitY());
   t.grasp.right_grasp = pose(right, Eigen::Vector3d::UnitY());
   t.grasp.right_pregrasp = pose(right - Eigen::Vector3d(0, 0.04, 0), Eigen::Vector3d::UnitY());
+  t.left_anchor = left;
+  t.right_anchor = right;
   return t;
 }
 
@@ -131,7 +133,7 @@ TEST(ShapeTraining, TrainsTheSyntheticFamily) {
                 .maxCoeff(),
             1e-9);
   EXPECT_EQ(m.training_latents.rows(), 6);
-  EXPECT_EQ(m.regression_matrix.rows(), 36);
+  EXPECT_EQ(m.regression_matrix.rows(), kGraspDescriptorSize);
   EXPECT_EQ(m.regression_matrix.cols(), m.latentDimension());
   EXPECT_EQ(m.canonical_grasps.size(), 6u);
   // Timings: the canonical has no CPD.
@@ -204,7 +206,7 @@ TEST(ShapeTraining, GraspKnowledgeAtTheTrainingLatents) {
     EXPECT_LT(r.inverse_error_m[i], kInverseResidual) << data[i].name;
     EXPECT_LT(r.inverse_error_rad[i], kInverseResidual) << data[i].name;
     const Eigen::VectorXd x = m.training_latents.row(static_cast<Eigen::Index>(i)).transpose();
-    const auto [rt, rr] = poseErrors(m.canonicalGrasp(x), m.canonical_grasps[i]);
+    const auto [rt, rr] = poseErrors(m.canonicalGrasp(x).anchors, m.canonical_grasps[i].anchors);
     EXPECT_LT(rt, kRegressionTranslation) << data[i].name;
     EXPECT_LT(rr, kRegressionRotation) << data[i].name;
     const auto [tt, tr] = poseErrors(m.transferGrasp(x), data[i].grasp);
@@ -214,7 +216,7 @@ TEST(ShapeTraining, GraspKnowledgeAtTheTrainingLatents) {
   // The canonical's own grasp is its true grasp (W = 0: the inverse field is the identity).
   for (std::size_t i = 0; i < data.size(); ++i)
     if (data[i].name == m.canonical_instance) {
-      const auto [t, rot] = poseErrors(m.canonical_grasps[i], data[i].grasp);
+      const auto [t, rot] = poseErrors(handPoses(m.canonical_grasps[i]), data[i].grasp);
       EXPECT_LT(t, 1e-12);
       EXPECT_LT(rot, 1e-9);
     }

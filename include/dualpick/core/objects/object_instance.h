@@ -35,6 +35,9 @@ struct HandGrasp {
 // palm frame, measured on the simulated hands (tests/sim/mujoco_robot_test.cc, HandGraspTest).
 // With bar_radius = 0 it is the point of the palm that touches the bar.
 Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius);
+// The point of the object the hand holds in `grasp` (object frame): the palm's contact point with
+// the bar, barCentreInPalm(right_hand, 0) at T_object_grasp; on the grasped part's surface.
+Eigen::Vector3d graspAnchor(const HandGrasp& grasp, bool right_hand);
 
 // A region that a functional grasp must touch (the drill's trigger, a can's handle).
 struct FunctionalRegion {

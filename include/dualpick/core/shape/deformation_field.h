@@ -78,6 +78,14 @@ class DeformationField {
   Eigen::Isometry3d inverseWarpPose(const Eigen::Isometry3d& pose, double axis_length = 0.01,
                                     const InverseFieldOptions& options = {}) const;
 
+  // The rotation the field gives the template around z: the least-squares rotation (Kabsch) of
+  // the template points, weighted by a Gaussian of width `radius` about z, onto their warped
+  // positions. Unlike the Jacobian at one point (warpPose) it averages over the points the field
+  // was fitted to, so a field that folds between them does not turn a pose by radians. Returns
+  // the identity for the zero field; throws std::invalid_argument naming `radius` when it is not
+  // positive and finite.
+  Eigen::Matrix3d localRotation(const Eigen::Vector3d& z, double radius) const;
+
  private:
   Eigen::MatrixXd points_ = Eigen::MatrixXd(0, 3);
   Eigen::MatrixXd weights_ = Eigen::MatrixXd(0, 3);

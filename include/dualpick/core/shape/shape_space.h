@@ -12,6 +12,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,15 +30,45 @@ struct ControlPoses {
   Eigen::Isometry3d right_pregrasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d right_grasp = Eigen::Isometry3d::Identity();
 };
-// The grasp descriptor the regression works on: per pose its translation and its x and z axes
-// (36 values); fromDescriptor re-orthonormalises (nearest rotation, SVD).
-Eigen::VectorXd toDescriptor(const ControlPoses& poses);
-ControlPoses fromDescriptor(const Eigen::VectorXd& descriptor);
+
+// The control poses anchored on the object: each pose as the pose of its anchor (the point of
+// the object its hand holds, with the hand's rotation) plus that point's position in the hand
+// frame, so hand = anchor * translation(-anchor_in_hand). Why: a CPD field is fitted to the
+// surface; palm frames lie 4-10 cm off it and pre-grasps 10 cm further, where the field only
+// extrapolates (folds, turns by radians). The field moves and turns the anchor, on the surface;
+// the hand keeps its offset to what it holds (hands do not deform with the object).
+struct AnchoredGrasp {
+  ControlPoses anchors;  // translation: the anchor point; rotation: the hand's
+  // Anchor in the hand frame, ControlPoses order (left_pregrasp, left_grasp, right_pregrasp, right_grasp).
+  std::array<Eigen::Vector3d, 4> anchor_in_hand = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                                   Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+};
+// Anchors the hands' poses at the given points (object frame): left ones at left_anchor, right
+// ones at right_anchor.
+AnchoredGrasp anchorGrasp(const ControlPoses& hands, const Eigen::Vector3d& left_anchor,
+                          const Eigen::Vector3d& right_anchor);
+ControlPoses handPoses(const AnchoredGrasp& grasp);
+// The anchors warped by the field, the offsets kept. Each anchor's point goes to warp(p); its
+// rotation is turned by the field's localRotation about p with `rotation_radius` (> 0), or by
+// the polar factor of the Jacobian (DeformationField::warpPose with axis_length) when it is 0.
+AnchoredGrasp warpGrasp(const DeformationField& field, const AnchoredGrasp& grasp, double rotation_radius,
+                        double axis_length = 0.01);
+
+// The grasp descriptor the regression works on: per anchor its translation and its x and z axes
+// (36 values), then the four anchor_in_hand vectors (12); fromDescriptor re-orthonormalises
+// (nearest rotation, SVD).
+constexpr int kGraspDescriptorSize = 48;
+Eigen::VectorXd toDescriptor(const AnchoredGrasp& grasp);
+AnchoredGrasp fromDescriptor(const Eigen::VectorXd& descriptor);
 
 struct TrainingInstance {
   std::string name;
   Eigen::MatrixXd cloud;  // K x 3, the full surface cloud in the object frame
   ControlPoses grasp;     // ground truth, object frame
+  // The points of the object each hand holds (object frame, on or near the surface; e.g.
+  // objects::graspAnchor).
+  Eigen::Vector3d left_anchor = Eigen::Vector3d::Zero();
+  Eigen::Vector3d right_anchor = Eigen::Vector3d::Zero();
 };
 
 struct ShapeSpaceOptions {
@@ -47,6 +78,9 @@ struct ShapeSpaceOptions {
   std::string canonical;             // instance name; empty: the one with the least chamfer to all others
   PcaEmOptions pca;                  // standardise must stay false: the model stores W = mean + basis x in metres
   double pose_axis_length = 0.01;    // m, h of DeformationField::warpPose
+  // m, radius of the field's local rotation that turns the grasp anchors (warpGrasp); 0: the
+  // Jacobian at the anchor. Stored in the model. Default: about the size of a handle.
+  double rotation_radius = 0.05;
   // Moving the control poses into canonical space (Eq. 11 and its exact solution). Eq. 11 is a
   // kernel average of the template's displacements: |warp(z) - o| up to 0.23 m on the trained
   // categories (models/shape_spaces/README.md), and its fixed-point refinement
@@ -74,12 +108,13 @@ struct ShapeSpaceOptions {
 };
 
 struct ShapeSpaceModel {
-  static constexpr int kFormatVersion = 1;
+  static constexpr int kFormatVersion = 2;  // 2: anchored grasp knowledge
   std::string category;
   std::string canonical_instance;
   std::vector<std::string> training_instances;
   Eigen::MatrixXd canonical;  // M x 3, C (m, object frame)
   double beta = 0.0;          // m, kernel width of every field
+  double rotation_radius = 0.0;  // m, warpGrasp's (ShapeSpaceOptions::rotation_radius)
   CpdNormalisation normalisation;  // the one the CPD ran in (metric -> normalised)
   // Latent space over the flattened metric W (3M, row-major x y z per point): W = mean + basis x.
   Eigen::VectorXd w_mean;
@@ -88,17 +123,17 @@ struct ShapeSpaceModel {
   Eigen::VectorXd explained_ratio;  // q
   Eigen::MatrixXd training_latents; // n x q
   // Grasp knowledge: canonical-space descriptor = regression_offset + regression_matrix * x.
-  Eigen::VectorXd regression_offset;   // 36
-  Eigen::MatrixXd regression_matrix;   // 36 x q
-  std::vector<ControlPoses> canonical_grasps;  // per training instance, canonical space (Eq. 11)
+  Eigen::VectorXd regression_offset;   // kGraspDescriptorSize
+  Eigen::MatrixXd regression_matrix;   // kGraspDescriptorSize x q
+  std::vector<AnchoredGrasp> canonical_grasps;  // per training instance, canonical space (Eq. 11)
 
   int latentDimension() const { return static_cast<int>(w_basis.cols()); }
   Eigen::MatrixXd weights(const Eigen::VectorXd& x) const;  // W(x), M x 3
   DeformationField field(const Eigen::VectorXd& x) const;   // C, W(x), beta
   Eigen::MatrixXd shape(const Eigen::VectorXd& x) const;    // C + G W(x), M x 3
-  ControlPoses canonicalGrasp(const Eigen::VectorXd& x) const;  // the regression at x (canonical space)
-  // The control poses for latent x in the object's own frame: the regressed canonical poses
-  // warped by the field (Eq. 2, 4), re-orthonormalised.
+  AnchoredGrasp canonicalGrasp(const Eigen::VectorXd& x) const;  // the regression at x (canonical space)
+  // The control poses for latent x in the object's own frame: the regressed canonical anchors
+  // warped by the field (Eq. 2, 4), re-orthonormalised, the hands at their offsets.
   ControlPoses transferGrasp(const Eigen::VectorXd& x, double axis_length = 0.01) const;
 };
 
@@ -113,8 +148,8 @@ struct TrainResult {
   // criterion; empty when options.canonical named the canonical.
   std::vector<double> chamfer_sums;
   // Accuracy of moving the control poses into canonical space: per instance, the largest
-  // translation (m) and rotation (rad) error of warpPose(C_T) against T over its four control
-  // poses, C_T the stored canonical pose (ShapeSpaceOptions::inverse_newton_iterations).
+  // translation (m) and rotation (rad) error of the warped canonical anchors against the
+  // instance's over its four control poses (ShapeSpaceOptions::inverse_newton_iterations).
   std::vector<double> inverse_error_m;
   std::vector<double> inverse_error_rad;
   double seconds = 0.0;
