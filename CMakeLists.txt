@@ -29,6 +29,17 @@ find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(Threads REQUIRED)
 
+# ROS 1 from Debian (ros-core-dev, sensor/trajectory msgs, tf2_ros, message_filters) for the
+# real-robot backend: on when found. Found through pkg-config, which needs none of catkin's
+# Python (catkin's CMake config runs python3 and needs PYTHON_EXECUTABLE=/usr/bin/python3).
+pkg_check_modules(ROS1 QUIET IMPORTED_TARGET roscpp sensor_msgs trajectory_msgs tf2_ros message_filters)
+option(DUALPICK_WITH_ROS "Build the ROS 1 robot backend (hardware::RosRobot)" ${ROS1_FOUND})
+if(DUALPICK_WITH_ROS AND NOT ROS1_FOUND)
+  message(FATAL_ERROR "DUALPICK_WITH_ROS is on but roscpp, sensor_msgs, trajectory_msgs, tf2_ros or message_filters "
+                      "was not found (scripts/setup.sh installs them); configure with -DDUALPICK_WITH_ROS=OFF to build without")
+endif()
+message(STATUS "dualpick: ROS 1 backend ${DUALPICK_WITH_ROS}")
+
 # Where the project's models live; the binaries also accept --models to override.
 set(DUALPICK_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
 # Reference data outside the project (tests that use it skip when it is absent).
@@ -36,6 +47,7 @@ get_filename_component(DUALPICK_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../share
 
 add_subdirectory(core)
 add_subdirectory(sim)
+add_subdirectory(hardware)
 add_subdirectory(eval)
 
 if(DUALPICK_BUILD_TESTS)

@@ -56,3 +56,26 @@ dualpick_test(pca_em_test core/shape/pca_em_test.cc dualpick::core)
 dualpick_test(registration_test core/shape/registration_test.cc dualpick::core)
 dualpick_test(shape_training_test core/shape/shape_training_test.cc dualpick::core)
 dualpick_test(shape_space_io_test core/shape/shape_space_io_test.cc dualpick::core nlohmann_json::nlohmann_json)
+
+# hardware: the options and safety checks need no ROS; RosRobot runs against the fake robot
+# node on a private loopback master that with_rosmaster.sh starts (no other set-up needed).
+dualpick_test(trajectory_safety_test hardware/trajectory_safety_test.cc dualpick::hardware)
+dualpick_test(ros_robot_options_test hardware/ros_robot_options_test.cc dualpick::hardware dualpick::sim)
+target_compile_definitions(ros_robot_options_test PRIVATE DUALPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(DUALPICK_WITH_ROS)
+  add_executable(fake_robot hardware/fake_robot.cc)
+  target_include_directories(fake_robot SYSTEM PRIVATE ${ROS1_INCLUDE_DIRS})
+  target_link_libraries(fake_robot PRIVATE dualpick::hardware dualpick::sim PkgConfig::ROS1 CLI11::CLI11
+                                           Threads::Threads dualpick_warnings)
+  add_executable(ros_robot_test hardware/ros_robot_test.cc)
+  target_include_directories(ros_robot_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(ros_robot_test PRIVATE dualpick::hardware dualpick::sim GTest::gtest GTest::gtest_main
+                                               dualpick_warnings)
+  target_compile_definitions(ros_robot_test PRIVATE FAKE_ROBOT_PATH="$<TARGET_FILE:fake_robot>")
+  add_dependencies(ros_robot_test fake_robot)
+  set(with_master bash ${CMAKE_CURRENT_SOURCE_DIR}/hardware/with_rosmaster.sh)
+  add_test(NAME ros_robot COMMAND ${with_master} $<TARGET_FILE:ros_robot_test>)
+  add_test(NAME cli_demo_ros COMMAND ${with_master} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_ros_test.sh
+                                     $<TARGET_FILE:dualpick> $<TARGET_FILE:fake_robot>)
+  set_tests_properties(ros_robot cli_demo_ros PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 180)
+endif()

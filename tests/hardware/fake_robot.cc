@@ -1,0 +1,289 @@
+// fake_robot: a stand-in for Centauro's ROS 1 drivers, for the RosRobot tests. It subscribes
+// the controller command topics of a RosRobotOptions file, integrates the commanded
+// trajectories into joint states (200 Hz, optionally through a first-order lag), and publishes
+// Kinect frames rendered from the MuJoCo simulation in the commanded configuration with their
+// camera_info and the base -> camera TF. Faults on request: --fault silent|stale|wrong_count|nan|die,
+// from the start (--fault-after -1) or S seconds after the first torso/arm command.
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <trajectory_msgs/JointTrajectory.h>
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
+#include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "dualpick/hardware/ros_robot_options.h"
+#include "dualpick/robot/joint_trajectory.h"
+#include "dualpick/sim/mujoco_robot.h"
+
+namespace {
+
+using dualpick::robot::JointTrajectory;
+
+struct Motion {
+  JointTrajectory trajectory;
+  std::vector<size_t> index;  // into the state vector
+  double start = 0.0;         // ROS time of t = 0
+};
+
+struct State {
+  std::mutex mutex;
+  std::vector<std::string> names;
+  std::map<std::string, size_t> index_of;
+  Eigen::VectorXd q, target;
+  std::map<std::string, Motion> motions;  // per controller topic
+  double first_arm_command = -1.0;        // ROS time, -1 before any
+};
+
+std::atomic<bool> g_stop{false};
+void onSignal(int) { g_stop = true; }
+
+// JointTrajectoryController semantics: an empty trajectory holds; a first point after t = 0
+// starts from the current position; stamp 0 means now.
+void onCommand(State& s, const std::string& topic, bool arm, const trajectory_msgs::JointTrajectoryConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(s.mutex);
+  const double now = ros::Time::now().toSec();
+  if (arm && s.first_arm_command < 0) s.first_arm_command = now;
+  if (msg->points.empty()) {
+    s.motions.erase(topic);
+    for (const auto& name : msg->joint_names)
+      if (s.index_of.count(name)) s.target[static_cast<Eigen::Index>(s.index_of[name])] = s.q[static_cast<Eigen::Index>(s.index_of[name])];
+    return;
+  }
+  Motion m;
+  m.trajectory.joint_names = msg->joint_names;
+  for (const auto& name : msg->joint_names) {
+    if (!s.index_of.count(name)) {
+      std::cerr << "fake_robot: command on '" << topic << "' names unknown joint '" << name << "'\n";
+      return;
+    }
+    m.index.push_back(s.index_of[name]);
+  }
+  const auto n = static_cast<Eigen::Index>(m.index.size());
+  bool velocities = true;
+  for (const auto& p : msg->points) velocities = velocities && p.velocities.size() == m.index.size();
+  if (msg->points.front().time_from_start.toSec() > 0) {
+    Eigen::VectorXd q0(n);
+    for (Eigen::Index i = 0; i < n; ++i) q0[i] = s.q[static_cast<Eigen::Index>(m.index[static_cast<size_t>(i)])];
+    m.trajectory.times.push_back(0.0);
+    m.trajectory.positions.push_back(q0);
+    if (velocities) m.trajectory.velocities.push_back(Eigen::VectorXd::Zero(n));
+  }
+  for (const auto& p : msg->points) {
+    if (p.positions.size() != m.index.size()) {
+      std::cerr << "fake_robot: command on '" << topic << "' has a point of the wrong size\n";
+      return;
+    }
+    m.trajectory.times.push_back(p.time_from_start.toSec());
+    m.trajectory.positions.push_back(Eigen::Map<const Eigen::VectorXd>(p.positions.data(), n));
+    if (velocities) m.trajectory.velocities.push_back(Eigen::Map<const Eigen::VectorXd>(p.velocities.data(), n));
+  }
+  try {
+    m.trajectory.validate();
+  } catch (const std::exception& e) {
+    std::cerr << "fake_robot: command on '" << topic << "' rejected: " << e.what() << "\n";
+    return;
+  }
+  m.start = msg->header.stamp.isZero() ? now : msg->header.stamp.toSec();
+  s.motions[topic] = std::move(m);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  setenv("MUJOCO_GL", "osmesa", 0);
+  CLI::App app{"fake Centauro for the RosRobot tests"};
+  std::string config, fault = "none";
+  double fault_after = -1.0, rate = 200.0, camera_rate = 5.0, lag = 0.01, stale_by = 1.0;
+  bool camera = true;
+  app.add_option("--config", config, "RosRobotOptions YAML (defaults when absent)");
+  app.add_option("--fault", fault, "none|silent|stale|wrong_count|nan|die")
+      ->check(CLI::IsMember({"none", "silent", "stale", "wrong_count", "nan", "die"}));
+  app.add_option("--fault-after", fault_after, "s after the first arm command; < 0: from the start");
+  app.add_option("--rate", rate, "joint state rate, Hz")->check(CLI::PositiveNumber);
+  app.add_option("--camera-rate", camera_rate, "Kinect frame rate, Hz")->check(CLI::PositiveNumber);
+  app.add_option("--lag", lag, "s, time constant of the joints following their command (0: exact)");
+  app.add_option("--stale-by", stale_by, "s subtracted from stamps under --fault stale");
+  app.add_flag("!--no-camera", camera, "publish no Kinect frames");
+  CLI11_PARSE(app, argc, argv);
+
+  const dualpick::hardware::RosRobotOptions options =
+      config.empty() ? dualpick::hardware::RosRobotOptions{} : dualpick::hardware::loadRosRobotOptions(config);
+  dualpick::sim::SimOptions sim_options;
+  sim_options.urdf = options.urdf;
+  dualpick::sim::MujocoRobot sim(sim_options);
+
+  ros::init(argc, argv, "fake_robot", ros::init_options::NoSigintHandler | ros::init_options::NoRosout);
+  std::signal(SIGTERM, onSignal);
+  std::signal(SIGINT, onSignal);
+  ros::NodeHandle nh;
+
+  State s;
+  s.names = options.bodyJoints();
+  for (const auto* h : {&options.left_hand, &options.right_hand})
+    s.names.insert(s.names.end(), h->controller.joints.begin(), h->controller.joints.end());
+  s.q.resize(static_cast<Eigen::Index>(s.names.size()));
+  {
+    const auto state = sim.jointState();
+    const auto left = sim.handState(dualpick::robot::Arm::kLeft), right = sim.handState(dualpick::robot::Arm::kRight);
+    for (size_t i = 0; i < s.names.size(); ++i) {
+      s.index_of[s.names[i]] = i;
+      double value = 0.0;
+      for (const auto* st : {&state.names, &left.names, &right.names}) {
+        const auto it = std::find(st->begin(), st->end(), s.names[i]);
+        if (it == st->end()) continue;
+        const auto k = it - st->begin();
+        value = st == &state.names ? state.position[k] : st == &left.names ? left.position[k] : right.position[k];
+      }
+      s.q[static_cast<Eigen::Index>(i)] = value;
+    }
+  }
+  s.target = s.q;
+
+  std::vector<ros::Subscriber> subs;
+  auto subscribe = [&](const std::string& topic, bool arm) {
+    subs.push_back(nh.subscribe<trajectory_msgs::JointTrajectory>(
+        topic, 10, [&s, topic, arm](const trajectory_msgs::JointTrajectoryConstPtr& msg) { onCommand(s, topic, arm, msg); }));
+  };
+  for (const auto& g : options.groups) subscribe(g.topic, true);
+  subscribe(options.left_hand.controller.topic, false);
+  subscribe(options.right_hand.controller.topic, false);
+  ros::Publisher state_pub = nh.advertise<sensor_msgs::JointState>(options.joint_states_topic, 20);
+  ros::Publisher color_pub = nh.advertise<sensor_msgs::Image>(options.camera.color_topic, 2);
+  ros::Publisher depth_pub = nh.advertise<sensor_msgs::Image>(options.camera.depth_topic, 2);
+  ros::Publisher info_pub = nh.advertise<sensor_msgs::CameraInfo>(options.camera.info_topic, 2);
+  tf2_ros::TransformBroadcaster tf;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+
+  // Whether the fault is active now (ROS time).
+  auto faulty = [&](double now) {
+    if (fault == "none") return false;
+    if (fault_after < 0) return true;
+    std::lock_guard<std::mutex> lock(s.mutex);
+    return s.first_arm_command >= 0 && now >= s.first_arm_command + fault_after;
+  };
+
+  std::thread renderer;
+  if (camera)
+    renderer = std::thread([&] {
+      const std::vector<std::string> names = s.names;
+      const std::string frame_id = sim_options.kinect_frame;
+      ros::WallRate r(camera_rate);
+      while (!g_stop && ros::ok()) {
+        const ros::Time stamp = ros::Time::now();
+        if (faulty(stamp.toSec()) && fault == "silent") {
+          r.sleep();
+          continue;
+        }
+        Eigen::VectorXd q;
+        {
+          std::lock_guard<std::mutex> lock(s.mutex);
+          q = s.q;
+        }
+        sim.teleport(names, q);
+        const auto result = sim.captureRgbd();
+        if (!result.ok) {
+          std::cerr << "fake_robot: render failed: " << result.reason << "\n";
+          break;
+        }
+        const auto& f = result.frame;
+        geometry_msgs::TransformStamped t;
+        t.header.stamp = stamp;
+        t.header.frame_id = options.camera.base_frame;
+        t.child_frame_id = frame_id;
+        const Eigen::Quaterniond rot(f.T_base_camera.linear());
+        t.transform.rotation.w = rot.w();
+        t.transform.rotation.x = rot.x();
+        t.transform.rotation.y = rot.y();
+        t.transform.rotation.z = rot.z();
+        t.transform.translation.x = f.T_base_camera.translation().x();
+        t.transform.translation.y = f.T_base_camera.translation().y();
+        t.transform.translation.z = f.T_base_camera.translation().z();
+        tf.sendTransform(t);
+        const auto w = static_cast<uint32_t>(f.intrinsics.width), h = static_cast<uint32_t>(f.intrinsics.height);
+        sensor_msgs::Image color, depth;  // as iai_kinect2: bgr8 colour, 16UC1 depth in mm
+        color.header.stamp = depth.header.stamp = stamp;
+        color.header.frame_id = depth.header.frame_id = frame_id;
+        color.width = depth.width = w;
+        color.height = depth.height = h;
+        color.encoding = "bgr8";
+        color.step = 3 * w;
+        color.data.resize(static_cast<size_t>(3) * w * h);
+        for (size_t p = 0; p < static_cast<size_t>(w) * h; ++p)
+          for (int c = 0; c < 3; ++c) color.data[3 * p + static_cast<size_t>(c)] = f.rgb[3 * p + static_cast<size_t>(2 - c)];
+        depth.encoding = "16UC1";
+        depth.step = 2 * w;
+        depth.data.resize(static_cast<size_t>(2) * w * h);
+        for (size_t p = 0; p < static_cast<size_t>(w) * h; ++p) {
+          const auto mm = static_cast<uint16_t>(std::lround(1000.0 * f.depth[p]));
+          std::memcpy(&depth.data[2 * p], &mm, 2);
+        }
+        sensor_msgs::CameraInfo info;
+        info.header = depth.header;
+        info.width = w;
+        info.height = h;
+        info.distortion_model = "plumb_bob";
+        info.D.assign(5, 0.0);
+        info.K = {f.intrinsics.fx, 0, f.intrinsics.cx, 0, f.intrinsics.fy, f.intrinsics.cy, 0, 0, 1};
+        info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        info.P = {f.intrinsics.fx, 0, f.intrinsics.cx, 0, 0, f.intrinsics.fy, f.intrinsics.cy, 0, 0, 0, 1, 0};
+        color_pub.publish(color);
+        depth_pub.publish(depth);
+        info_pub.publish(info);
+        r.sleep();
+      }
+    });
+
+  std::cout << "fake_robot: ready, " << s.names.size() << " joints, fault " << fault << std::endl;
+  ros::WallRate r(rate);
+  const double dt = 1.0 / rate;
+  while (!g_stop && ros::ok()) {
+    const double now = ros::Time::now().toSec();
+    const bool fault_now = faulty(now);
+    if (fault_now && fault == "die") std::_Exit(3);  // as abrupt as a crash
+    sensor_msgs::JointState msg;
+    {
+      std::lock_guard<std::mutex> lock(s.mutex);
+      for (auto it = s.motions.begin(); it != s.motions.end();) {
+        const Motion& m = it->second;
+        const double t = now - m.start;
+        if (t >= 0) {
+          const Eigen::VectorXd q = m.trajectory.positionAt(t);
+          for (size_t i = 0; i < m.index.size(); ++i) s.target[static_cast<Eigen::Index>(m.index[i])] = q[static_cast<Eigen::Index>(i)];
+        }
+        it = t > m.trajectory.duration() ? s.motions.erase(it) : std::next(it);
+      }
+      const double alpha = lag > 0 ? std::min(1.0, dt / lag) : 1.0;
+      s.q += alpha * (s.target - s.q);
+      msg.name = s.names;
+      msg.position.assign(s.q.data(), s.q.data() + s.q.size());
+    }
+    msg.velocity.assign(msg.name.size(), 0.0);
+    msg.effort.assign(msg.name.size(), 0.0);
+    msg.header.stamp = ros::Time(now);
+    if (fault_now) {
+      if (fault == "stale") msg.header.stamp = ros::Time(now - stale_by);
+      if (fault == "wrong_count") msg.position.pop_back();
+      if (fault == "nan") msg.position[2] = std::numeric_limits<double>::quiet_NaN();
+    }
+    if (!(fault_now && fault == "silent")) state_pub.publish(msg);
+    r.sleep();
+  }
+  g_stop = true;
+  if (renderer.joinable()) renderer.join();
+  spinner.stop();
+  ros::shutdown();
+  return 0;
+}
