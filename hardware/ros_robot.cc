@@ -76,7 +76,8 @@ struct RosRobot::Impl {
   std::condition_variable cv;
   bool have_state = false;
   double state_stamp = 0.0;       // header stamp, ROS time
-  Clock::time_point received;     // when the last valid state arrived
+  double state_arrival = 0.0;     // ROS time it arrived: arrival - stamp is its age on arrival
+  Clock::time_point received;     // when the last valid state arrived (steady clock)
   Eigen::VectorXd q, qd, effort;  // per `names`
   long state_count = 0;
   std::string message_error;
@@ -114,6 +115,7 @@ struct RosRobot::Impl {
       effort[k] = msg->effort.empty() ? 0.0 : msg->effort[i];
     }
     state_stamp = msg->header.stamp.toSec();
+    state_arrival = ros::Time::now().toSec();
     received = Clock::now();
     have_state = true;
     last_message_bad = false;
@@ -131,7 +133,8 @@ struct RosRobot::Impl {
     cv.notify_all();
   }
 
-  // Empty when the latest state is valid, fresh by its stamp and by its arrival; else why not.
+  // Empty when the latest state is valid, arrived within max_age and was at most max_age old
+  // then (its stamp); else why not. Silence and stale stamps are told apart.
   std::string stateProblem(double max_age) const {
     if (last_message_bad) return message_error;
     if (!have_state) return "no joint state received on '" + options.joint_states_topic + "'";
@@ -139,7 +142,7 @@ struct RosRobot::Impl {
     if (arrival_age > max_age)
       return "no joint state on '" + options.joint_states_topic + "' for " + num(arrival_age) + " s (limit " +
              num(max_age) + " s)";
-    const SafetyResult fresh = checkStateFresh(state_stamp, ros::Time::now().toSec(), max_age);
+    const SafetyResult fresh = checkStateFresh(state_stamp, state_arrival, max_age);
     if (!fresh.ok()) return "stale joint states on '" + options.joint_states_topic + "': " + fresh.reason;
     return "";
   }
@@ -397,11 +400,11 @@ ExecutionResult RosRobot::execute(const robot::JointTrajectory& trajectory) {
                                           num(silent) + " s (limit " + num(watchdog) + " s) at t = " + num(t_now) + " s");
       break;
     }
-    const double age = ros::Time::now().toSec() - m.state_stamp;
+    const double age = m.state_arrival - m.state_stamp;  // old on arrival: stale, not silent
     if (age > watchdog) {
       lock.unlock();
-      stop(ExecutionStatus::kAborted, "stale joint states on '" + m.options.joint_states_topic + "': stamped " +
-                                          num(age) + " s ago (limit " + num(watchdog) + " s) at t = " + num(t_now) + " s");
+      stop(ExecutionStatus::kAborted, "stale joint states on '" + m.options.joint_states_topic + "': " +
+                                          num(age) + " s old on arrival (limit " + num(watchdog) + " s) at t = " + num(t_now) + " s");
       break;
     }
     if (m.state_count != seen_state) {

@@ -1,6 +1,7 @@
 // dualpick demo: the foundation end to end. Loads the robot at the table, captures a Kinect
 // frame, runs a dual-arm motion (below the table -> hands in front of the chest -> lifted ->
 // back) with both hands closing and opening, and writes PNGs, an mp4 and a JSON summary.
+// Runs on any robot backend (--backend sim|ros); the mp4 needs the simulation.
 #include <spdlog/spdlog.h>
 
 #include <yaml-cpp/yaml.h>
@@ -9,6 +10,7 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/robot_backends.h"
 #include "dualpick/sim/image_io.h"
 #include "dualpick/sim/mujoco_robot.h"
 #include "dualpick/sim/sim_kinect.h"
@@ -62,7 +64,7 @@ nlohmann::json toJson(const robot::ExecutionResult& r) {
 
 Runner setupDemo(CLI::App& app) {
   struct Args {
-    std::string options, out = "results/demo";
+    std::string options, out = "results/demo", backend = "sim", ros_config;
     std::string motion = std::string(DUALPICK_SOURCE_DIR) + "/scenarios/demo_motion.yaml";
     bool video = true;
     int width = 640, height = 480;
@@ -70,6 +72,9 @@ Runner setupDemo(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   app.add_option("--options", a->options, "Simulation options YAML")->check(CLI::ExistingFile);
+  app.add_option("--backend", a->backend, "Robot backend")->check(CLI::IsMember(robotBackendNames()));
+  app.add_option("--ros-config", a->ros_config, "ROS backend options YAML (hardware/config/centauro_ros.yaml)")
+      ->check(CLI::ExistingFile);
   app.add_option("--out", a->out, "Output directory");
   app.add_option("--motion", a->motion, "Joint waypoints of the motion (YAML)")->check(CLI::ExistingFile);
   app.add_flag("!--no-video", a->video, "Skip the mp4");
@@ -78,7 +83,14 @@ Runner setupDemo(CLI::App& app) {
   return [a]() {
     const DemoMotion motion = loadMotion(a->motion);
     makeDirectories(a->out);
-    sim::MujocoRobot robot(simOptionsFrom(a->options));
+    RobotBackendOptions backend;
+    backend.backend = a->backend;
+    backend.sim_options = a->options;
+    backend.ros_config = a->ros_config;
+    const std::unique_ptr<robot::RobotInterface> robot_owner = makeRobot(backend);
+    robot::RobotInterface& robot = *robot_owner;
+    auto* const sim_robot = dynamic_cast<sim::MujocoRobot*>(robot_owner.get());  // null on a real robot
+    spdlog::info("backend {}", a->backend);
     nlohmann::json summary;
 
     // 1. One Kinect frame from the start pose.
@@ -101,15 +113,16 @@ Runner setupDemo(CLI::App& app) {
 
     // 2. The dual-arm motion, filmed.
     std::unique_ptr<sim::VideoRecorder> video;
-    if (a->video) {
+    if (a->video && !sim_robot) spdlog::warn("no video: the '{}' backend renders no views", a->backend);
+    if (a->video && sim_robot) {
       video = std::make_unique<sim::VideoRecorder>(a->out + "/demo.mp4", a->width, a->height, a->fps);
       sim::ViewCamera view;  // free camera in front of the robot, to its right, looking back at it
       view.lookat = Eigen::Vector3d(0.55, 0.0, 1.0);
       view.distance = 2.3;
       view.azimuth = 145.0;
       view.elevation = -22.0;
-      robot.setObserver(1.0 / a->fps, [&robot, &video, a, view](const mjModel*, const mjData*) {
-        video->addFrame(robot.renderView(a->width, a->height, view));
+      sim_robot->setObserver(1.0 / a->fps, [sim_robot, &video, a, view](const mjModel*, const mjData*) {
+        video->addFrame(sim_robot->renderView(a->width, a->height, view));
       });
     }
     const auto state = robot.jointState();
@@ -129,10 +142,13 @@ Runner setupDemo(CLI::App& app) {
       motions.push_back(j);
       return r.ok();
     };
+    nlohmann::json hand_results = nlohmann::json::array();
     auto hands = [&](const std::string& posture) {
       for (const auto arm : {robot::Arm::kLeft, robot::Arm::kRight}) {
         const auto r = posture == "open" ? robot.openHand(arm) : robot.closeHand(arm, posture, 1.0);
-        spdlog::info("{} hand {}: {}", arm == robot::Arm::kLeft ? "left" : "right", posture, r.reason);
+        const char* side = arm == robot::Arm::kLeft ? "left" : "right";
+        spdlog::info("{} hand {}: {}", side, posture, r.reason);
+        hand_results.push_back({{"hand", side}, {"posture", posture}, {"ok", r.ok()}, {"reason", r.reason}});
       }
     };
     auto reversed = [](std::vector<Eigen::VectorXd> v) {
@@ -145,13 +161,15 @@ Runner setupDemo(CLI::App& app) {
     if (ok) hands("open");
     if (ok) ok = move("lower both hands", reversed(motion.lift));
     if (ok) ok = move("return below the table", reversed(motion.reach));
-    robot.setObserver(0.0, nullptr);
+    if (sim_robot) sim_robot->setObserver(0.0, nullptr);
     summary["motions"] = motions;
+    summary["hands"] = hand_results;
     if (video) {
       video->finish();
       summary["video"] = {{"path", video->path()}, {"frames", video->frames()}};
       spdlog::info("wrote {} ({} frames)", video->path(), video->frames());
     }
+    summary["backend"] = a->backend;
     summary["ok"] = ok;
     writeJson(a->out + "/summary.json", summary);
     spdlog::info("wrote {}/summary.json", a->out);

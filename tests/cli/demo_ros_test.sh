@@ -15,6 +15,15 @@ cleanup() {
 trap cleanup EXIT
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 
+# Bad input first: clear errors, no hang.
+printf 'safety:\n  max_state_aeg: 1\n' > "$tmp/typo.yaml"
+out="$(timeout 30 "$bin" demo --backend ros --ros-config "$tmp/typo.yaml" --no-video --out "$tmp/x" 2>&1)"
+grep -qF "safety.max_state_aeg" <<<"$out" || { echo "FAIL unknown ROS option not named: $out"; exit 1; }
+echo "ok   unknown ROS option named"
+out="$(ROS_MASTER_URI=http://127.0.0.1:1 timeout 30 "$bin" demo --backend ros --no-video --out "$tmp/x" 2>&1)"
+grep -qF "no ROS master at 'http://127.0.0.1:1'" <<<"$out" || { echo "FAIL missing master not named: $out"; exit 1; }
+echo "ok   missing ROS master named"
+
 "$fake" --config "$root/hardware/config/centauro_ros.yaml" >"$tmp/fake.log" 2>&1 &
 fake_pid=$!
 # The demo waits for the first joint state (startup_timeout); give it room for the fake's start.

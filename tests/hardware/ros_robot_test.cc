@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <thread>
 
 #include "dualpick/sim/mujoco_robot.h"
@@ -28,6 +29,7 @@ constexpr double kStopWithin = 0.5;      // s: a killed robot is reported this s
 constexpr double kFinalTol = 0.01;       // rad: fake robot at the goal after the settle time
 constexpr double kHandTol = 0.01;        // rad: fingers at their posture
 constexpr double kCameraPoseTol = 1e-4;  // m, rad: T_base_camera over TF vs the simulation's
+constexpr double kStampSanity = 30.0;    // s: a stamp in robot (ROS wall) time, not zero or sim time
 constexpr double kStartupTimeout = 20.0;  // s: the fake builds a MuJoCo world before it publishes
 
 // The fake robot as a child process; killed (TERM, then KILL) when it goes out of scope.
@@ -109,7 +111,7 @@ TEST_F(RosRobotTest, ReportsTheSimulatedRobotsJointsAndExecutesADualArmMotion) {
   EXPECT_EQ(state.names, sim.jointState().names);
   EXPECT_TRUE(state.position.isApprox(sim.jointState().position, 1e-9));
   EXPECT_TRUE(state.upper.isApprox(sim.jointState().upper));
-  EXPECT_NEAR(state.stamp, robot->now(), 1.0);
+  EXPECT_NEAR(state.stamp, robot->now(), kStampSanity);
 
   const auto tr = elbows(*robot, 0.4);
   const auto r = robot->execute(tr);
@@ -145,7 +147,7 @@ TEST_F(RosRobotTest, CapturesARenderedFrameWithTheCameraPoseFromTf) {
   const auto result = robot->captureRgbd();
   ASSERT_TRUE(result.ok) << result.reason;
   const auto& f = result.frame;
-  EXPECT_NEAR(f.stamp, robot->now(), 1.0);
+  EXPECT_NEAR(f.stamp, robot->now(), kStampSanity);
   EXPECT_EQ(f.intrinsics.width, 512);
   EXPECT_EQ(f.intrinsics.height, 424);
   EXPECT_NEAR(f.intrinsics.fx, robot::CameraIntrinsics{}.fx, 1e-9);
@@ -232,7 +234,10 @@ TEST_F(RosRobotTest, StopsAndReportsWhenTheRobotIsKilledMidTrajectory) {
   EXPECT_EQ(r.status, robot::ExecutionStatus::kAborted);
   EXPECT_NE(r.reason.find("connection lost"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find("holding position"), std::string::npos) << r.reason;
-  EXPECT_LT(std::chrono::duration<double>(returned - killed).count(), kStopWithin);
+  const double latency = std::chrono::duration<double>(returned - killed).count();
+  RecordProperty("stop_latency_s", std::to_string(latency));
+  std::cout << "killed -> reported in " << latency << " s: " << r.reason << "\n";
+  EXPECT_LT(latency, kStopWithin);
   EXPECT_LT(r.duration, tr.duration());
 }
 
