@@ -257,7 +257,14 @@ RosRobot::RosRobot(const RosRobotOptions& options, kinematics::RobotModel model)
 }
 
 RosRobot::~RosRobot() {
-  if (impl_ && impl_->spinner) impl_->spinner->stop();
+  if (!impl_) return;
+  Impl& m = *impl_;
+  if (m.spinner) m.spinner->stop();  // no callback runs past here
+  m.state_sub.shutdown();
+  if (m.color_sub) m.color_sub->unsubscribe();
+  if (m.depth_sub) m.depth_sub->unsubscribe();
+  if (m.info_sub) m.info_sub->unsubscribe();
+  m.queue.clear();
 }
 
 const RosRobotOptions& RosRobot::options() const { return impl_->options; }

@@ -2,7 +2,7 @@
 // the controller command topics of a RosRobotOptions file, integrates the commanded
 // trajectories into joint states (200 Hz, optionally through a first-order lag), and publishes
 // Kinect frames rendered from the MuJoCo simulation in the commanded configuration with their
-// camera_info and the base -> camera TF. Faults on request: --fault silent|stale|wrong_count|nan|die,
+// camera_info and the base -> camera TF. Faults on request: --fault silent|stale|wrong_count|nan|die|frame_size,
 // from the start (--fault-after -1) or S seconds after the first torso/arm command.
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -108,8 +108,8 @@ int main(int argc, char** argv) {
   double fault_after = -1.0, rate = 200.0, camera_rate = 5.0, lag = 0.01, stale_by = 1.0;
   bool camera = true;
   app.add_option("--config", config, "RosRobotOptions YAML (defaults when absent)");
-  app.add_option("--fault", fault, "none|silent|stale|wrong_count|nan|die")
-      ->check(CLI::IsMember({"none", "silent", "stale", "wrong_count", "nan", "die"}));
+  app.add_option("--fault", fault, "none|silent|stale|wrong_count|nan|die|frame_size (depth one pixel narrower)")
+      ->check(CLI::IsMember({"none", "silent", "stale", "wrong_count", "nan", "die", "frame_size"}));
   app.add_option("--fault-after", fault_after, "s after the first arm command; < 0: from the start");
   app.add_option("--rate", rate, "joint state rate, Hz")->check(CLI::PositiveNumber);
   app.add_option("--camera-rate", camera_rate, "Kinect frame rate, Hz")->check(CLI::PositiveNumber);
@@ -183,7 +183,8 @@ int main(int argc, char** argv) {
       ros::WallRate r(camera_rate);
       while (!g_stop && ros::ok()) {
         const ros::Time stamp = ros::Time::now();
-        if (faulty(stamp.toSec()) && fault == "silent") {
+        const bool fault_now = faulty(stamp.toSec());
+        if (fault_now && fault == "silent") {
           r.sleep();
           continue;
         }
@@ -239,6 +240,10 @@ int main(int argc, char** argv) {
         info.K = {f.intrinsics.fx, 0, f.intrinsics.cx, 0, f.intrinsics.fy, f.intrinsics.cy, 0, 0, 1};
         info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         info.P = {f.intrinsics.fx, 0, f.intrinsics.cx, 0, 0, f.intrinsics.fy, f.intrinsics.cy, 0, 0, 0, 1, 0};
+        if (fault_now && fault == "frame_size") {  // a mismatched image: same data, a narrower header
+          depth.width -= 1;
+          depth.step -= 2;
+        }
         color_pub.publish(color);
         depth_pub.publish(depth);
         info_pub.publish(info);

@@ -164,6 +164,15 @@ TEST_F(RosRobotTest, CapturesARenderedFrameWithTheCameraPoseFromTf) {
             kCameraPoseTol);
 }
 
+TEST_F(RosRobotTest, AMismatchedFrameIsAClearError) {
+  FakeRobot fake({"--fault", "frame_size", "--fault-after", "-1"});
+  auto robot = connect();
+  const auto result = robot->captureRgbd();
+  EXPECT_FALSE(result.ok);
+  EXPECT_NE(result.reason.find("/kinect2/sd/image_depth_rect' is 511x424"), std::string::npos) << result.reason;
+  EXPECT_NE(result.reason.find("says 512x424"), std::string::npos) << result.reason;
+}
+
 TEST_F(RosRobotTest, RefusesOutOfLimitDiscontinuousAndMisplacedTrajectoriesNamingTheJoint) {
   FakeRobot fake({"--no-camera"});
   auto robot = connect();
