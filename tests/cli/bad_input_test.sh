@@ -57,6 +57,7 @@ expect_error "home outside the limits" "j_arm1_2" "$bin" demo --options "$tmp/ho
 
 printf 'joints: [j_arm1_1]\nreach: [[0.1, 0.2], [0.3]]\nlift: [[0], [1]]\n' > "$tmp/motion.yaml"
 expect_error "motion waypoint size" "$tmp/motion.yaml" "$bin" demo --motion "$tmp/motion.yaml" --out "$tmp/demo" --no-video
+expect_error "unknown robot backend" "nope not in {sim,ros}" "$bin" demo --backend nope --out "$tmp/demo" --no-video
 
 printf '<mujoco><worldbody><geom type="nonsense"/></worldbody></mujoco>\n' > "$tmp/bad.xml"
 expect_error "malformed MJCF" "$tmp/bad.xml" "$bin" bench sim --steps 10 --frames 1 --repeats 1 --reference "$tmp/bad.xml"
