@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -29,6 +30,7 @@ constexpr double kStopWithin = 0.5;      // s: a killed robot is reported this s
 constexpr double kFinalTol = 0.01;       // rad: fake robot at the goal after the settle time
 constexpr double kHandTol = 0.01;        // rad: fingers at their posture
 constexpr double kCameraPoseTol = 1e-4;  // m, rad: T_base_camera over TF vs the simulation's
+constexpr double kHeldShortOfGoal = 0.1;  // rad: a motion stopped early ends at least this far away
 constexpr double kStampSanity = 30.0;    // s: a stamp in robot (ROS wall) time, not zero or sim time
 constexpr double kStartupTimeout = 20.0;  // s: the fake builds a MuJoCo world before it publishes
 
@@ -259,6 +261,12 @@ TEST_F(RosRobotTest, StopsWhenJointStatesStopOrGoStaleWhileMoving) {
     EXPECT_EQ(r.status, robot::ExecutionStatus::kAborted) << fault;
     EXPECT_NE(r.reason.find(fault == "silent" ? "no joint state" : "stale"), std::string::npos) << r.reason;
     EXPECT_LT(r.duration, 0.3 + kStopWithin) << fault;
+    if (fault == "stale") {  // the states still flow: the arm must have stopped, not run on to the goal
+      std::this_thread::sleep_for(std::chrono::duration<double>(tr.duration()));
+      const auto s = robot->jointState();
+      const auto k = std::find(s.names.begin(), s.names.end(), "j_arm1_4") - s.names.begin();
+      EXPECT_GT(std::abs(s.position[k] - tr.positions.back()[0]), kHeldShortOfGoal) << "no hold after the stop";
+    }
   }
 }
 
