@@ -270,6 +270,15 @@ TEST_F(RosRobotTest, StopsWhenJointStatesStopOrGoStaleWhileMoving) {
   }
 }
 
+TEST_F(RosRobotTest, StopsOnATrackingErrorNamingTheJoint) {
+  FakeRobot fake({"--no-camera", "--lag", "0.5"});  // a robot that lags its command by 0.5 s
+  auto robot = connect();
+  const auto r = robot->execute(elbows(*robot, 1.0, 0.5));
+  EXPECT_EQ(r.status, robot::ExecutionStatus::kTrackingError) << r.reason;
+  EXPECT_NE(r.reason.find("tracking error of joint 'j_arm"), std::string::npos) << r.reason;
+  EXPECT_GT(r.max_tracking_error, RosSafetyOptions{}.tracking_tolerance);
+}
+
 TEST_F(RosRobotTest, MalformedJointStatesAreClearErrors) {
   {
     FakeRobot fake({"--no-camera", "--fault", "wrong_count", "--fault-after", "-1"});
