@@ -68,3 +68,6 @@ target_sources(dualpick_core PRIVATE
   shape/shape_training.cc
   shape/shape_space_io.cc
 )
+
+# The pick loop and its object detectors.
+target_sources(dualpick_core PRIVATE pipeline/pick_pipeline.cc pipeline/tabletop_detector.cc)

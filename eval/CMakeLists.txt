@@ -10,6 +10,8 @@ add_executable(dualpick
   commands/objects.cc
   commands/train.cc
   commands/common.cc
+  commands/run.cc
+  commands/scenario.cc
   commands/robot_backends.cc
 )
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

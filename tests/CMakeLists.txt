@@ -55,6 +55,7 @@ dualpick_test(deformation_field_test core/shape/deformation_field_test.cc dualpi
 dualpick_test(pca_em_test core/shape/pca_em_test.cc dualpick::core)
 dualpick_test(registration_test core/shape/registration_test.cc dualpick::core)
 dualpick_test(shape_space_test core/shape/shape_space_test.cc dualpick::core)
+dualpick_test(object_detector_test core/pipeline/object_detector_test.cc dualpick::core)
 dualpick_test(shape_training_test core/shape/shape_training_test.cc dualpick::core)
 dualpick_test(shape_space_io_test core/shape/shape_space_io_test.cc dualpick::core nlohmann_json::nlohmann_json)
 

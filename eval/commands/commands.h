@@ -23,10 +23,12 @@ Runner setupBench(CLI::App& app);
 Runner setupModel(CLI::App& app);
 Runner setupObjects(CLI::App& app);
 Runner setupTrain(CLI::App& app);
+Runner setupRun(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
+      {"run", "Run a scenario's pick trials (scenarios/*.yaml); write DIR/trials.jsonl", &setupRun},
       {"demo", "Load the robot, render a Kinect frame, run a dual-arm motion; write PNGs, an mp4 and JSON",
        &setupDemo},
       {"bench", "Benchmarks (sim)", &setupBench},

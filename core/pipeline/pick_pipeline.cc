@@ -1,0 +1,304 @@
+// The pick loop (pick_pipeline.h). Each stage is a short block that either fills the result and
+// goes on or records its failure and returns; the order is the loop's.
+#include "dualpick/core/pipeline/pick_pipeline.h"
+
+#include <algorithm>
+#include <random>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "dualpick/core/collision/collision_checker.h"
+#include "dualpick/core/kinematics/forward_kinematics.h"
+#include "dualpick/core/planning/checker_distance.h"
+
+namespace dualpick::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+const std::vector<std::string>& armJoints() {
+  static const std::vector<std::string> names = {"j_arm1_1", "j_arm1_2", "j_arm1_3", "j_arm1_4", "j_arm1_5",
+                                                 "j_arm1_6", "j_arm1_7", "j_arm2_1", "j_arm2_2", "j_arm2_3",
+                                                 "j_arm2_4", "j_arm2_5", "j_arm2_6", "j_arm2_7"};
+  return names;
+}
+
+// The robot model's coordinates from a joint state (joints it does not report stay 0).
+Eigen::VectorXd fullConfiguration(const kinematics::RobotModel& model, const robot::JointState& state) {
+  Eigen::VectorXd q = model.zeroConfiguration();
+  for (std::size_t i = 0; i < state.names.size(); ++i)
+    if (model.hasJoint(state.names[i])) {
+      const auto& j = model.joints()[static_cast<std::size_t>(model.jointIndex(state.names[i]))];
+      if (j.q_index >= 0) q[j.q_index] = state.position[static_cast<Eigen::Index>(i)];
+    }
+  model.applyMimic(q);
+  return q;
+}
+
+Eigen::VectorXd armsOf(const kinematics::RobotModel& model, const Eigen::VectorXd& q) {
+  Eigen::VectorXd a(static_cast<Eigen::Index>(armJoints().size()));
+  for (std::size_t i = 0; i < armJoints().size(); ++i)
+    a[static_cast<Eigen::Index>(i)] = q[model.joints()[static_cast<std::size_t>(model.jointIndex(armJoints()[i]))].q_index];
+  return a;
+}
+
+Eigen::VectorXd armVelocityLimits(const kinematics::RobotModel& model) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(armJoints().size()));
+  for (std::size_t i = 0; i < armJoints().size(); ++i)
+    v[static_cast<Eigen::Index>(i)] = model.joints()[static_cast<std::size_t>(model.jointIndex(armJoints()[i]))].velocity;
+  return v;
+}
+
+Eigen::Isometry3d raised(Eigen::Isometry3d T, double dz) {
+  T.translation().z() += dz;
+  return T;
+}
+
+// Self-collision, the table and (optionally) the reconstructed object.
+std::unique_ptr<planning::CheckerDistance> obstacles(const kinematics::RobotModel& model, const PickOptions& o,
+                                                     const Eigen::Isometry3d& T_root_base,
+                                                     const Eigen::MatrixXd* object_points) {
+  collision::Environment env;
+  const TableRegion& t = o.detection.table;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.5 * (t.min_x + t.max_x), 0.5 * (t.min_y + t.max_y), t.top_z - 0.5 * o.table_thickness);
+  env.addBox("table_top", T_root_base * T, Eigen::Vector3d(t.max_x - t.min_x, t.max_y - t.min_y, o.table_thickness));
+  if (object_points && object_points->rows() > 0 && o.object_spheres > 0) {
+    const Eigen::Index n = object_points->rows();
+    const int count = std::max(1, std::min<int>(o.object_spheres, static_cast<int>(n)));
+    for (int k = 0; k < count; ++k) {
+      const Eigen::Index i = static_cast<Eigen::Index>(static_cast<double>(k) * static_cast<double>(n) / count);
+      env.addSphere("object_" + std::to_string(k), T_root_base * Eigen::Vector3d(object_points->row(i).transpose()),
+                    o.object_sphere_radius);
+    }
+  }
+  collision::CollisionOptions co;
+  co.max_distance = 2.0 * o.planning.costs.d_safe;
+  return std::make_unique<planning::CheckerDistance>(collision::CollisionChecker(model, env, co));
+}
+
+robot::JointTrajectory holdTrajectory(const Eigen::VectorXd& q, double seconds) {
+  robot::JointTrajectory t;
+  t.joint_names = armJoints();
+  t.times = {0.0, seconds};
+  t.positions = {q, q};
+  return t;
+}
+
+class Trial {
+ public:
+  explicit Trial(PickResult& result) : r_(result) {}
+  // Records a stage; returns its ok so the caller can stop at the first failure.
+  bool record(Stage stage, Clock::time_point start, bool ok, const std::string& reason = "") {
+    r_.stages.push_back({stage, ok, since(start), ok ? std::string() : reason});
+    if (!ok) {
+      r_.failed_stage = stage;
+      r_.reason = std::string(toString(stage)) + ": " + reason;
+    }
+    return ok;
+  }
+
+ private:
+  PickResult& r_;
+};
+
+}  // namespace
+
+const char* toString(Stage stage) {
+  switch (stage) {
+    case Stage::kCapture: return "capture";
+    case Stage::kSegmentation: return "segmentation";
+    case Stage::kCloud: return "cloud";
+    case Stage::kPose: return "pose";
+    case Stage::kGrasp: return "grasp";
+    case Stage::kIk: return "ik";
+    case Stage::kTrajectory: return "trajectory";
+    case Stage::kApproach: return "approach";
+    case Stage::kGrasping: return "grasping";
+    case Stage::kLift: return "lift";
+    case Stage::kHold: return "hold";
+  }
+  return "?";
+}
+
+double resolveYaw(const Eigen::MatrixXd& points_base, double axis_yaw, const shape::ShapeSpaceModel& model) {
+  const double reference = skewnessAlong(model.canonical, 0.0);
+  const double observed = skewnessAlong(points_base, axis_yaw);
+  return (reference >= 0.0) == (observed >= 0.0) ? axis_yaw : axis_yaw + M_PI;
+}
+
+PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const PickRequest& request,
+                   const PickOptions& o) {
+  if (!models.robot) throw std::invalid_argument("runPick: no robot model");
+  const auto space = models.shape_spaces.find(request.category);
+  if (space == models.shape_spaces.end() || !space->second)
+    throw std::invalid_argument("runPick: no shape space for category '" + request.category + "'");
+  const shape::ShapeSpaceModel& shape_model = *space->second;
+  const kinematics::RobotModel& model = *models.robot;
+  const planning::PlannerEntry& planner = planning::planner(o.planner);  // throws listing the names
+  std::unique_ptr<ObjectDetector> detector = pipeline::detector(o.detector).make(o.detection);
+
+  PickResult r;
+  Trial trial(r);
+  const Clock::time_point pipeline_start = Clock::now();
+
+  // Capture.
+  Clock::time_point t = Clock::now();
+  const robot::FrameResult frame = robot.captureRgbd();
+  if (!trial.record(Stage::kCapture, t, frame.ok, frame.reason)) return r;
+
+  // Detection: segmentation, cloud, pose (their own times from the detector).
+  t = Clock::now();
+  r.detection = detector->detect(frame.frame, request.category);
+  const Detection& d = r.detection;
+  r.times_s["segmentation"] = d.segmentation_s;
+  r.times_s["pose"] = d.cloud_s + d.pose_s;
+  r.stages.push_back({Stage::kSegmentation, d.status != DetectionStatus::kInvalidInput && d.status != DetectionStatus::kModelError,
+                      d.segmentation_s, ""});
+  if (!r.stages.back().ok) {
+    r.stages.back().reason = d.reason;
+    r.failed_stage = Stage::kSegmentation;
+    r.reason = "segmentation: " + d.reason;
+    return r;
+  }
+  r.stages.push_back({Stage::kCloud, d.ok(), d.cloud_s, d.ok() ? "" : d.reason});
+  if (!d.ok()) {
+    r.failed_stage = Stage::kCloud;
+    r.reason = "cloud: " + d.reason;
+    return r;
+  }
+  Eigen::Isometry3d T_initial = d.T_base_object;
+  const double yaw = resolveYaw(d.points_base, std::atan2(T_initial.linear()(1, 0), T_initial.linear()(0, 0)), shape_model);
+  T_initial.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (request.T_base_object_prior) T_initial = *request.T_base_object_prior;
+  r.stages.push_back({Stage::kPose, true, d.pose_s, ""});
+
+  // Grasp: registration and transfer (the control poses in the base frame).
+  t = Clock::now();
+  const robot::JointState state = robot.jointState();
+  const Eigen::VectorXd q_now = fullConfiguration(model, state);
+  if (!model.hasLink(o.base_link)) throw std::invalid_argument("runPick: options.base_link '" + o.base_link + "' is not a link of the model");
+  const Eigen::Isometry3d T_root_base = kinematics::linkPoses(model, q_now)[static_cast<std::size_t>(model.linkIndex(o.base_link))];
+  r.registration = shape::registerView(shape_model, d.points_base, T_initial, o.registration);
+  const double grasp_registration_s = since(t);
+  if (!trial.record(Stage::kGrasp, t, r.registration.ok(), r.registration.reason)) return r;
+  const shape::ControlPoses& gb = request.oracle_grasps ? *request.oracle_grasps : r.registration.grasp_base;
+  const shape::ControlPoses g = {T_root_base * gb.left_pregrasp, T_root_base * gb.left_grasp,
+                                 T_root_base * gb.right_pregrasp, T_root_base * gb.right_grasp};
+
+  // IK: both pre-grasps near the current configuration, the grasps from there, the lift above.
+  t = Clock::now();
+  // IK solutions must be free of collisions (self and table; the object is allowed at the
+  // grasp): the solve from the current configuration first, then from seeded random ones.
+  auto free_checker = obstacles(model, o, T_root_base, nullptr);
+  std::mt19937 rng(o.ik.seed);
+  auto solveFree = [&](const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
+                       const char* what, kinematics::IkResult& out) -> std::string {
+    std::string last;
+    const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
+    for (int k = 0; k < o.ik_collision_retries + 1; ++k) {
+      Eigen::VectorXd q0 = seed_q;
+      if (k > 0)
+        for (const auto& name : armJoints()) {
+          const int qi = model.joints()[static_cast<std::size_t>(model.jointIndex(name))].q_index;
+          q0[qi] = std::uniform_real_distribution<double>(lo[qi], hi[qi])(rng);
+        }
+      kinematics::IkOptions ik = o.ik;
+      ik.seed = o.ik.seed + static_cast<unsigned>(k);
+      out = kinematics::solveBothArms(model, left, right, q0, ik);
+      if (!out.ok()) {
+        last = out.reason;
+        continue;
+      }
+      free_checker->checker().setLinkPoses(kinematics::linkPoses(model, out.q));
+      const collision::DistanceResult dr = free_checker->checker().minDistance();
+      if (dr.distance > 0.0) return "";
+      last = "in collision (" + dr.first + " / " + dr.second + ")";
+    }
+    return std::string(what) + ": " + last;
+  };
+  kinematics::IkResult pre, grasp, lift;
+  std::string ik_failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
+  if (ik_failure.empty()) ik_failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
+  if (ik_failure.empty())
+    ik_failure = solveFree(raised(g.left_grasp, o.lift_height), raised(g.right_grasp, o.lift_height), grasp.q, "lift", lift);
+  if (!trial.record(Stage::kIk, t, ik_failure.empty(), ik_failure)) return r;
+  r.q_pregrasp = armsOf(model, pre.q);
+  r.q_grasp = armsOf(model, grasp.q);
+  r.q_lift = armsOf(model, lift.q);
+  r.times_s["grasp"] = grasp_registration_s + r.stages.back().time_s;
+
+  // Trajectory to both pre-grasps around the table and the reconstructed object.
+  t = Clock::now();
+  const Eigen::MatrixXd& object_points = r.registration.shape_base;
+  auto reach_obstacles = obstacles(model, o, T_root_base, &object_points);
+  planning::DualArmProblem reach;
+  reach.model = &model;
+  reach.joints = armJoints();
+  reach.start = armsOf(model, q_now);
+  reach.goal = r.q_pregrasp;
+  reach.fixed_q = q_now;
+  reach.obstacles = reach_obstacles.get();
+  planning::Termination termination;
+  termination.time_limit_s = o.planning_time_limit_s;
+  const planning::PlanResult plan = planner.solve(reach, o.planning, o.planner_config, termination);
+  const bool planned = trial.record(Stage::kTrajectory, t, plan.valid(), std::string(planning::toString(plan.status)) + ": " + plan.reason);
+  r.times_s["trajectory"] = r.stages.back().time_s;
+  r.times_s["pipeline"] = since(pipeline_start);
+  if (!planned) return r;
+
+  // Approach: execute the reach, then straight in to the grasps.
+  t = Clock::now();
+  const robot::ExecutionResult reached = robot.execute(plan.trajectory);
+  if (!trial.record(Stage::kApproach, t, reached.ok(), "reach: " + reached.reason)) return r;
+  planning::PlanningOptions slow = o.planning;
+  slow.velocity_scale = o.approach_speed;
+  const robot::ExecutionResult in =
+      robot.execute(planning::timePlan(armJoints(), {r.q_pregrasp, r.q_grasp}, armVelocityLimits(model), slow));
+  r.stages.pop_back();
+  // A guarded move: stopping on contact with the object (a tracking error) ends the approach;
+  // the hands close from there.
+  const bool approached = in.ok() || in.status == robot::ExecutionStatus::kTrackingError;
+  if (!trial.record(Stage::kApproach, t, approached, "approach: " + in.reason)) return r;
+  if (!in.ok()) r.stages.back().reason = "stopped on contact: " + in.reason;
+
+  // Grasping: both hands close; each must stop on the object.
+  t = Clock::now();
+  std::string grasp_failure;
+  for (const robot::Arm arm : {robot::Arm::kLeft, robot::Arm::kRight}) {
+    const robot::HandResult h = robot.closeHand(arm, o.posture, o.force_limit);
+    const char* side = arm == robot::Arm::kLeft ? "left" : "right";
+    if (!h.ok()) grasp_failure += std::string(side) + " hand: " + h.reason + "; ";
+    else if (!robot.handState(arm).in_contact) grasp_failure += std::string(side) + " hand closed on nothing; ";
+  }
+  if (!trial.record(Stage::kGrasping, t, grasp_failure.empty(), grasp_failure)) return r;
+
+  // Lift with the closure constraint (the hands keep their relative pose), the table only.
+  t = Clock::now();
+  auto lift_obstacles = obstacles(model, o, T_root_base, nullptr);
+  planning::DualArmProblem up = reach;
+  up.start = armsOf(model, fullConfiguration(model, robot.jointState()));
+  up.goal = r.q_lift;
+  up.closure = true;
+  up.obstacles = lift_obstacles.get();
+  planning::PlanningOptions lift_options = o.planning;
+  lift_options.velocity_scale = o.approach_speed;
+  const planning::PlanResult lift_plan = planner.solve(up, lift_options, o.planner_config, termination);
+  if (!trial.record(Stage::kLift, t, lift_plan.valid(),
+                    "plan: " + std::string(planning::toString(lift_plan.status)) + ": " + lift_plan.reason))
+    return r;
+  const robot::ExecutionResult lifted = robot.execute(lift_plan.trajectory);
+  r.stages.pop_back();
+  if (!trial.record(Stage::kLift, t, lifted.ok(), "execute: " + lifted.reason)) return r;
+
+  // Hold.
+  t = Clock::now();
+  const robot::ExecutionResult held = robot.execute(holdTrajectory(r.q_lift, o.hold_time));
+  if (!trial.record(Stage::kHold, t, held.ok(), held.reason)) return r;
+  r.completed = true;
+  return r;
+}
+
+}  // namespace dualpick::pipeline

@@ -1,0 +1,208 @@
+// dualpick run SCENARIO: the pick trials of a scenario in the simulation (or on the real robot
+// with --backend ros: then nobody knows the object's pose, and success is not judged here).
+// Each trial builds the world with the object at its pose, lets it settle, runs the pick loop
+// (core/pipeline) and judges the result (sim/pick_check.h); one JSON line per trial is appended
+// to DIR/trials.jsonl as it finishes.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <set>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "commands/scenario.h"
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/shape/shape_space.h"
+#include "dualpick/sim/mujoco_robot.h"
+#include "dualpick/sim/object_mjcf.h"
+#include "dualpick/sim/pick_check.h"
+
+namespace dualpick::eval {
+namespace {
+
+constexpr const char* kObjectBody = "target";
+
+struct Cell {
+  const objects::ObjectInstance* instance;
+  int orientation;  // index into Scenario::yaws
+};
+
+// The seed of trial k: a fixed mix of the scenario seed and k (same scenario and seed -> same trials).
+unsigned trialSeed(unsigned seed, int trial) {
+  std::seed_seq seq{seed, static_cast<unsigned>(trial), 0x5eedu};
+  unsigned out = 0;
+  seq.generate(&out, &out + 1);
+  return out;
+}
+
+struct TrialOutput {
+  nlohmann::json record;
+  bool success = false;
+};
+
+TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
+                     const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const unsigned seed = trialSeed(s.seed, trial);
+  std::mt19937 rng(seed);
+  const objects::ObjectInstance& o = *cell.instance;
+  const double yaw = s.yaws[static_cast<std::size_t>(cell.orientation)];
+
+  sim::SimOptions so = sim_options;
+  so.kinect_noise.seed = seed;
+  Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
+  T_world_object.linear() = Eigen::AngleAxisd(s.yaw_offset + yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_object.translation() = Eigen::Vector3d(s.x, s.y, so.table.height - sim::lowestCollisionPoint(o));
+  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kObjectBody, T_world_object);
+  sim::MujocoRobot robot(so, mjcf.body, mjcf.assets);
+  robot.step(static_cast<int>(std::lround(s.settle_time / robot.model()->opt.timestep)));
+  const Eigen::Isometry3d T_world_base = robot.T_world_base();
+  const Eigen::Isometry3d T_base_object = T_world_base.inverse() * sim::bodyPose(robot, kObjectBody);
+  const double rest_z = sim::bodyPose(robot, kObjectBody).translation().z();
+
+  pipeline::PickOptions pick = s.pick;
+  pick.planning.seed = seed;
+  pick.ik.seed = seed;
+  // The table in the base frame (the base is upright in the world).
+  const Eigen::Vector3d b = T_world_base.translation();
+  pick.detection.table.top_z = so.table.height - b.z();
+  pick.detection.table.min_x = so.table.front_x - b.x();
+  pick.detection.table.max_x = so.table.front_x + so.table.depth - b.x();
+  pick.detection.table.min_y = -0.5 * so.table.width - b.y();
+  pick.detection.table.max_y = 0.5 * so.table.width - b.y();
+  pipeline::PickRequest request;
+  request.category = s.category;
+  if (s.yaw_noise >= 0.0) {
+    std::uniform_real_distribution<double> noise(-s.yaw_noise, s.yaw_noise);
+    Eigen::Isometry3d prior = T_base_object;
+    prior.linear() = Eigen::AngleAxisd(noise(rng), Eigen::Vector3d::UnitZ()).toRotationMatrix() * prior.linear();
+    request.T_base_object_prior = prior;
+  }
+  if (s.oracle_grasps)
+    request.oracle_grasps = shape::ControlPoses{T_base_object * o.left.T_object_pregrasp, T_base_object * o.left.T_object_grasp,
+                                                T_base_object * o.right.T_object_pregrasp, T_base_object * o.right.T_object_grasp};
+  pipeline::PickModels models;
+  models.robot = &model;
+  models.shape_spaces[s.category] = &space;
+  const pipeline::PickResult r = pipeline::runPick(robot, models, request, pick);
+  const sim::PickCheck check = sim::checkPick(robot, kObjectBody, o, rest_z);
+
+  TrialOutput out;
+  out.success = r.completed && check.success;
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& st : r.stages)
+    stages[pipeline::toString(st.stage)] = {{"ok", st.ok}, {"time_s", st.time_s}, {"reason", st.reason}};
+  std::string failed = r.failed_stage ? pipeline::toString(*r.failed_stage) : "";
+  std::string reason = r.reason;
+  if (r.completed && !check.success) {
+    failed = "hold";
+    reason = "hold: " + check.reason;
+  }
+  out.record = {{"trial", trial},
+                {"seed", seed},
+                {"scenario", s.name},
+                {"instance", o.name},
+                {"category", s.category},
+                {"yaw", yaw},
+                {"orientation", cell.orientation},
+                {"attempt", attempt},
+                {"success", out.success},
+                {"functional_success", r.completed && check.functional_success},
+                {"failed_stage", failed},
+                {"reason", reason},
+                {"stages", stages},
+                {"times_s", r.times_s},
+                {"lift_height_m", check.lift_height},
+                {"regions_touched", check.regions_touched},
+                {"sim_time_s", robot.now()},
+                {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
+  return out;
+}
+
+}  // namespace
+
+Runner setupRun(CLI::App& app) {
+  struct Args {
+    std::string scenario, out;
+    int trials = 0;
+    long long seed = -1;
+    bool resume = false;
+  };
+  auto a = std::make_shared<Args>();
+  app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
+  app.add_option("--out", a->out, "Output directory (default results/runs/<scenario>)");
+  app.add_option("--trials", a->trials, "Run only the first N trials")->check(CLI::PositiveNumber);
+  app.add_option("--seed", a->seed, "Override the scenario's seed");
+  app.add_flag("--resume", a->resume, "Continue DIR/trials.jsonl: skip the trials it holds");
+  return [a]() {
+    Scenario s = loadScenario(a->scenario);
+    if (a->seed >= 0) s.seed = static_cast<unsigned>(a->seed);
+    const std::string out = a->out.empty() ? "results/runs/" + s.name : a->out;
+    makeDirectories(out);
+    const sim::SimOptions sim_options = simOptionsFrom(s.sim_options);
+    const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(sim_options.urdf));
+    const std::string space_path =
+        s.shape_space.empty() ? std::string(DUALPICK_SOURCE_DIR) + "/models/shape_spaces/" + s.category + ".json" : s.shape_space;
+    const shape::ShapeSpaceModel space = shape::loadShapeSpace(space_path);
+    const auto& category = objects::category(s.category);
+    const auto instances = objects::generateSplit(category, objects::GenerateOptions{}, objects::splitFromString(s.split));
+    std::vector<Cell> cells;
+    for (const auto& o : instances) {
+      if (!s.instances.empty() && std::find(s.instances.begin(), s.instances.end(), o.name) == s.instances.end()) continue;
+      for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
+    }
+    if (cells.empty()) throw std::runtime_error("scenario '" + a->scenario + "': 'instances': none of the split");
+
+    const std::string log_path = out + "/trials.jsonl";
+    std::set<int> done;
+    std::set<std::size_t> cells_done;  // attempts protocol: cells that succeeded
+    if (a->resume) {
+      std::ifstream in(log_path);
+      std::string line;
+      while (std::getline(in, line))
+        if (!line.empty()) {
+          const auto j = nlohmann::json::parse(line);
+          done.insert(j.at("trial").get<int>());
+        }
+    }
+    std::ofstream log(log_path, a->resume ? std::ios::app : std::ios::trunc);
+    if (!log) throw std::runtime_error("cannot write '" + log_path + "'");
+    int ran = 0, successes = 0, total = 0;
+    auto emit = [&](const TrialOutput& t) {
+      log << t.record.dump() << "\n";
+      log.flush();
+      ++ran;
+      successes += t.success ? 1 : 0;
+      spdlog::info("trial {} {} yaw {:+.2f} attempt {}: {}{}", t.record["trial"].get<int>(),
+                   t.record["instance"].get<std::string>(), t.record["yaw"].get<double>(),
+                   t.record["attempt"].get<int>(), t.success ? "success" : "failed at ",
+                   t.success ? "" : t.record["reason"].get<std::string>());
+    };
+    if (s.protocol == "attempts") {
+      for (std::size_t c = 0; c < cells.size(); ++c)
+        for (int attempt = 1; attempt <= s.max_attempts; ++attempt) {
+          const int trial = static_cast<int>(c) * s.max_attempts + attempt - 1;
+          if (a->trials > 0 && total >= a->trials) break;
+          ++total;
+          if (done.count(trial)) continue;
+          const TrialOutput t = runTrial(s, sim_options, model, space, cells[c], trial, attempt);
+          emit(t);
+          if (t.success) break;
+        }
+    } else {
+      const int n = a->trials > 0 ? std::min(a->trials, s.trials) : s.trials;
+      for (int trial = 0; trial < n; ++trial) {
+        if (done.count(trial)) continue;
+        emit(runTrial(s, sim_options, model, space, cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1));
+      }
+    }
+    spdlog::info("{}: {} trials run, {} succeeded; wrote {}", s.name, ran, successes, log_path);
+    return 0;
+  };
+}
+
+}  // namespace dualpick::eval

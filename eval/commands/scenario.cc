@@ -1,0 +1,107 @@
+// loadScenario: YAML -> Scenario, strict (unknown keys are errors).
+#include "commands/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+namespace dualpick::eval {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw std::runtime_error("scenario '" + path_ + "': '" + key + "': " + what);
+  }
+  void checkKeys(const YAML::Node& node, const std::string& where, const std::set<std::string>& known) const {
+    if (!node.IsMap()) fail(where.empty() ? "(document)" : where, "must be a mapping");
+    for (const auto& kv : node) {
+      const std::string key = kv.first.as<std::string>();
+      if (!known.count(key)) fail(where.empty() ? key : where + "." + key, "unknown key");
+    }
+  }
+  template <typename T>
+  void get(const YAML::Node& node, const std::string& key, const std::string& where, T& out) const {
+    if (!node[key]) return;
+    try {
+      out = node[key].as<T>();
+    } catch (const YAML::Exception&) {
+      fail(where.empty() ? key : where + "." + key, "has the wrong type");
+    }
+  }
+
+ private:
+  std::string path_;
+};
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw std::runtime_error("scenario '" + path + "': " + e.what());
+  }
+  const Reader r(path);
+  Scenario s;
+  s.name = std::filesystem::path(path).stem().string();
+  r.checkKeys(root, "", {"name", "category", "split", "instances", "shape_space", "sim_options", "x", "y", "yaw_offset",
+                         "yaws", "yaw_noise", "settle_time", "oracle_grasps", "protocol", "max_attempts", "trials", "seed", "pick"});
+  r.get(root, "name", "", s.name);
+  r.get(root, "category", "", s.category);
+  r.get(root, "split", "", s.split);
+  r.get(root, "instances", "", s.instances);
+  r.get(root, "shape_space", "", s.shape_space);
+  r.get(root, "sim_options", "", s.sim_options);
+  r.get(root, "x", "", s.x);
+  r.get(root, "y", "", s.y);
+  r.get(root, "yaw_offset", "", s.yaw_offset);
+  r.get(root, "yaws", "", s.yaws);
+  r.get(root, "yaw_noise", "", s.yaw_noise);
+  r.get(root, "settle_time", "", s.settle_time);
+  r.get(root, "oracle_grasps", "", s.oracle_grasps);
+  r.get(root, "protocol", "", s.protocol);
+  r.get(root, "max_attempts", "", s.max_attempts);
+  r.get(root, "trials", "", s.trials);
+  r.get(root, "seed", "", s.seed);
+  if (const YAML::Node p = root["pick"]) {
+    pipeline::PickOptions& o = s.pick;
+    r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
+                            "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap"});
+    r.get(p, "detector", "pick", o.detector);
+    r.get(p, "planner", "pick", o.planner);
+    r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
+    r.get(p, "approach_speed", "pick", o.approach_speed);
+    r.get(p, "posture", "pick", o.posture);
+    r.get(p, "force_limit", "pick", o.force_limit);
+    r.get(p, "lift_height", "pick", o.lift_height);
+    r.get(p, "hold_time", "pick", o.hold_time);
+    r.get(p, "velocity_scale", "pick", o.planning.velocity_scale);
+    r.get(p, "object_sphere_radius", "pick", o.object_sphere_radius);
+    r.get(p, "object_spheres", "pick", o.object_spheres);
+    r.get(p, "cluster_gap", "pick", o.detection.cluster_gap);
+    try {
+      (void)pipeline::detector(o.detector);
+      (void)planning::planner(o.planner);
+    } catch (const std::invalid_argument& e) {
+      r.fail("pick", e.what());
+    }
+    if (!(o.force_limit > 0.0 && o.force_limit <= 1.0)) r.fail("pick.force_limit", "must be in (0, 1]");
+    if (!(o.lift_height > 0.0)) r.fail("pick.lift_height", "must be positive");
+    if (!(o.hold_time >= 0.0)) r.fail("pick.hold_time", "must be >= 0");
+    if (!(o.approach_speed > 0.0 && o.approach_speed <= 1.0)) r.fail("pick.approach_speed", "must be in (0, 1]");
+  }
+  if (s.protocol != "attempts" && s.protocol != "trials") r.fail("protocol", "must be 'attempts' or 'trials', is '" + s.protocol + "'");
+  if (s.protocol == "attempts" && s.max_attempts < 1) r.fail("max_attempts", "must be >= 1");
+  if (s.protocol == "trials" && s.trials < 1) r.fail("trials", "must be >= 1 with protocol 'trials'");
+  if (s.yaws.empty()) r.fail("yaws", "is empty");
+  if (s.split != "train" && s.split != "test") r.fail("split", "must be 'train' or 'test', is '" + s.split + "'");
+  if (!(s.settle_time >= 0.0)) r.fail("settle_time", "must be >= 0");
+  return s;
+}
+
+}  // namespace dualpick::eval

@@ -1,0 +1,44 @@
+// A pick scenario (scenarios/*.yaml): robot backend and world, objects and their poses, noise,
+// stage options, protocol, trials and seed. Plain structs with in-class defaults; loadScenario
+// fills them from YAML, unknown keys and bad values are errors naming the file and the key.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dualpick/core/pipeline/pick_pipeline.h"
+
+namespace dualpick::eval {
+
+struct Scenario {
+  std::string name;                  // default: the file's stem
+  std::string category = "watering_can";
+  std::string split = "test";        // instances: the category's generated split ...
+  std::vector<std::string> instances;  // ... or these names of it (empty: all of the split)
+  std::string shape_space;           // model file; default models/shape_spaces/<category>.json
+  std::string sim_options;           // SimOptions YAML (defaults when empty)
+  // Object placement: its origin on the table top at (x, y) of the world, yawed by
+  // yaw_offset + each of `yaws` (the D6.4 protocol: +0.25, 0, -0.25 rad).
+  double x = 0.85, y = 0.0;
+  double yaw_offset = 0.0;
+  std::vector<double> yaws = {0.25, 0.0, -0.25};
+  // Uniform noise (rad) on the yaw of the pose given to registration; < 0: registration starts
+  // from the detector's pose instead (no ground truth enters the loop).
+  double yaw_noise = 0.2;
+  double settle_time = 0.3;          // s of physics before the frame
+  // Ablation: the loop grasps at the instance's ground-truth control poses instead of the
+  // transferred ones (registration still runs and is timed).
+  bool oracle_grasps = false;
+  // "attempts": each instance and yaw repeated until it succeeds, at most max_attempts times
+  // (the seed's Table 2); "trials": `trials` trials cycling through instances and yaws.
+  std::string protocol = "attempts";
+  int max_attempts = 4;
+  int trials = 0;
+  unsigned seed = 1;
+  pipeline::PickOptions pick;
+};
+
+// Throws std::runtime_error "scenario 'PATH': ..." naming the key.
+Scenario loadScenario(const std::string& path);
+
+}  // namespace dualpick::eval

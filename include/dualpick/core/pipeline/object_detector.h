@@ -1,0 +1,72 @@
+// Object detection for the pick loop: from one registered RGB-D frame to the object's points in
+// the robot base frame and a starting pose for shape registration. One registry entry per
+// detector (names come from the entries). Detectors are values built per trial; not
+// thread-safe (one per thread).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dualpick/robot/rgbd_frame.h"
+
+namespace dualpick::pipeline {
+
+// The supporting surface in the base frame: points of the object are above it and within its
+// extent (x, y), the rest of the scene (robot below it, floor) is not.
+struct TableRegion {
+  double top_z = 0.0;                       // m, base frame
+  double min_x = 0.0, max_x = 0.0;          // m
+  double min_y = 0.0, max_y = 0.0;          // m
+};
+
+struct DetectorOptions {
+  TableRegion table;
+  double clearance = 0.008;      // m above the top: table points and their noise stay out
+  double max_height = 0.6;       // m above the top: nothing of the robot's head or arms above
+  double voxel = 0.005;          // m, grid of the returned cloud
+  double cluster_gap = 0.04;     // m, points closer than this belong to one object (depth shadows split parts)
+  int min_points = 50;           // fewer points: no object
+  std::string weights;           // network detector: segmentation weights file
+};
+
+enum class DetectionStatus { kDetected, kNoObject, kInvalidInput, kModelError };
+const char* toString(DetectionStatus status);
+
+struct Detection {
+  DetectionStatus status = DetectionStatus::kInvalidInput;
+  std::string reason;
+  Eigen::MatrixXd points_base = Eigen::MatrixXd(0, 3);  // N x 3, the dominant object
+  // Translation: the points' centroid on the table; rotation: a yaw about base z (the table
+  // normal) along the points' principal axis (mod pi: the pick loop picks the sign by the
+  // category's asymmetry, pipeline::resolveYaw).
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+  double segmentation_s = 0.0, cloud_s = 0.0, pose_s = 0.0;
+  bool ok() const { return status == DetectionStatus::kDetected; }
+};
+
+class ObjectDetector {
+ public:
+  virtual ~ObjectDetector() = default;
+  virtual Detection detect(const robot::RgbdFrame& frame, const std::string& category) = 0;
+};
+
+struct DetectorEntry {
+  const char* name;
+  const char* description;
+  // Throws std::runtime_error naming the option or file it cannot use.
+  std::unique_ptr<ObjectDetector> (*make)(const DetectorOptions& options);
+};
+const std::vector<DetectorEntry>& detectors();
+const DetectorEntry& detector(const std::string& name);  // throws std::invalid_argument listing the names
+
+// The yaw (mod pi) of the principal axis of the points' footprint (x, y; base frame, N x 3).
+double principalYaw(const Eigen::MatrixXd& points_base);
+// The skewness (third standardised moment) of the points' coordinates along the horizontal
+// direction at `yaw`: its sign tells the two ends of a principal axis apart (a can's long thin
+// spout against its short handle).
+double skewnessAlong(const Eigen::MatrixXd& points, double yaw);
+
+}  // namespace dualpick::pipeline

@@ -1,0 +1,106 @@
+// The pick loop (DESIGN.md): frame -> detection (segmentation, cloud, pose) -> shape
+// registration -> per-arm pre-grasp and grasp poses -> IK -> STOMP-New to both pre-grasps ->
+// approach -> close both hands -> lift with the closure constraint -> hold. Runs on any
+// robot::RobotInterface; each stage is timed and reported, the first failing stage ends the
+// trial with its reason. Whether the object was lifted is the caller's to judge (the
+// simulation knows the object's pose, sim/pick_check.h; on the real robot an operator or a
+// sensor). Not thread-safe: one pipeline per robot.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dualpick/core/kinematics/inverse_kinematics.h"
+#include "dualpick/core/kinematics/robot_model.h"
+#include "dualpick/core/pipeline/object_detector.h"
+#include "dualpick/core/planning/planners.h"
+#include "dualpick/core/shape/registration.h"
+#include "dualpick/core/shape/shape_space.h"
+#include "dualpick/robot/robot_interface.h"
+
+namespace dualpick::pipeline {
+
+// The stages in loop order; names come from toString.
+enum class Stage { kCapture, kSegmentation, kCloud, kPose, kGrasp, kIk, kTrajectory, kApproach, kGrasping, kLift, kHold };
+const char* toString(Stage stage);
+inline constexpr Stage kAllStages[] = {Stage::kCapture,    Stage::kSegmentation, Stage::kCloud,    Stage::kPose,
+                                       Stage::kGrasp,      Stage::kIk,           Stage::kTrajectory, Stage::kApproach,
+                                       Stage::kGrasping,   Stage::kLift,         Stage::kHold};
+
+struct StageReport {
+  Stage stage = Stage::kCapture;
+  bool ok = false;
+  double time_s = 0.0;  // wall clock of the stage (execution stages: including the motion)
+  std::string reason;   // empty when ok
+};
+
+struct PickOptions {
+  // The link whose frame is the robot interface's base frame (frames, grasps, the table are in
+  // it); the model's root (IK, planning) may sit elsewhere (the URDF's "world").
+  std::string base_link = "pelvis";
+  std::string detector = "tabletop";   // registry name (object_detector.h)
+  DetectorOptions detection;
+  shape::RegistrationOptions registration;
+  kinematics::IkOptions ik;
+  int ik_collision_retries = 20;       // IK solves from random configurations when one collides
+  std::string planner = "stomp_new";   // registry name (planners.h)
+  planning::PlanningOptions planning;
+  planning::PlannerConfig planner_config;
+  double planning_time_limit_s = 5.0;
+  double approach_speed = 0.2;         // fraction of the velocity limits for approach and lift
+  std::string posture = "power";       // hand posture of both hands
+  double force_limit = 0.6;            // fraction of the finger actuators' maximum
+  double lift_height = 0.15;           // m, both hands straight up, closure kept
+  double hold_time = 2.0;              // s held at the top
+  // Obstacles of the reach: the table as a box (its top at detection.table.top_z), and the
+  // reconstructed object as spheres of this radius on a subset of its points.
+  double table_thickness = 0.04;
+  double object_sphere_radius = 0.01;
+  int object_spheres = 80;
+};
+
+// What the loop is told about the trial beyond the frame.
+struct PickRequest {
+  std::string category;
+  // The D6.4 protocol gives registration a pose (the true one with yaw noise): when set, it
+  // replaces the detector's pose as registration's start (the detector still finds the points).
+  std::optional<Eigen::Isometry3d> T_base_object_prior;
+  // Ablation: these control poses (base frame) replace the transferred ones after registration
+  // (ground truth in the simulation: separates grasp-transfer error from the rest of the loop).
+  std::optional<shape::ControlPoses> oracle_grasps;
+};
+
+struct PickResult {
+  bool completed = false;  // every stage ran and succeeded (lift and hold executed)
+  std::optional<Stage> failed_stage;
+  std::string reason;
+  std::vector<StageReport> stages;
+  // Component times (the seed's Table 3): segmentation; pose = cloud + pose; grasp =
+  // registration + transfer + IK; trajectory = the planning to the pre-grasps; pipeline =
+  // perception to trajectory.
+  std::map<std::string, double> times_s;
+  Detection detection;
+  shape::RegistrationResult registration;
+  Eigen::VectorXd q_pregrasp, q_grasp, q_lift;  // over the planned arm joints
+};
+
+// Borrowed models; all must outlive the pipeline.
+struct PickModels {
+  const kinematics::RobotModel* robot = nullptr;
+  std::map<std::string, const shape::ShapeSpaceModel*> shape_spaces;  // by category
+};
+
+// The yaw of the object's canonical x axis: `axis_yaw` (mod pi, principalYaw) or axis_yaw + pi,
+// whichever makes the observed points' skewness along it agree in sign with the category's
+// canonical cloud's along its x axis.
+double resolveYaw(const Eigen::MatrixXd& points_base, double axis_yaw, const shape::ShapeSpaceModel& model);
+
+// Runs one pick. Throws std::invalid_argument for options naming an unknown detector or
+// planner, or a category without a shape space; failures of the stages come back in the result.
+PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const PickRequest& request,
+                   const PickOptions& options);
+
+}  // namespace dualpick::pipeline

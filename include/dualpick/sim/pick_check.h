@@ -1,0 +1,37 @@
+// Success of a pick in the simulation (issue 7): the object lifted >= min_lift above where it
+// rested and touched by both hands, and functionally: every functional region of the object
+// (objects::FunctionalRegion: a drill's trigger, a can's handles) touched by a robot hand.
+// Reads the world's state; does not step it. Not thread-safe (reads one MujocoRobot).
+#pragma once
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "dualpick/core/objects/object_instance.h"
+#include "dualpick/sim/mujoco_robot.h"
+
+namespace dualpick::sim {
+
+struct PickCheckOptions {
+  double min_lift = 0.10;        // m above the resting height
+  double region_margin = 0.015;  // m added to a functional region's radius
+};
+
+struct PickCheck {
+  bool success = false, functional_success = false;
+  std::string reason;            // why not, when not
+  double lift_height = 0.0;      // m, object origin above its resting height
+  bool left_contact = false, right_contact = false;
+  std::vector<std::string> regions_touched;
+};
+
+// `body`: the object's body name (objectMjcf's); `rest_z`: its origin's world height at rest.
+// Throws std::invalid_argument naming an unknown body.
+PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const objects::ObjectInstance& instance,
+                    double rest_z, const PickCheckOptions& options = {});
+
+// The world pose of a body (throws std::invalid_argument naming an unknown body).
+Eigen::Isometry3d bodyPose(const MujocoRobot& robot, const std::string& body);
+
+}  // namespace dualpick::sim

@@ -1,0 +1,13 @@
+# Two-handed and pistol drills of the test split, chuck away from the robot, at yaw +0.25, 0 and
+# -0.25 rad, yaw noise +-0.2 rad on the pose given to registration; attempts until each
+# orientation succeeds once (at most 4).
+category: drill
+split: test
+x: 0.90
+y: 0.0
+yaw_offset: 0.0
+yaws: [0.25, 0.0, -0.25]
+yaw_noise: 0.2
+protocol: attempts
+max_attempts: 4
+seed: 1
