@@ -1,3 +1,18 @@
+# The batch's result files (trial records, summary, report, plots, merge, regression): no robot,
+# no simulation, so its tests build without the rest of the project.
+add_library(dualpick_eval_run STATIC
+  run/trial_record.cc
+  run/shard.cc
+  run/summary.cc
+  run/plot.cc
+  run/report.cc
+  run/batch.cc
+  run/regression.cc
+)
+target_include_directories(dualpick_eval_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dualpick_eval_run PUBLIC nlohmann_json::nlohmann_json PRIVATE spdlog::spdlog PNG::PNG
+                                                dualpick_warnings)
+
 add_executable(dualpick
   main.cc
   commands/demo.cc
@@ -11,9 +26,11 @@ add_executable(dualpick
   commands/train.cc
   commands/common.cc
   commands/robot_backends.cc
+  commands/merge.cc
+  commands/regress.cc
 )
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::hardware dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(dualpick PRIVATE dualpick_eval_run dualpick::sim dualpick::hardware dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
                                        spdlog::spdlog yaml-cpp dualpick_warnings)
 target_compile_definitions(dualpick PRIVATE DUALPICK_ASSETS_DIR="${DUALPICK_ASSETS_DIR}")
 target_compile_definitions(dualpick PRIVATE DUALPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

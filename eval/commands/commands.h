@@ -23,6 +23,8 @@ Runner setupBench(CLI::App& app);
 Runner setupModel(CLI::App& app);
 Runner setupObjects(CLI::App& app);
 Runner setupTrain(CLI::App& app);
+Runner setupMerge(CLI::App& app);
+Runner setupRegress(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -33,6 +35,9 @@ inline const std::vector<Command>& commands() {
       {"model", "Model tools: write the generated MJCF", &setupModel},
       {"objects", "Object categories: generate families, import real meshes, list", &setupObjects},
       {"train", "Training: category shape spaces (CPD, PCA-EM, grasp knowledge)", &setupTrain},
+      {"merge", "Merge the shard directories of a batch (run --shard I/N) into one result directory", &setupMerge},
+      {"regress", "Compare two summary.json: one-sided test for a success-rate drop (exit 1 on a drop)",
+       &setupRegress},
   };
   return list;
 }

@@ -1,0 +1,162 @@
+#include "run/report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "run/summary.h"
+
+namespace dualpick::eval {
+
+using nlohmann::json;
+
+namespace {
+
+std::string percent(const json& rate) {
+  if (!rate.is_number()) return "n/a";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * rate.get<double>());
+  return buf;
+}
+
+std::string seconds(const json& c) {
+  if (!c["mean_s"].is_number()) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f ± %.3f", c["mean_s"].get<double>(), c["std_s"].get<double>());
+  return buf;
+}
+
+std::string count(const json& inst, const char* k) {
+  return std::to_string(inst[k].get<int>()) + "/" + std::to_string(inst["trials"].get<int>());
+}
+
+void writeText(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
+}
+
+}  // namespace
+
+std::string reportMarkdown(const std::string& scenario_name, const std::vector<TrialRecord>& records,
+                           const json& s) {
+  std::ostringstream md;
+  md << "# " << scenario_name << "\n\n"
+     << s["trials"].get<int>() << " trials: success " << percent(s["success_rate"]) << " (" << s["successes"]
+     << "), functional " << percent(s["functional_success_rate"]) << " (" << s["functional_successes"]
+     << "), first attempt " << percent(s["first_attempt_success_rate"]) << ".\n\n";
+
+  // Table 2: the orientations' columns, in the scenario's order (orientation index).
+  std::map<int, std::string> columns;
+  for (const auto& [name, inst] : s["per_instance"].items())
+    for (const auto& [key, o] : inst["orientations"].items()) columns.emplace(o["orientation"].get<int>(), key);
+  md << "## Attempts until success per orientation (Table 2)\n\n"
+     << "Cells: the attempt that first succeeded for that yaw (rad), or `-` (n) when none of its n attempts did.\n\n"
+     << "| instance |";
+  for (const auto& [idx, key] : columns) md << " yaw " << key << " |";
+  md << " success rate of attempts | first attempt success | functional |\n|---|";
+  for (std::size_t i = 0; i < columns.size(); ++i) md << "---|";
+  md << "---|---|---|\n";
+  for (const auto& [name, inst] : s["per_instance"].items()) {
+    md << "| " << name << " |";
+    int first_n = 0, first_ok = 0;
+    for (const auto& [idx, key] : columns) {
+      const json& orientations = inst["orientations"];
+      if (!orientations.contains(key)) {
+        md << " |";
+        continue;
+      }
+      const json& o = orientations[key];
+      ++first_n;
+      first_ok += o["first_attempt_success"].get<bool>();
+      if (o["attempts_until_success"].is_null())
+        md << " - (" << o["attempts"] << ") |";
+      else
+        md << " " << o["attempts_until_success"] << " |";
+    }
+    md << " " << percent(inst["success_rate"]) << " (" << count(inst, "successes") << ") | "
+       << (first_n ? std::to_string(first_ok) + "/" + std::to_string(first_n) : std::string("n/a")) << " | "
+       << percent(inst["functional_success_rate"]) << " (" << count(inst, "functional_successes") << ") |\n";
+  }
+
+  md << "\n## Runtime and success per component (Table 3)\n\n"
+     << "Success rate: the fraction of all trials that reached the component and passed it.\n\n"
+     << "| component | time (s), mean ± std | n | success rate |\n|---|---|---|---|\n";
+  for (const auto& name : componentNames()) {
+    const json& c = s["components"][name];
+    md << "| " << name << " | " << seconds(c) << " | " << c["n"] << " | " << percent(c["success_rate"]) << " ("
+       << c["passed"] << "/" << s["trials"] << ") |\n";
+  }
+
+  md << "\n## Failures per stage\n\n| stage | failures | first reason |\n|---|---|---|\n";
+  std::map<std::string, std::string> first_reason;
+  for (const auto& r : records)
+    if (!r.success && !first_reason.count(r.failed_stage)) first_reason[r.failed_stage] = r.reason;
+  for (const auto& stage : trialStageNames())
+    if (s["failures"].contains(stage))
+      md << "| " << stage << " | " << s["failures"][stage] << " | " << first_reason[stage] << " |\n";
+  if (s["failures"].empty()) md << "| (none) | 0 | |\n";
+
+  md << "\n## Plots\n\n![success rate per instance](success_per_instance.png)\n\n"
+     << "![runtime per component](runtime_per_component.png)\n";
+  return md.str();
+}
+
+Canvas successPlot(const json& s) {
+  std::vector<Bar> bars;
+  for (const auto& [name, inst] : s["per_instance"].items()) {
+    Bar b;
+    b.label = name;
+    b.value = inst["success_rate"].is_number() ? 100.0 * inst["success_rate"].get<double>() : NAN;
+    b.value_text = percent(inst["success_rate"]);
+    bars.push_back(b);
+  }
+  BarChartOptions o;
+  o.title = "success rate per instance: " + s["scenario"].get<std::string>();
+  o.axis_label = "success rate of attempts (%)";
+  o.max_value = 100;
+  return barChart(bars, o);
+}
+
+Canvas runtimePlot(const json& s) {
+  std::vector<Bar> bars;
+  for (const auto& name : componentNames()) {
+    const json& c = s["components"][name];
+    Bar b;
+    b.label = name;
+    b.value = c["mean_s"].is_number() ? c["mean_s"].get<double>() : NAN;
+    b.whisker = c["std_s"].is_number() ? c["std_s"].get<double>() : 0.0;
+    if (std::isfinite(b.value)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.2f +- %.2f s", b.value, b.whisker);
+      b.value_text = buf;
+    }
+    bars.push_back(b);
+  }
+  BarChartOptions o;
+  o.title = "runtime per component: " + s["scenario"].get<std::string>();
+  o.axis_label = "seconds (mean, whiskers: std)";
+  o.bar_colour = {214, 120, 50};
+  return barChart(bars, o);
+}
+
+void writeReport(const std::string& dir, const std::string& scenario_name, const std::vector<TrialRecord>& records,
+                 const json& summary) {
+  const std::filesystem::path d(dir);
+  writePng((d / "success_per_instance.png").string(), successPlot(summary));
+  writePng((d / "runtime_per_component.png").string(), runtimePlot(summary));
+  writeText((d / "report.md").string(), reportMarkdown(scenario_name, records, summary));
+}
+
+}  // namespace dualpick::eval

@@ -1,0 +1,146 @@
+#include "run/summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <stdexcept>
+
+namespace dualpick::eval {
+
+using nlohmann::json;
+
+const std::vector<std::string>& componentNames() {
+  static const std::vector<std::string> names = {"segmentation", "pose", "grasp", "trajectory", "pipeline"};
+  return names;
+}
+
+std::string yawKey(double yaw) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%+.2f", std::abs(yaw) < 0.005 ? 0.0 : yaw);  // no "-0.00"
+  return buf;
+}
+
+namespace {
+
+// The record stages of each component (the first is the one that marks it reached).
+const std::map<std::string, std::vector<std::string>>& componentStages() {
+  static const std::map<std::string, std::vector<std::string>> m = {{"segmentation", {"segmentation"}},
+                                                                     {"pose", {"cloud", "pose"}},
+                                                                     {"grasp", {"grasp", "ik"}},
+                                                                     {"trajectory", {"trajectory"}}};
+  return m;
+}
+
+json rate(int k, int n) { return n > 0 ? json(static_cast<double>(k) / n) : json(nullptr); }
+
+struct Counts {
+  int trials = 0, successes = 0, functional = 0;
+  void add(const TrialRecord& r) {
+    ++trials;
+    successes += r.success;
+    functional += r.functional_success;
+  }
+  void into(json& j) const {
+    j["trials"] = trials;
+    j["successes"] = successes;
+    j["functional_successes"] = functional;
+    j["success_rate"] = rate(successes, trials);
+    j["functional_success_rate"] = rate(functional, trials);
+  }
+};
+
+json componentJson(const std::string& name, const std::vector<TrialRecord>& records) {
+  std::vector<double> t;
+  int reached = 0, passed = 0;
+  for (const auto& r : records) {
+    const auto it = r.times_s.find(name);
+    if (it != r.times_s.end() && std::isfinite(it->second)) t.push_back(it->second);
+    if (name == "pipeline") {
+      ++reached;
+      passed += r.success;
+      continue;
+    }
+    const auto& stages = componentStages().at(name);
+    if (!r.stages.count(stages.front())) continue;
+    ++reached;
+    passed += std::all_of(stages.begin(), stages.end(), [&](const std::string& s) {
+      const auto st = r.stages.find(s);
+      return st != r.stages.end() && st->second.ok;
+    });
+  }
+  json j;
+  j["n"] = t.size();
+  j["reached"] = reached;
+  j["passed"] = passed;
+  j["success_rate"] = rate(passed, static_cast<int>(records.size()));
+  if (t.empty()) {
+    j["mean_s"] = nullptr;
+    j["std_s"] = nullptr;
+    return j;
+  }
+  double mean = 0;
+  for (const double x : t) mean += x;
+  mean /= static_cast<double>(t.size());
+  double ss = 0;
+  for (const double x : t) ss += (x - mean) * (x - mean);
+  j["mean_s"] = mean;
+  j["std_s"] = t.size() > 1 ? std::sqrt(ss / static_cast<double>(t.size() - 1)) : 0.0;
+  return j;
+}
+
+}  // namespace
+
+json summarise(const std::string& scenario, std::vector<TrialRecord> records) {
+  std::sort(records.begin(), records.end(), [](const TrialRecord& a, const TrialRecord& b) { return a.trial < b.trial; });
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    if (i > 0 && records[i].trial == records[i - 1].trial)
+      throw std::invalid_argument("trial " + std::to_string(records[i].trial) + " appears twice");
+    if (records[i].scenario != scenario)
+      throw std::invalid_argument("trial " + std::to_string(records[i].trial) + " is of scenario '" +
+                                  records[i].scenario + "', not '" + scenario + "'");
+  }
+  Counts all;
+  int first_n = 0, first_ok = 0;
+  std::map<std::string, Counts> per;
+  std::map<std::string, int> failures;
+  json per_instance = json::object();
+  for (const auto& r : records) {
+    all.add(r);
+    per[r.instance].add(r);
+    if (!r.success) ++failures[r.failed_stage];
+    if (r.attempt == 1) {
+      ++first_n;
+      first_ok += r.success;
+    }
+    json& inst = per_instance[r.instance];
+    if (!inst.contains("category")) inst["category"] = r.category;
+    if (!inst.contains("orientations")) inst["orientations"] = json::object();
+    if (r.orientation < 0) continue;
+    json& o = inst["orientations"][yawKey(r.yaw)];
+    if (o.is_null()) o = {{"orientation", r.orientation}, {"attempts", 0}, {"attempts_until_success", nullptr},
+                          {"first_attempt_success", false}};
+    if (o["orientation"] != r.orientation)
+      throw std::invalid_argument("trial " + std::to_string(r.trial) + ": orientation " +
+                                  std::to_string(r.orientation) + " has yaw " + yawKey(r.yaw) + " of orientation " +
+                                  o["orientation"].dump());
+    o["attempts"] = o["attempts"].get<int>() + 1;
+    if (r.success && (o["attempts_until_success"].is_null() || o["attempts_until_success"].get<int>() > r.attempt))
+      o["attempts_until_success"] = r.attempt;
+    if (r.attempt == 1 && r.success) o["first_attempt_success"] = true;
+  }
+  for (const auto& [name, c] : per) c.into(per_instance[name]);
+
+  json s;
+  s["scenario"] = scenario;
+  all.into(s);
+  s["first_attempt_success_rate"] = rate(first_ok, first_n);
+  s["failures"] = failures;
+  s["per_instance"] = per_instance;
+  json components = json::object();
+  for (const auto& c : componentNames()) components[c] = componentJson(c, records);
+  s["components"] = components;
+  return s;
+}
+
+}  // namespace dualpick::eval

@@ -1,0 +1,43 @@
+// Tests of report.md: the Table 2 and Table 3 layouts, failures per stage, and the plots it links.
+#include "run/report.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "run/summary.h"
+#include "synthetic_trials.h"
+
+namespace dualpick::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ReportTest, MarkdownHasBothTablesAndFailures) {
+  const auto records = test::syntheticTrials({0.75, 1.0, 0.0}, 3, 4);
+  const auto summary = summarise("watering_can_sim", records);
+  const std::string md = reportMarkdown("watering_can_sim", records, summary);
+  EXPECT_NE(md.find("| instance | yaw +0.25 | yaw +0.00 | yaw -0.25 | success rate of attempts |"), std::string::npos);
+  EXPECT_NE(md.find("| watering_can_test_01 | 1 | 1 | 1 | 100 % (3/3) | 3/3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| watering_can_test_02 | - (3) | - (3) | - (3) | 0 % (0/9) | 0/3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| component | time (s), mean ± std | n | success rate |"), std::string::npos);
+  EXPECT_NE(md.find("| pipeline | "), std::string::npos);
+  EXPECT_NE(md.find("## Failures per stage"), std::string::npos);
+  EXPECT_NE(md.find("synthetic failure at"), std::string::npos);
+  EXPECT_NE(md.find("](success_per_instance.png)"), std::string::npos);
+  EXPECT_NE(md.find("](runtime_per_component.png)"), std::string::npos);
+}
+
+TEST(ReportTest, WritesTheMarkdownAndBothPlots) {
+  const fs::path dir = fs::temp_directory_path() / ("dualpick_report_test_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const auto records = test::syntheticTrials({0.5, 0.9}, 4, 8);
+  writeReport(dir.string(), "watering_can_sim", records, summarise("watering_can_sim", records));
+  for (const char* f : {"report.md", "success_per_instance.png", "runtime_per_component.png"})
+    EXPECT_GT(fs::file_size(dir / f), 100u) << f;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dualpick::eval
