@@ -89,7 +89,7 @@ Canvas barChart(const std::vector<Bar>& bars, const BarChartOptions& o) {
   int label_w = 80, value_w = 40;
   double max_v = 0;
   for (const auto& b : bars) {
-    label_w = std::max(label_w, Canvas::textWidth(b.label) + 16);
+    label_w = std::max(label_w, Canvas::textWidth(b.label) + 24);
     value_w = std::max(value_w, Canvas::textWidth(b.value_text.empty() ? "n/a" : b.value_text) + 16);
     if (std::isfinite(b.value)) max_v = std::max(max_v, b.value + std::max(0.0, b.whisker));
   }
