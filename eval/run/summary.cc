@@ -104,6 +104,7 @@ json summarise(const std::string& scenario, std::vector<TrialRecord> records) {
   int first_n = 0, first_ok = 0;
   std::map<std::string, Counts> per;
   std::map<std::string, int> failures;
+  std::map<std::string, std::map<int, std::vector<const TrialRecord*>>> groups;  // instance, orientation
   json per_instance = json::object();
   for (const auto& r : records) {
     all.add(r);
@@ -116,19 +117,26 @@ json summarise(const std::string& scenario, std::vector<TrialRecord> records) {
     json& inst = per_instance[r.instance];
     if (!inst.contains("category")) inst["category"] = r.category;
     if (!inst.contains("orientations")) inst["orientations"] = json::object();
-    if (r.orientation < 0) continue;
-    json& o = inst["orientations"][yawKey(r.yaw)];
-    if (o.is_null()) o = {{"orientation", r.orientation}, {"attempts", 0}, {"attempts_until_success", nullptr},
-                          {"first_attempt_success", false}};
-    if (o["orientation"] != r.orientation)
-      throw std::invalid_argument("trial " + std::to_string(r.trial) + ": orientation " +
-                                  std::to_string(r.orientation) + " has yaw " + yawKey(r.yaw) + " of orientation " +
-                                  o["orientation"].dump());
-    o["attempts"] = o["attempts"].get<int>() + 1;
-    if (r.success && (o["attempts_until_success"].is_null() || o["attempts_until_success"].get<int>() > r.attempt))
-      o["attempts_until_success"] = r.attempt;
-    if (r.attempt == 1 && r.success) o["first_attempt_success"] = true;
+    if (r.orientation >= 0) groups[r.instance][r.orientation].push_back(&r);
   }
+  // One entry per orientation index, keyed by the yaw of its first trial (records carry the
+  // scenario's nominal yaw; a noisy actual yaw would otherwise split the group).
+  for (const auto& [name, by_index] : groups)
+    for (const auto& [index, trials] : by_index) {
+      json o = {{"orientation", index}, {"attempts", trials.size()}, {"attempts_until_success", nullptr},
+                {"first_attempt_success", false}};
+      for (const TrialRecord* r : trials) {
+        if (r->success && (o["attempts_until_success"].is_null() || o["attempts_until_success"].get<int>() > r->attempt))
+          o["attempts_until_success"] = r->attempt;
+        if (r->attempt == 1 && r->success) o["first_attempt_success"] = true;
+      }
+      json& orientations = per_instance[name]["orientations"];
+      const std::string key = yawKey(trials.front()->yaw);
+      if (orientations.contains(key))
+        throw std::invalid_argument("instance '" + name + "': orientations " + orientations[key]["orientation"].dump() +
+                                    " and " + std::to_string(index) + " both have yaw " + key);
+      orientations[key] = o;
+    }
   for (const auto& [name, c] : per) c.into(per_instance[name]);
 
   json s;

@@ -21,6 +21,8 @@ const std::vector<std::string>& componentNames();
 //      "orientations": {"<yaw %+.2f>": {"orientation", "attempts", "attempts_until_success": k|null,
 //                                        "first_attempt_success"}}}},
 //  "components": {name: {"n", "mean_s", "std_s", "reached", "passed", "success_rate"}}}
+// Orientations are grouped by the records' orientation index and keyed by the yaw of the
+// group's first trial (records should carry the scenario's nominal yaw).
 // Rates are null when there is nothing to divide by. first_attempt_success_rate is over the
 // records with attempt 1. Component times: mean and sample std (n - 1) of times_s[name] over
 // the records that have it (null when none); success_rate = passed / trials, i.e. the fraction

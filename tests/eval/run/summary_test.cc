@@ -93,6 +93,16 @@ TEST(SummaryTest, EmptyBatchHasNullRates) {
   EXPECT_TRUE(s["components"]["pipeline"]["mean_s"].is_null());
 }
 
+TEST(SummaryTest, AnOrientationIsGroupedByIndexEvenWithNoisyYaws) {
+  std::vector<TrialRecord> records = {trial(0, "A", 0, 1, false), trial(1, "A", 0, 2, true)};
+  records[0].yaw = 0.27;
+  records[1].yaw = 0.22;
+  const json o = summarise("s", records)["per_instance"]["A"]["orientations"];
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_EQ(o["+0.27"]["attempts"], 2);
+  EXPECT_EQ(o["+0.27"]["attempts_until_success"], 2);
+}
+
 TEST(SummaryTest, YawKeysHaveNoNegativeZero) {
   EXPECT_EQ(yawKey(-0.0), "+0.00");
   EXPECT_EQ(yawKey(-0.25), "-0.25");
