@@ -146,7 +146,7 @@ std::string formatRegression(const RegressionResult& r) {
     const std::string bk = std::to_string(row.base_k) + "/" + std::to_string(row.base_n);
     const std::string nk = std::to_string(row.new_k) + "/" + std::to_string(row.new_n);
     const char* verdict = row.verdict == Verdict::kDrop ? "DROP" : row.verdict == Verdict::kOk ? "ok" : "no data";
-    std::snprintf(buf, sizeof buf, "%-*s  %-10s  %9s  %9s  %8.4f  %s\n", static_cast<int>(w), row.scope.c_str(),
+    std::snprintf(buf, sizeof buf, "%-*s  %-10s  %9s  %9s  %8.2g  %s\n", static_cast<int>(w), row.scope.c_str(),
                   row.metric.c_str(), bk.c_str(), nk.c_str(), row.p_value, verdict);
     os << buf;
   }
