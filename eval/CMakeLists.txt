@@ -29,8 +29,9 @@ add_executable(dualpick
   commands/merge.cc
   commands/regress.cc
 )
+target_link_libraries(dualpick PRIVATE dualpick_eval_run)
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dualpick PRIVATE dualpick_eval_run dualpick::sim dualpick::hardware dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::hardware dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
                                        spdlog::spdlog yaml-cpp dualpick_warnings)
 target_compile_definitions(dualpick PRIVATE DUALPICK_ASSETS_DIR="${DUALPICK_ASSETS_DIR}")
 target_compile_definitions(dualpick PRIVATE DUALPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
