@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <thread>
 
 #include "synthetic_trials.h"
 
@@ -121,6 +122,26 @@ TEST_F(TrialRecordTest, LogAppendsResumesAndCutsATruncatedTail) {
   EXPECT_FALSE(f.truncated_tail);
   ASSERT_EQ(f.records.size(), 5u);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(toJson(f.records[i]), toJson(records[i]));
+}
+
+TEST_F(TrialRecordTest, ConcurrentAppendsGiveWholeLines) {  // run --jobs J
+  constexpr int kThreads = 4, kEach = 50;
+  const TrialRecord base = sample();
+  TrialLog log;
+  log.open(path("trials.jsonl"), false);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < kEach; ++i) {
+        TrialRecord r = base;
+        r.trial = t * kEach + i;
+        log.append(r);
+      }
+    });
+  for (auto& th : threads) th.join();
+  log.close();
+  const TrialFile f = readTrials(path("trials.jsonl"));
+  EXPECT_EQ(doneTrials(f.records).size(), static_cast<std::size_t>(kThreads * kEach));
 }
 
 TEST_F(TrialRecordTest, ResumeAfterALineCutJustBeforeItsNewline) {
