@@ -7,7 +7,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <random>
 #include <set>
@@ -15,6 +14,9 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/scenario.h"
+#include "run/batch.h"
+#include "run/shard.h"
+#include "run/trial_record.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/shape/shape_space.h"
 #include "dualpick/sim/mujoco_robot.h"
@@ -127,7 +129,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
 
 Runner setupRun(CLI::App& app) {
   struct Args {
-    std::string scenario, out;
+    std::string scenario, out, shard = "0/1";
     int trials = 0;
     long long seed = -1;
     bool resume = false;
@@ -135,12 +137,15 @@ Runner setupRun(CLI::App& app) {
   auto a = std::make_shared<Args>();
   app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", a->out, "Output directory (default results/runs/<scenario>)");
-  app.add_option("--trials", a->trials, "Run only the first N trials")->check(CLI::PositiveNumber);
+  app.add_option("--trials", a->trials, "Run only the first N trials (N cells under the attempts protocol)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--seed", a->seed, "Override the scenario's seed");
+  app.add_option("--shard", a->shard, "I/N: run the I-th of N interleaved parts (0-based; merge with dualpick merge)");
   app.add_flag("--resume", a->resume, "Continue DIR/trials.jsonl: skip the trials it holds");
   return [a]() {
     Scenario s = loadScenario(a->scenario);
     if (a->seed >= 0) s.seed = static_cast<unsigned>(a->seed);
+    const Shard shard = parseShard(a->shard);
     const std::string out = a->out.empty() ? "results/runs/" + s.name : a->out;
     makeDirectories(out);
     const sim::SimOptions sim_options = simOptionsFrom(s.sim_options);
@@ -157,24 +162,12 @@ Runner setupRun(CLI::App& app) {
     }
     if (cells.empty()) throw std::runtime_error("scenario '" + a->scenario + "': 'instances': none of the split");
 
-    const std::string log_path = out + "/trials.jsonl";
-    std::set<int> done;
-    std::set<std::size_t> cells_done;  // attempts protocol: cells that succeeded
-    if (a->resume) {
-      std::ifstream in(log_path);
-      std::string line;
-      while (std::getline(in, line))
-        if (!line.empty()) {
-          const auto j = nlohmann::json::parse(line);
-          done.insert(j.at("trial").get<int>());
-        }
-    }
-    std::ofstream log(log_path, a->resume ? std::ios::app : std::ios::trunc);
-    if (!log) throw std::runtime_error("cannot write '" + log_path + "'");
-    int ran = 0, successes = 0, total = 0;
+    TrialLog log;
+    log.open(out + "/trials.jsonl", a->resume);
+    const std::set<int> done = log.done();
+    int ran = 0, successes = 0;
     auto emit = [&](const TrialOutput& t) {
-      log << t.record.dump() << "\n";
-      log.flush();
+      log.append(trialFromJson(t.record, "trial " + std::to_string(t.record["trial"].get<int>())));
       ++ran;
       successes += t.success ? 1 : 0;
       spdlog::info("trial {} {} yaw {:+.2f} attempt {}: {}{}", t.record["trial"].get<int>(),
@@ -182,25 +175,35 @@ Runner setupRun(CLI::App& app) {
                    t.record["attempt"].get<int>(), t.success ? "success" : "failed at ",
                    t.success ? "" : t.record["reason"].get<std::string>());
     };
+    // Shards split the cells (attempts: a cell's attempts depend on each other) or the trials.
     if (s.protocol == "attempts") {
-      for (std::size_t c = 0; c < cells.size(); ++c)
-        for (int attempt = 1; attempt <= s.max_attempts; ++attempt) {
+      const std::size_t n = a->trials > 0 ? std::min<std::size_t>(static_cast<std::size_t>(a->trials), cells.size()) : cells.size();
+      for (std::size_t c = 0; c < n; ++c) {
+        if (!inShard(static_cast<int>(c), shard)) continue;
+        bool succeeded = false;
+        for (int attempt = 1; attempt <= s.max_attempts && !succeeded; ++attempt) {
           const int trial = static_cast<int>(c) * s.max_attempts + attempt - 1;
-          if (a->trials > 0 && total >= a->trials) break;
-          ++total;
-          if (done.count(trial)) continue;
+          if (done.count(trial)) {
+            for (const auto& r : log.existing())
+              if (r.trial == trial) succeeded = r.success;
+            continue;
+          }
           const TrialOutput t = runTrial(s, sim_options, model, space, cells[c], trial, attempt);
           emit(t);
-          if (t.success) break;
+          succeeded = t.success;
         }
+      }
     } else {
       const int n = a->trials > 0 ? std::min(a->trials, s.trials) : s.trials;
       for (int trial = 0; trial < n; ++trial) {
-        if (done.count(trial)) continue;
+        if (!inShard(trial, shard) || done.count(trial)) continue;
         emit(runTrial(s, sim_options, model, space, cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1));
       }
     }
-    spdlog::info("{}: {} trials run, {} succeeded; wrote {}", s.name, ran, successes, log_path);
+    log.close();
+    writeBatchResults(out, readBatch(out), false);
+    spdlog::info("{}: {} trials run, {} succeeded; wrote {}/trials.jsonl, summary.json, report.md", s.name, ran,
+                 successes, out);
     return 0;
   };
 }

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# dualpick run end to end on one drill cell: the result files appear, every trial is a line of
+# trials.jsonl naming its failed stage (or none), the same seed gives the same trials (timings
+# aside), --resume runs nothing again, and bad scenarios give named errors.
+# Usage: run_test.sh DUALPICK SOURCE_DIR
+set -u
+bin="$1"
+src="$2"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+cat > "$tmp/one.yaml" <<YAML
+category: drill
+instances: [drill_test_00]
+x: 0.90
+yaws: [0.0]
+protocol: attempts
+max_attempts: 2
+seed: 3
+YAML
+for r in a b; do
+  "$bin" run "$tmp/one.yaml" --out "$tmp/$r" >"$tmp/$r.log" 2>&1 || fail "run ($r) exited non-zero: $(tail -3 "$tmp/$r.log")"
+done
+for f in trials.jsonl summary.json report.md success_per_instance.png runtime_per_component.png; do
+  [ -s "$tmp/a/$f" ] || fail "run did not write $f"
+done
+lines=$(wc -l <"$tmp/a/trials.jsonl")
+[ "$lines" -ge 1 ] && [ "$lines" -le 2 ] || fail "trials.jsonl has $lines lines, expected 1 or 2"
+# Same scenario and seed: the same outcomes and stage sequence (times differ).
+strip() { sed -E 's/"(time_s|wall_s|pipeline|segmentation|pose|grasp|trajectory)":[-0-9.e+]+/"\1":0/g' "$1"; }
+[ "$(strip "$tmp/a/trials.jsonl")" = "$(strip "$tmp/b/trials.jsonl")" ] || fail "two runs with the same seed differ"
+grep -q '"failed_stage"' "$tmp/a/trials.jsonl" || fail "no failed_stage field"
+# --resume: nothing left to run, the file is unchanged.
+cp "$tmp/a/trials.jsonl" "$tmp/before.jsonl"
+"$bin" run "$tmp/one.yaml" --out "$tmp/a" --resume >/dev/null 2>&1 || fail "resume exited non-zero"
+cmp -s "$tmp/before.jsonl" "$tmp/a/trials.jsonl" || fail "resume changed trials.jsonl"
+
+expect_error() {
+  local name="$1" needle="$2"; shift 2
+  local msg
+  if msg="$("$bin" "$@" 2>&1)"; then fail "$name: exited 0"; return; fi
+  grep -q -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $msg"
+}
+printf 'category: drill\nbogus_key: 1\n' >"$tmp/bad1.yaml"
+expect_error "unknown key" "bogus_key" run "$tmp/bad1.yaml" --out "$tmp/x"
+printf 'category: drill\npick:\n  force_limit: 3\n' >"$tmp/bad2.yaml"
+expect_error "bad value" "pick.force_limit" run "$tmp/bad2.yaml" --out "$tmp/y"
+printf 'category: drill\npick:\n  planner: nope\n' >"$tmp/bad3.yaml"
+expect_error "unknown planner" "nope" run "$tmp/bad3.yaml" --out "$tmp/z"
+expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
+
+[ "$failures" -eq 0 ] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
