@@ -70,4 +70,4 @@ target_sources(dualpick_core PRIVATE
 )
 
 # The pick loop and its object detectors.
-target_sources(dualpick_core PRIVATE pipeline/pick_pipeline.cc pipeline/tabletop_detector.cc)
+target_sources(dualpick_core PRIVATE pipeline/pick_pipeline.cc pipeline/object_detector.cc pipeline/tabletop_detector.cc)

@@ -170,8 +170,10 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
     return r;
   }
   Eigen::Isometry3d T_initial = d.T_base_object;
-  const double yaw = resolveYaw(d.points_base, std::atan2(T_initial.linear()(1, 0), T_initial.linear()(0, 0)), shape_model);
-  T_initial.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  if (!d.yaw_resolved) {
+    const double yaw = resolveYaw(d.points_base, std::atan2(T_initial.linear()(1, 0), T_initial.linear()(0, 0)), shape_model);
+    T_initial.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  }
   if (request.T_base_object_prior) T_initial = *request.T_base_object_prior;
   r.stages.push_back({Stage::kPose, true, d.pose_s, ""});
 

@@ -167,21 +167,8 @@ const char* toString(DetectionStatus status) {
   return "?";
 }
 
-const std::vector<DetectorEntry>& detectors() {
-  static const std::vector<DetectorEntry> list = {
-      {"tabletop", "points above the table, largest cluster, footprint principal axis (no learning)",
-       [](const DetectorOptions& o) -> std::unique_ptr<ObjectDetector> { return std::make_unique<TabletopDetector>(o); }},
-  };
-  return list;
-}
-
-const DetectorEntry& detector(const std::string& name) {
-  std::string known;
-  for (const auto& d : detectors()) {
-    if (name == d.name) return d;
-    known += std::string(known.empty() ? "" : ", ") + d.name;
-  }
-  throw std::invalid_argument("unknown detector '" + name + "' (known: " + known + ")");
+std::unique_ptr<ObjectDetector> makeTabletopDetector(const DetectorOptions& options) {
+  return std::make_unique<TabletopDetector>(options);
 }
 
 }  // namespace dualpick::pipeline

@@ -71,7 +71,7 @@ Scenario loadScenario(const std::string& path) {
   if (const YAML::Node p = root["pick"]) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
-                            "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap"});
+                            "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -84,6 +84,7 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "object_sphere_radius", "pick", o.object_sphere_radius);
     r.get(p, "object_spheres", "pick", o.object_spheres);
     r.get(p, "cluster_gap", "pick", o.detection.cluster_gap);
+    r.get(p, "weights", "pick", o.detection.weights);
     try {
       (void)pipeline::detector(o.detector);
       (void)planning::planner(o.planner);

@@ -43,6 +43,7 @@ struct Detection {
   // normal) along the points' principal axis (mod pi: the pick loop picks the sign by the
   // category's asymmetry, pipeline::resolveYaw).
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+  bool yaw_resolved = false;  // true: the detector told the axis's ends apart itself
   double segmentation_s = 0.0, cloud_s = 0.0, pose_s = 0.0;
   bool ok() const { return status == DetectionStatus::kDetected; }
 };
@@ -61,6 +62,10 @@ struct DetectorEntry {
 };
 const std::vector<DetectorEntry>& detectors();
 const DetectorEntry& detector(const std::string& name);  // throws std::invalid_argument listing the names
+
+// The entries' factories (tabletop_detector.cc, network_detector.cc).
+std::unique_ptr<ObjectDetector> makeTabletopDetector(const DetectorOptions& options);
+std::unique_ptr<ObjectDetector> makeNetworkDetector(const DetectorOptions& options);
 
 // The yaw (mod pi) of the principal axis of the points' footprint (x, y; base frame, N x 3).
 double principalYaw(const Eigen::MatrixXd& points_base);
