@@ -22,6 +22,8 @@
 #include "dualpick/sim/mujoco_robot.h"
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/pick_check.h"
+#include "dualpick/sim/sim_kinect.h"
+#include "dualpick/sim/video_recorder.h"
 
 namespace dualpick::eval {
 namespace {
@@ -47,7 +49,8 @@ struct TrialOutput {
 };
 
 TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
-                     const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt) {
+                     const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt,
+                     const std::string& video_path) {
   const auto wall_start = std::chrono::steady_clock::now();
   const unsigned seed = trialSeed(s.seed, trial);
   std::mt19937 rng(seed);
@@ -90,7 +93,26 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   pipeline::PickModels models;
   models.robot = &model;
   models.shape_spaces[s.category] = &space;
+  // Video: a scene camera beside the table, 30 fps of simulated time.
+  std::unique_ptr<sim::VideoRecorder> video;
+  if (!video_path.empty()) {
+    constexpr int kWidth = 640, kHeight = 480;
+    constexpr double kFps = 30.0;
+    video = std::make_unique<sim::VideoRecorder>(video_path, kWidth, kHeight, kFps);
+    sim::ViewCamera view;
+    view.lookat = Eigen::Vector3d(s.x, s.y, so.table.height + 0.15);
+    view.distance = 1.6;
+    view.azimuth = 150.0;
+    view.elevation = -25.0;
+    robot.setObserver(1.0 / kFps, [&robot, &video, view](const mjModel*, const mjData*) {
+      video->addFrame(robot.renderView(kWidth, kHeight, view));
+    });
+  }
   const pipeline::PickResult r = pipeline::runPick(robot, models, request, pick);
+  if (video) {
+    robot.setObserver(0.0, nullptr);
+    video->finish();
+  }
   const sim::PickCheck check = sim::checkPick(robot, kObjectBody, o, rest_z);
 
   TrialOutput out;
@@ -132,7 +154,7 @@ Runner setupRun(CLI::App& app) {
     std::string scenario, out, shard = "0/1";
     int trials = 0;
     long long seed = -1;
-    bool resume = false;
+    bool resume = false, video = false;
   };
   auto a = std::make_shared<Args>();
   app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
@@ -142,6 +164,7 @@ Runner setupRun(CLI::App& app) {
   app.add_option("--seed", a->seed, "Override the scenario's seed");
   app.add_option("--shard", a->shard, "I/N: run the I-th of N interleaved parts (0-based; merge with dualpick merge)");
   app.add_flag("--resume", a->resume, "Continue DIR/trials.jsonl: skip the trials it holds");
+  app.add_flag("--video", a->video, "An mp4 per trial (DIR/videos/trial_K.mp4, scene camera, 30 fps)");
   return [a]() {
     Scenario s = loadScenario(a->scenario);
     if (a->seed >= 0) s.seed = static_cast<unsigned>(a->seed);
@@ -162,6 +185,8 @@ Runner setupRun(CLI::App& app) {
     }
     if (cells.empty()) throw std::runtime_error("scenario '" + a->scenario + "': 'instances': none of the split");
 
+    if (a->video) makeDirectories(out + "/videos");
+    auto videoOf = [&](int trial) { return a->video ? out + "/videos/trial_" + std::to_string(trial) + ".mp4" : std::string(); };
     TrialLog log;
     log.open(out + "/trials.jsonl", a->resume);
     const std::set<int> done = log.done();
@@ -188,7 +213,7 @@ Runner setupRun(CLI::App& app) {
               if (r.trial == trial) succeeded = r.success;
             continue;
           }
-          const TrialOutput t = runTrial(s, sim_options, model, space, cells[c], trial, attempt);
+          const TrialOutput t = runTrial(s, sim_options, model, space, cells[c], trial, attempt, videoOf(trial));
           emit(t);
           succeeded = t.success;
         }
@@ -197,7 +222,8 @@ Runner setupRun(CLI::App& app) {
       const int n = a->trials > 0 ? std::min(a->trials, s.trials) : s.trials;
       for (int trial = 0; trial < n; ++trial) {
         if (!inShard(trial, shard) || done.count(trial)) continue;
-        emit(runTrial(s, sim_options, model, space, cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1));
+        emit(runTrial(s, sim_options, model, space, cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1,
+                      videoOf(trial)));
       }
     }
     log.close();
