@@ -68,3 +68,24 @@ target_sources(dualpick_core PRIVATE
   shape/shape_training.cc
   shape/shape_space_io.cc
 )
+
+# Perception (D6.4 §3.2): the RefineNet-style segmentation network (libtorch, CPU), contours
+# (OpenCV), the object cloud (PCL) and the initial pose. A library of its own so that only
+# what segments links libtorch.
+find_package(Torch REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+add_library(dualpick_perception
+  perception/labels.cc
+  perception/dataset.cc
+  perception/segmenter.cc
+  perception/segmentation_training.cc
+  perception/dominant_object.cc
+  perception/object_cloud.cc
+  perception/pose_estimation.cc
+)
+add_library(dualpick::perception ALIAS dualpick_perception)
+target_include_directories(dualpick_perception PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(dualpick_perception SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
+target_link_libraries(dualpick_perception PUBLIC dualpick::core
+                      PRIVATE ${TORCH_LIBRARIES} ${OpenCV_LIBS} pcl_common pcl_filters nlohmann_json::nlohmann_json
+                              dualpick_warnings)

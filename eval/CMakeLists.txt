@@ -10,9 +10,12 @@ add_executable(dualpick
   commands/objects.cc
   commands/train.cc
   commands/common.cc
+  commands/perception.cc
+  commands/train_segmentation.cc
+  commands/bench_perception.cc
 )
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::perception dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
                                        spdlog::spdlog yaml-cpp dualpick_warnings)
 target_compile_definitions(dualpick PRIVATE DUALPICK_ASSETS_DIR="${DUALPICK_ASSETS_DIR}")
 target_compile_definitions(dualpick PRIVATE DUALPICK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,6 +15,7 @@ PACKAGES=(
   libfcl-dev liboctomap-dev  # collision distances (FCL 0.7; its CMake config names octomap)
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev  # bench ik: the KDL ChainIkSolverPos_NR_JL baseline
+  libtorch-dev libopencv-dev  # perception: segmentation network (CPU), contours, dataset PNGs
 )
 
 missing=()

@@ -12,6 +12,7 @@ add_library(dualpick_sim
   object_mjcf.cc
   rest_check.cc
   partial_cloud.cc
+  scene_generator.cc
 )
 add_library(dualpick::sim ALIAS dualpick_sim)
 target_include_directories(dualpick_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)

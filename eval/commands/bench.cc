@@ -9,6 +9,7 @@ Runner setupBenchSim(CLI::App& app);
 Runner setupBenchIk(CLI::App& app);
 Runner setupBenchTrajopt(CLI::App& app);
 Runner setupBenchGraspTransfer(CLI::App& app);
+Runner setupBenchPerception(CLI::App& app);
 
 namespace {
 
@@ -28,6 +29,8 @@ const std::vector<Benchmark>& benchmarks() {
        &setupBenchTrajopt},
       {"grasp-transfer", "Shape-space registration and grasp transfer (RA-L protocol) vs a CPD-only baseline",
        &setupBenchGraspTransfer},
+      {"perception", "Segmentation IoU, detection rate, pose error and times on held-out scenes (test split)",
+       &setupBenchPerception},
   };
   return list;
 }

@@ -23,6 +23,7 @@ Runner setupBench(CLI::App& app);
 Runner setupModel(CLI::App& app);
 Runner setupObjects(CLI::App& app);
 Runner setupTrain(CLI::App& app);
+Runner setupPerception(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -33,6 +34,7 @@ inline const std::vector<Command>& commands() {
       {"model", "Model tools: write the generated MJCF", &setupModel},
       {"objects", "Object categories: generate families, import real meshes, list", &setupObjects},
       {"train", "Training: category shape spaces (CPD, PCA-EM, grasp knowledge)", &setupTrain},
+      {"perception", "Perception data: synthetic labelled scenes for the segmentation network", &setupPerception},
   };
   return list;
 }

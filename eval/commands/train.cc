@@ -105,11 +105,15 @@ Runner setupShapeSpace(CLI::App& app) {
 
 }  // namespace
 
+Runner setupTrainSegmentation(CLI::App& app);  // train_segmentation.cc
+
 Runner setupTrain(CLI::App& app) {
   app.require_subcommand(1);
   auto runners = std::make_shared<std::map<CLI::App*, Runner>>();
   CLI::App* sub = app.add_subcommand("shape-space", "Train a category's shape space (CPD, PCA-EM, grasp regression)");
   (*runners)[sub] = setupShapeSpace(*sub);
+  CLI::App* seg = app.add_subcommand("segmentation", "Train the segmentation network on make-data scenes");
+  (*runners)[seg] = setupTrainSegmentation(*seg);
   return [runners]() {
     for (const auto& [s, run] : *runners)
       if (s->parsed()) return run();

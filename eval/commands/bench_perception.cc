@@ -1,0 +1,251 @@
+// dualpick bench perception: the perception stage on held-out scenes: test-split instances
+// (never seen in training), scene seeds from another range than make-data's (fresh backgrounds,
+// distractors, lights, Kinect noise), one libtorch thread. Per frame: segmentation IoU of the
+// target's class, the dominant object (found = a region of the category whose pixels are mostly
+// the target's), the object cloud and the initial pose against the true pose (origin distance,
+// yaw about the table normal). Baseline in the same run: the pose from the TRUE labels (oracle
+// segmentation), so that pose and segmentation errors can be told apart; segmentation time is
+// also given as a ratio to the seed's 0.72 s (D6.4, real robot). Real meshes under
+// ../shared/assets/objects/ (when present) are imported, rendered the same way and reported as
+// their own rows.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "commands/commands.h"
+#include "commands/common.h"
+#include "dualpick/core/objects/convex_decomposition.h"
+#include "dualpick/core/objects/mesh_import.h"
+#include "dualpick/core/perception/dominant_object.h"
+#include "dualpick/core/perception/object_cloud.h"
+#include "dualpick/core/perception/perception_options.h"
+#include "dualpick/core/perception/pose_estimation.h"
+#include "dualpick/core/perception/segmenter.h"
+#include "dualpick/sim/scene_generator.h"
+
+namespace dualpick::eval {
+
+std::vector<objects::ObjectInstance> sceneTargets(objects::Split split, unsigned long long family_seed);
+sim::GeneratedScene drawScene(const sim::SceneGenerator& generator, unsigned long long seed, int index);
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSeedSegmentationSeconds = 0.72;  // D6.4 / Humanoids 2018, real robot
+constexpr double kFoundPurity = 0.5;  // a found region: at least this fraction of it is the target
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double yawOf(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d x = T.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+double wrapped(double a) {
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a < 0) a += 2.0 * kPi;
+  return std::abs(a - kPi);
+}
+
+struct Row {
+  std::string name;
+  std::map<std::string, std::vector<double>> iou;  // per category
+  int frames = 0, found = 0;
+  std::vector<double> pose_m, yaw_rad, oracle_pose_m, oracle_yaw_rad, view_residual_m;
+  std::vector<double> t_seg, t_cloud, t_pose;
+};
+
+void runFrame(const perception::Segmenter& segmenter, const perception::PerceptionOptions& po,
+              const perception::LabelledFrame& s, Row& row) {
+  const std::string& category = s.truth.category;
+  const std::uint8_t label = perception::labelOf(category);
+  ++row.frames;
+  Clock::time_point t0 = Clock::now();
+  const perception::SegmentationResult seg = segmenter.segment(s.frame);
+  row.t_seg.push_back(seconds(t0));
+  if (!seg.ok()) throw std::runtime_error("bench perception: segmentation failed: " + seg.reason);
+  row.iou[category].push_back(perception::classIou(seg.labels, s.labels, label));
+
+  perception::PoseEstimationOptions pose_options = po.pose;
+  pose_options.camera_base = s.frame.T_base_camera.translation();
+  auto pose = [&](const perception::LabelImage& labels, bool timed) -> std::optional<perception::PoseEstimate> {
+    Clock::time_point t = Clock::now();
+    const perception::ObjectMask mask = perception::findDominantObject(labels, s.frame, category, po.dominant);
+    if (!mask.ok()) return std::nullopt;
+    if (timed) {
+      int target = 0;
+      for (size_t i = 0; i < mask.mask.size(); ++i) target += mask.mask[i] && s.labels.labels[i] == label;
+      if (target < kFoundPurity * mask.pixels) return std::nullopt;
+    }
+    const perception::ObjectCloudResult cloud = perception::objectCloud(s.frame, mask, po.cloud);
+    if (timed) row.t_cloud.push_back(seconds(t));
+    if (!cloud.ok()) return std::nullopt;
+    t = Clock::now();
+    const perception::PoseEstimate p = perception::estimatePose(cloud.points_base, category, pose_options);
+    if (timed) row.t_pose.push_back(seconds(t));
+    if (!p.ok()) return std::nullopt;
+    return p;
+  };
+  const Eigen::Isometry3d& truth = s.truth.T_base_object;
+  if (const auto p = pose(seg.labels, true)) {
+    ++row.found;
+    row.pose_m.push_back((p->T_base_object.translation() - truth.translation()).norm());
+    row.yaw_rad.push_back(wrapped(yawOf(p->T_base_object) - yawOf(truth)));
+  }
+  if (const auto p = pose(s.labels, false)) {
+    row.oracle_pose_m.push_back((p->T_base_object.translation() - truth.translation()).norm());
+    row.oracle_yaw_rad.push_back(wrapped(yawOf(p->T_base_object) - yawOf(truth)));
+    // How far the estimate's origin is short of the truth along the horizontal view direction
+    // (to calibrate the view offsets of the pose priors).
+    Eigen::Vector3d view = truth.translation() - s.frame.T_base_camera.translation();
+    view.z() = 0.0;
+    row.view_residual_m.push_back((truth.translation() - p->T_base_object.translation()).dot(view.normalized()));
+  }
+}
+
+nlohmann::json stats(const std::vector<double>& v) {
+  return {{"median", percentile(v, 0.5)}, {"p90", percentile(v, 0.9)}, {"n", v.size()}};
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
+}
+
+nlohmann::json report(const Row& r) {
+  nlohmann::json iou = nlohmann::json::object();
+  for (const auto& [c, v] : r.iou) iou[c] = mean(v);
+  return {{"name", r.name},
+          {"frames", r.frames},
+          {"iou", iou},
+          {"detection_rate", r.frames ? static_cast<double>(r.found) / r.frames : 0.0},
+          {"pose_error_m", stats(r.pose_m)},
+          {"yaw_error_rad", stats(r.yaw_rad)},
+          {"oracle_labels", {{"pose_error_m", stats(r.oracle_pose_m)}, {"yaw_error_rad", stats(r.oracle_yaw_rad)},
+                             {"view_residual_m_mean", mean(r.view_residual_m)}}},
+          {"times_ms", {{"segmentation", 1000.0 * percentile(r.t_seg, 0.5)},
+                        {"cloud", 1000.0 * percentile(r.t_cloud, 0.5)},
+                        {"pose", 1000.0 * percentile(r.t_pose, 0.5)}}}};
+}
+
+void print(const Row& r) {
+  std::string iou;
+  for (const auto& [c, v] : r.iou) iou += fmt::format(" {} {:.3f}", c, mean(v));
+  spdlog::info("{}: {} frames, IoU{}, detection {:.1f} %, pose error median {:.1f} mm p90 {:.1f} mm, yaw median {:.3f} "
+               "p90 {:.3f} rad; oracle labels: pose {:.1f} mm, yaw {:.3f} rad, view residual {:+.1f} mm",
+               r.name, r.frames, iou, r.frames ? 100.0 * r.found / r.frames : 0.0, 1000 * percentile(r.pose_m, 0.5),
+               1000 * percentile(r.pose_m, 0.9), percentile(r.yaw_rad, 0.5), percentile(r.yaw_rad, 0.9),
+               1000 * percentile(r.oracle_pose_m, 0.5), percentile(r.oracle_yaw_rad, 0.5),
+               1000 * mean(r.view_residual_m));
+  const double seg = percentile(r.t_seg, 0.5);
+  spdlog::info("{}: times (median) segmentation {:.1f} ms ({:.3f} x the seed's 720 ms), cloud {:.1f} ms, pose {:.2f} ms",
+               r.name, 1000 * seg, seg / kSeedSegmentationSeconds, 1000 * percentile(r.t_cloud, 0.5),
+               1000 * percentile(r.t_pose, 0.5));
+}
+
+struct RealMesh {
+  const char* file;
+  const char* category;
+  double scale;
+  const char* up;
+  const char* forward;
+};
+
+// The import settings of models/objects/README.md.
+const RealMesh kRealMeshes[] = {
+    {"drill/costar_drill.stl", "drill", 1.0, "z", "x"},
+    {"drill/gazebo_cordless_drill.stl", "drill", 1.0, "z", "y"},
+    {"drill/ycb_035_power_drill.obj", "drill", 1.0, "-y", "-x"},
+    {"watering_can/mandraker_watering_can.obj", "watering_can", 0.02, "y", "x"},
+    {"watering_can/oyonale_watering_can.obj", "watering_can", 0.0075, "y", "z"},
+};
+
+}  // namespace
+
+Runner setupBenchPerception(CLI::App& app) {
+  struct Args {
+    int frames = 100, real_frames = 10;
+    std::string json, weights, sim, assets = DUALPICK_ASSETS_DIR;
+    unsigned long long seed = 1000000000ULL, family_seed = 2018;
+    perception::PerceptionOptions options;
+  };
+  auto a = std::make_shared<Args>();
+  app.add_option("--frames", a->frames, "Held-out scenes (test-split instances)")->check(CLI::Range(1, 100000));
+  app.add_option("--real-frames", a->real_frames, "Scenes per real mesh (0: none)")->check(CLI::Range(0, 10000));
+  app.add_option("--json", a->json, "Write the results here");
+  app.add_option("--weights", a->weights, "Segmentation weights (default: the committed ones)");
+  app.add_option("--seed", a->seed, "Scene i is drawn with seed + i (make-data's default range starts at 1)");
+  app.add_option("--sim", a->sim, "SimOptions YAML (world, Kinect)");
+  app.add_option("--assets", a->assets, "Real meshes: ASSETS/objects/...");
+  return [a]() {
+    perception::setThreads(1);
+    const std::string weights =
+        a->weights.empty() ? sim::resolveModelPath(a->options.weights) : a->weights;
+    const perception::Segmenter segmenter = perception::Segmenter::load(weights);
+    sim::SceneGeneratorOptions options;
+    options.sim = simOptionsFrom(a->sim);
+    const Clock::time_point start = Clock::now();
+    const sim::SceneGenerator generator(sceneTargets(objects::Split::kTest, a->family_seed), options);
+    Row row;
+    row.name = "test_split";
+    for (int i = 0; i < a->frames; ++i) {
+      const sim::GeneratedScene scene = drawScene(generator, a->seed, i);
+      runFrame(segmenter, a->options, scene.sample, row);
+      if ((i + 1) % 20 == 0) spdlog::info("[{}/{}] {:.0f} s", i + 1, a->frames, seconds(start));
+    }
+    print(row);
+    nlohmann::json out = report(row);
+    out["weights"] = weights;
+    out["threads"] = 1;
+    out["seed_segmentation_ms"] = 1000.0 * kSeedSegmentationSeconds;
+
+    nlohmann::json real = nlohmann::json::array();
+    const std::filesystem::path dir = std::filesystem::path(a->assets) / "objects";
+    if (a->real_frames > 0 && std::filesystem::is_directory(dir)) {
+      for (const RealMesh& m : kRealMeshes) {
+        const std::filesystem::path file = dir / m.file;
+        if (!std::filesystem::exists(file)) continue;
+        objects::ObjectInstance o;
+        o.name = file.stem().string();
+        o.category = m.category;
+        objects::MeshImportOptions io;
+        io.scale = m.scale;
+        io.up_axis = m.up;
+        io.forward_axis = m.forward;
+        o.surface = objects::importMesh(file.string(), io);
+        o.collision = objects::decomposeConvex(o.surface, {});
+        const objects::MassProperties mp = objects::massFromParts(o.collision);
+        o.density = 1000.0;
+        o.mass = o.density * mp.volume;
+        o.com = mp.centroid;
+        o.inertia = o.density * mp.inertia_unit;
+        const sim::SceneGenerator real_generator({o}, options);
+        Row r;
+        r.name = o.name;
+        for (int i = 0; i < a->real_frames; ++i) runFrame(segmenter, a->options, drawScene(real_generator, a->seed, i).sample, r);
+        print(r);
+        real.push_back(report(r));
+      }
+    } else {
+      spdlog::info("no real meshes ({} absent or --real-frames 0): skipped", dir.string());
+    }
+    out["real_meshes"] = real;
+    spdlog::info("bench perception: {:.0f} s", seconds(start));
+    if (!a->json.empty()) {
+      const std::filesystem::path parent = std::filesystem::path(a->json).parent_path();
+      if (!parent.empty()) makeDirectories(parent.string());
+      writeJson(a->json, out);
+      spdlog::info("wrote {}", a->json);
+    }
+    return 0;
+  };
+}
+
+}  // namespace dualpick::eval

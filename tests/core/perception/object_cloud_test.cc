@@ -1,0 +1,66 @@
+#include "dualpick/core/perception/object_cloud.h"
+
+#include <gtest/gtest.h>
+
+namespace dualpick::perception {
+namespace {
+
+constexpr int kW = 64, kH = 48;
+constexpr double kPointTol = 0.006;  // m: a voxel (4 mm) plus rounding
+
+robot::RgbdFrame frame(float depth) {
+  robot::RgbdFrame f;
+  f.intrinsics = robot::CameraIntrinsics{kW, kH, 60.0, 60.0, 31.5, 23.5, 0.5, 4.5};
+  f.rgb.assign(3 * kW * kH, 128);
+  f.depth.assign(kW * kH, depth);
+  f.T_base_camera.translation() = Eigen::Vector3d(0.1, -0.2, 1.5);
+  f.T_base_camera.linear() = Eigen::AngleAxisd(3.14159265358979, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return f;
+}
+
+ObjectMask square(int u0, int v0, int u1, int v1) {
+  ObjectMask m;
+  m.width = kW;
+  m.height = kH;
+  m.mask.assign(kW * kH, 0);
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u) m.mask[static_cast<size_t>(v * kW + u)] = 1, ++m.pixels;
+  return m;
+}
+
+TEST(ObjectCloud, PointsLieInTheBaseFrame) {
+  const robot::RgbdFrame f = frame(1.0f);  // camera 1.5 m up looking down: a plane at z = 0.5
+  const ObjectCloudResult r = objectCloud(f, square(20, 14, 44, 34));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_EQ(r.raw_points, 24 * 20);
+  ASSERT_GT(r.points_base.rows(), 30);
+  for (Eigen::Index i = 0; i < r.points_base.rows(); ++i) EXPECT_NEAR(r.points_base(i, 2), 0.5, kPointTol);
+  // The centre pixel sits under the camera.
+  EXPECT_NEAR(r.points_base.col(0).mean(), 0.1, 0.02);
+  EXPECT_NEAR(r.points_base.col(1).mean(), -0.2, 0.02);
+}
+
+TEST(ObjectCloud, StatisticalOutliersAreRemoved) {
+  robot::RgbdFrame f = frame(1.0f);
+  f.depth[static_cast<size_t>(24 * kW + 30)] = 0.6f;  // a flying pixel 0.4 m in front
+  const ObjectCloudResult r = objectCloud(f, square(20, 14, 44, 34));
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_GT(r.points_base.col(2).minCoeff(), 0.5 - kPointTol);
+}
+
+TEST(ObjectCloud, EmptyMaskAndInvalidDepthGiveAReason) {
+  const ObjectCloudResult empty = objectCloud(frame(1.0f), ObjectMask{});
+  EXPECT_EQ(empty.status, ObjectCloudStatus::kEmptyMask);
+  EXPECT_FALSE(empty.reason.empty());
+  const ObjectCloudResult invalid = objectCloud(frame(0.0f), square(20, 14, 44, 34));
+  EXPECT_EQ(invalid.status, ObjectCloudStatus::kNoValidDepth);
+  EXPECT_NE(invalid.reason.find("valid depth"), std::string::npos);
+  const ObjectCloudResult few = objectCloud(frame(1.0f), square(20, 14, 22, 16));
+  EXPECT_EQ(few.status, ObjectCloudStatus::kTooFewPoints);
+  ObjectMask wrong = square(0, 0, 4, 4);
+  wrong.width = 8;
+  EXPECT_EQ(objectCloud(frame(1.0f), wrong).status, ObjectCloudStatus::kBadInput);
+}
+
+}  // namespace
+}  // namespace dualpick::perception

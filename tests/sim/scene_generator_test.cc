@@ -1,0 +1,69 @@
+#include "dualpick/sim/scene_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/perception/labels.h"
+
+namespace dualpick::sim {
+namespace {
+
+constexpr double kBoxMargin = 0.015;      // m: Kinect noise and the label/depth edge
+constexpr double kInBoxFraction = 0.95;   // of the target's labelled pixels with valid depth
+constexpr int kScenes = 3;
+
+std::vector<objects::ObjectInstance> targets() {
+  return {objects::category("watering_can").generate({}, objects::Split::kTrain, 0),
+          objects::category("drill").generate({}, objects::Split::kTrain, 0)};
+}
+
+TEST(SceneGenerator, LabelsMatchTheTargetsDepthAndAreDeterministic) {
+  const std::vector<objects::ObjectInstance> objects = targets();
+  const SceneGenerator generator(objects);
+  int visible = 0;
+  for (unsigned long long seed = 1; seed <= kScenes; ++seed) {
+    const GeneratedScene s = generator.generate(seed);
+    if (s.status == SceneStatus::kNotVisible) continue;
+    ASSERT_TRUE(s.ok()) << s.reason;
+    ++visible;
+    const perception::LabelledFrame& f = s.sample;
+    ASSERT_EQ(f.labels.labels.size(), f.frame.depth.size());
+    const auto it = std::find_if(objects.begin(), objects.end(), [&](const auto& o) { return o.name == f.truth.instance; });
+    ASSERT_NE(it, objects.end());
+    Eigen::AlignedBox3d box = it->surface.bounds();
+    box.min().array() -= kBoxMargin;
+    box.max().array() += kBoxMargin;
+    const std::uint8_t label = perception::labelOf(f.truth.category);
+    const Eigen::Isometry3d T_object_camera = f.truth.T_base_object.inverse() * f.frame.T_base_camera;
+    int inside = 0, counted = 0;
+    for (int v = 0; v < f.frame.intrinsics.height; ++v) {
+      for (int u = 0; u < f.frame.intrinsics.width; ++u) {
+        const float z = f.frame.depthAt(u, v);
+        if (f.labels.at(u, v) != label || !(z > 0.0f)) continue;
+        ++counted;
+        inside += box.contains(T_object_camera * f.frame.intrinsics.backProject(u, v, z));
+      }
+    }
+    ASSERT_GT(counted, 100);
+    EXPECT_GE(static_cast<double>(inside) / counted, kInBoxFraction) << "seed " << seed;
+    EXPECT_EQ(s.target_pixels, static_cast<int>(std::count(f.labels.labels.begin(), f.labels.labels.end(), label)));
+
+    const GeneratedScene again = generator.generate(seed);
+    EXPECT_EQ(again.sample.labels.labels, f.labels.labels);
+    EXPECT_EQ(again.sample.frame.depth, f.frame.depth);
+    EXPECT_TRUE(again.sample.truth.T_base_object.isApprox(f.truth.T_base_object));
+  }
+  EXPECT_GE(visible, kScenes - 1);
+}
+
+TEST(SceneGenerator, RejectsTargetsWithoutAClass) {
+  std::vector<objects::ObjectInstance> objects = targets();
+  objects[0].category = "mug";
+  EXPECT_THROW(SceneGenerator{objects}, std::invalid_argument);
+  EXPECT_THROW(SceneGenerator{{}}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dualpick::sim
