@@ -107,6 +107,16 @@ PoseEstimate estimatePose(const Eigen::MatrixXd& points, const std::string& cate
   Eigen::Vector2d view = centre - Eigen::Vector2d(camera.dot(e1), camera.dot(e2));
   if (view.norm() > 1e-6) centre += p.view_offset * view.normalized();
 
+  if (p.farthest_fraction > 0.0) {
+    std::vector<double> d(q.size());
+    for (size_t i = 0; i < q.size(); ++i) d[i] = (q[i] - centre).norm();
+    const double cut = quantile(d, 1.0 - p.farthest_fraction);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < q.size(); ++i)
+      if (d[i] >= cut) sum += q[i] - centre;
+    if (sum.norm() > 1e-9) axis = sum.normalized();
+  }
+
   const Eigen::Vector3d x = (axis.x() * e1 + axis.y() * e2).normalized();
   r.T_base_object.linear().col(0) = x;
   r.T_base_object.linear().col(1) = up.cross(x);

@@ -91,8 +91,11 @@ SegmentationTrainResult trainSegmenter(Segmenter& segmenter, const std::vector<L
   for (int it = 0; it < o.iterations; ++it) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (elapsed > o.time_limit_s) break;
+    // Cosine decay over the iterations or the time limit, whichever runs out first.
+    const double progress_fraction =
+        std::min(1.0, std::max(static_cast<double>(it) / std::max(1, o.iterations), elapsed / o.time_limit_s));
     const double lr = o.learning_rate * (kFinalLearningRateFraction + (1.0 - kFinalLearningRateFraction) * 0.5 *
-                                                                          (1.0 + std::cos(kPi * it / std::max(1, o.iterations))));
+                                                                          (1.0 + std::cos(kPi * progress_fraction)));
     for (auto& group : optimiser.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
 
     std::vector<torch::Tensor> inputs, targets;

@@ -16,6 +16,10 @@ struct CategoryPosePrior {
   // The camera sees only the near side of that slice: its centre is moved this far (m) away from
   // the camera, horizontally (measured on training scenes with bench perception).
   double view_offset = 0.04;
+  // > 0: +x points from the centre to the mean of this fraction of the points farthest from it
+  // horizontally (a can's spout tip reaches farthest); 0: the principal axis of all points, its
+  // sign towards the longer side (a drill's chuck).
+  double farthest_fraction = 0.0;
 };
 
 struct PoseEstimationOptions {
@@ -26,8 +30,8 @@ struct PoseEstimationOptions {
   // Sign of the principal axis: the side whose extent (this quantile) from the centre is longer
   // (a can's spout reaches farther than its handle, a drill's chuck farther than its back).
   double extent_quantile = 0.02;
-  CategoryPosePrior watering_can{0.04, 0.045};
-  CategoryPosePrior drill{0.04, 0.035};
+  CategoryPosePrior watering_can{0.04, 0.045, 0.03};
+  CategoryPosePrior drill{0.04, 0.035, 0.0};
   // The camera position in the base frame (for the view direction); NaN: the base origin (the
   // camera is on the robot's chest, above it, within a few centimetres horizontally).
   Eigen::Vector3d camera_base = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());

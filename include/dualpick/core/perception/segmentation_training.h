@@ -16,7 +16,7 @@ struct SegmentationTrainOptions {
   int iterations = 3000;
   int batch = 8;
   int crop = 128;            // px of the network input (after downscaling), square crops
-  double learning_rate = 3e-3;  // Adam; cosine decay to 5 % over the iterations
+  double learning_rate = 3e-3;  // Adam; cosine decay to 5 % over the iterations (or the time limit)
   double weight_decay = 1e-4;
   double object_weight = 3.0;   // cross-entropy weight of the non-background classes
   double object_crop_fraction = 0.8;  // crops centred near the target object, else anywhere
