@@ -79,13 +79,19 @@ PoseEstimate estimatePose(const Eigen::MatrixXd& points, const std::string& cate
   }
   Eigen::Vector2d centre(quantile(sx, 0.5), quantile(sy, 0.5));
 
-  // Principal axis of all points, horizontally.
+  // Principal axis, horizontally, of the points in the top part (all when too few there).
+  const double top = quantile(h, 1.0 - o.bottom_quantile);
+  const double axis_floor = top - std::clamp(p.axis_top_fraction, 0.0, 1.0) * (top - bottom);
+  std::vector<Eigen::Vector2d> axis_points;
+  for (size_t i = 0; i < q.size(); ++i)
+    if (h[i] >= axis_floor) axis_points.push_back(q[i]);
+  if (axis_points.size() < 10) axis_points = q;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-  for (const auto& v : q) mean += v;
-  mean /= static_cast<double>(n);
+  for (const auto& v : axis_points) mean += v;
+  mean /= static_cast<double>(axis_points.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-  for (const auto& v : q) cov += (v - mean) * (v - mean).transpose();
-  cov /= static_cast<double>(n);
+  for (const auto& v : axis_points) cov += (v - mean) * (v - mean).transpose();
+  cov /= static_cast<double>(axis_points.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
   const double small = std::max(eig.eigenvalues()[0], 0.0), large = eig.eigenvalues()[1];
   if (!(large > 1e-10)) {
@@ -96,11 +102,20 @@ PoseEstimate estimatePose(const Eigen::MatrixXd& points, const std::string& cate
   r.elongation = std::sqrt(large / std::max(small, 1e-12));
   Eigen::Vector2d axis = eig.eigenvectors().col(1).normalized();
 
-  // The sign: the longer side from the centre is +x.
-  std::vector<double> s(q.size());
-  for (size_t i = 0; i < q.size(); ++i) s[i] = axis.dot(q[i] - centre);
-  const double plus = quantile(s, 1.0 - o.extent_quantile), minus = -quantile(s, o.extent_quantile);
-  if (plus < minus) axis = -axis;
+  if (p.axis_top_fraction < 1.0) {
+    // The sign: the top part lies ahead of the bottom slice (a drill's motor body and chuck
+    // reach forward of the battery, its grip leans forward).
+    double top_mean = 0.0, bottom_mean = 0.0;
+    for (const auto& v : axis_points) top_mean += axis.dot(v);
+    for (size_t i = 0; i < sx.size(); ++i) bottom_mean += axis.dot(Eigen::Vector2d(sx[i], sy[i]));
+    if (top_mean / static_cast<double>(axis_points.size()) < bottom_mean / static_cast<double>(sx.size())) axis = -axis;
+  } else {
+    // The sign: the longer side from the centre is +x.
+    std::vector<double> s(q.size());
+    for (size_t i = 0; i < q.size(); ++i) s[i] = axis.dot(q[i] - centre);
+    const double plus = quantile(s, 1.0 - o.extent_quantile), minus = -quantile(s, o.extent_quantile);
+    if (plus < minus) axis = -axis;
+  }
 
   // Away from the camera by the view offset.
   Eigen::Vector3d camera = o.camera_base.allFinite() ? o.camera_base : Eigen::Vector3d::Zero();

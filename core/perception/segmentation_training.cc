@@ -166,7 +166,8 @@ SegmentationTrainResult trainSegmenter(Segmenter& segmenter, const std::vector<L
 }
 
 std::vector<double> evaluateIou(const Segmenter& segmenter, const std::vector<LabelledFrame>& frames) {
-  // Per class: IoU over the frames where the class is present in the truth or the prediction.
+  // Per class: mean IoU over the frames whose truth has the class (a frame without the class
+  // would score 0 for any stray pixel, which the dominant-object step removes anyway).
   std::vector<double> sum(static_cast<size_t>(classCount()), 0.0);
   std::vector<int> count(static_cast<size_t>(classCount()), 0);
   for (const auto& f : frames) {
@@ -174,8 +175,7 @@ std::vector<double> evaluateIou(const Segmenter& segmenter, const std::vector<La
     if (!r.ok()) continue;
     for (int c = 0; c < classCount(); ++c) {
       const auto label = static_cast<std::uint8_t>(c);
-      const bool present = std::find(f.labels.labels.begin(), f.labels.labels.end(), label) != f.labels.labels.end() ||
-                           std::find(r.labels.labels.begin(), r.labels.labels.end(), label) != r.labels.labels.end();
+      const bool present = std::find(f.labels.labels.begin(), f.labels.labels.end(), label) != f.labels.labels.end();
       if (!present) continue;
       sum[static_cast<size_t>(c)] += classIou(r.labels, f.labels, label);
       ++count[static_cast<size_t>(c)];

@@ -10,6 +10,8 @@
 // their own rows.
 #include <spdlog/spdlog.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -42,6 +44,13 @@ constexpr double kFoundPurity = 0.5;  // a found region: at least this fraction 
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// CPU time of the calling thread: what one core spends, however loaded the machine is.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double yawOf(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d x = T.linear().col(0);
   return std::atan2(x.y(), x.x());
@@ -53,8 +62,16 @@ double wrapped(double a) {
   return std::abs(a - kPi);
 }
 
+struct FrameDetail {
+  std::string instance, category;
+  double iou = 0.0, pose_m = -1.0, yaw_rad = -1.0, oracle_pose_m = -1.0, oracle_yaw_rad = -1.0;
+  double view_residual_m = 0.0;
+};
+
 struct Row {
   std::string name;
+  std::vector<FrameDetail> details;
+  std::vector<double> cpu_seg;  // thread CPU time of segmentation (one libtorch thread: all of it)
   std::map<std::string, std::vector<double>> iou;  // per category
   int frames = 0, found = 0;
   std::vector<double> pose_m, yaw_rad, oracle_pose_m, oracle_yaw_rad, view_residual_m;
@@ -67,10 +84,16 @@ void runFrame(const perception::Segmenter& segmenter, const perception::Percepti
   const std::uint8_t label = perception::labelOf(category);
   ++row.frames;
   Clock::time_point t0 = Clock::now();
+  const double cpu0 = threadCpuSeconds();
   const perception::SegmentationResult seg = segmenter.segment(s.frame);
+  row.cpu_seg.push_back(threadCpuSeconds() - cpu0);
   row.t_seg.push_back(seconds(t0));
+  FrameDetail detail;
+  detail.instance = s.truth.instance;
+  detail.category = category;
   if (!seg.ok()) throw std::runtime_error("bench perception: segmentation failed: " + seg.reason);
   row.iou[category].push_back(perception::classIou(seg.labels, s.labels, label));
+  detail.iou = row.iou[category].back();
 
   perception::PoseEstimationOptions pose_options = po.pose;
   pose_options.camera_base = s.frame.T_base_camera.translation();
@@ -97,6 +120,8 @@ void runFrame(const perception::Segmenter& segmenter, const perception::Percepti
     ++row.found;
     row.pose_m.push_back((p->T_base_object.translation() - truth.translation()).norm());
     row.yaw_rad.push_back(wrapped(yawOf(p->T_base_object) - yawOf(truth)));
+    detail.pose_m = row.pose_m.back();
+    detail.yaw_rad = row.yaw_rad.back();
   }
   if (const auto p = pose(s.labels, false)) {
     row.oracle_pose_m.push_back((p->T_base_object.translation() - truth.translation()).norm());
@@ -106,7 +131,11 @@ void runFrame(const perception::Segmenter& segmenter, const perception::Percepti
     Eigen::Vector3d view = truth.translation() - s.frame.T_base_camera.translation();
     view.z() = 0.0;
     row.view_residual_m.push_back((truth.translation() - p->T_base_object.translation()).dot(view.normalized()));
+    detail.oracle_pose_m = row.oracle_pose_m.back();
+    detail.oracle_yaw_rad = row.oracle_yaw_rad.back();
+    detail.view_residual_m = row.view_residual_m.back();
   }
+  row.details.push_back(detail);
 }
 
 nlohmann::json stats(const std::vector<double>& v) {
@@ -117,6 +146,37 @@ double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
   return v.empty() ? std::nan("") : s / static_cast<double>(v.size());
+}
+
+constexpr double kFlip = 2.5;  // rad: a yaw error this large is the sign ambiguity
+
+double flipRate(const std::vector<double>& yaw) {
+  int n = 0;
+  for (double y : yaw) n += y > kFlip;
+  return yaw.empty() ? 0.0 : static_cast<double>(n) / static_cast<double>(yaw.size());
+}
+
+nlohmann::json report(const Row& r);
+
+// The rows of one category of a row.
+std::vector<Row> byCategory(const Row& r) {
+  std::map<std::string, Row> rows;
+  for (const FrameDetail& d : r.details) {
+    const std::string& category = d.category;
+    Row& c = rows[category];
+    c.name = r.name + "/" + category;
+    ++c.frames;
+    c.iou[category].push_back(d.iou);
+    if (d.pose_m >= 0) c.pose_m.push_back(d.pose_m), c.yaw_rad.push_back(d.yaw_rad), ++c.found;
+    if (d.oracle_pose_m >= 0) {
+      c.oracle_pose_m.push_back(d.oracle_pose_m);
+      c.oracle_yaw_rad.push_back(d.oracle_yaw_rad);
+      c.view_residual_m.push_back(d.view_residual_m);
+    }
+  }
+  std::vector<Row> out;
+  for (auto& [name, c] : rows) out.push_back(c);
+  return out;
 }
 
 nlohmann::json report(const Row& r) {
@@ -130,6 +190,8 @@ nlohmann::json report(const Row& r) {
           {"yaw_error_rad", stats(r.yaw_rad)},
           {"oracle_labels", {{"pose_error_m", stats(r.oracle_pose_m)}, {"yaw_error_rad", stats(r.oracle_yaw_rad)},
                              {"view_residual_m_mean", mean(r.view_residual_m)}}},
+          {"yaw_flip_rate", flipRate(r.yaw_rad)},
+          {"segmentation_cpu_ms", 1000.0 * percentile(r.cpu_seg, 0.5)},
           {"times_ms", {{"segmentation", 1000.0 * percentile(r.t_seg, 0.5)},
                         {"cloud", 1000.0 * percentile(r.t_cloud, 0.5)},
                         {"pose", 1000.0 * percentile(r.t_pose, 0.5)}}}};
@@ -202,6 +264,18 @@ Runner setupBenchPerception(CLI::App& app) {
     }
     print(row);
     nlohmann::json out = report(row);
+    nlohmann::json categories = nlohmann::json::array();
+    for (const Row& c : byCategory(row)) {
+      print(c);
+      categories.push_back(report(c));
+    }
+    out["by_category"] = categories;
+    nlohmann::json details = nlohmann::json::array();
+    for (const FrameDetail& d : row.details)
+      details.push_back({{"instance", d.instance}, {"iou", d.iou}, {"pose_m", d.pose_m}, {"yaw_rad", d.yaw_rad},
+                         {"oracle_pose_m", d.oracle_pose_m}, {"oracle_yaw_rad", d.oracle_yaw_rad},
+                         {"view_residual_m", d.view_residual_m}});
+    out["frames_detail"] = details;
     out["weights"] = weights;
     out["threads"] = 1;
     out["seed_segmentation_ms"] = 1000.0 * kSeedSegmentationSeconds;

@@ -23,6 +23,16 @@ Runner setupTrainSegmentation(CLI::App& app) {
     std::string command;
   };
   auto a = std::make_shared<Args>();
+  // The command's defaults: a quarter-resolution input (128x106) and 64-pixel crops train ~0.1 s
+  // an iteration on 2 cores; the cosine schedule ends at the time limit (18 min) when the
+  // iterations take longer on a loaded machine.
+  a->network.input_downscale = 4;
+  a->options.crop = 64;
+  a->options.batch = 12;
+  a->options.iterations = 6000;
+  a->options.log_every = 250;
+  // One libtorch thread: on shared cores OpenMP workers wait on each other (6x slower here).
+  a->options.threads = 1;
   app.add_option("--data", a->data, "Directory written by perception make-data")->required();
   app.add_option("--out", a->out, "Weights file to write (e.g. models/segmentation/refinenet_small.pt)")->required();
   app.add_option("--log", a->log, "Loss/IoU log (JSON); default: OUT with .log.json");

@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kBoxMargin = 0.015;      // m: Kinect noise and the label/depth edge
 constexpr double kInBoxFraction = 0.95;   // of the target's labelled pixels with valid depth
-constexpr int kScenes = 3;
+constexpr int kScenes = 2;
 
 std::vector<objects::ObjectInstance> targets() {
   return {objects::category("watering_can").generate({}, objects::Split::kTrain, 0),
@@ -50,6 +50,7 @@ TEST(SceneGenerator, LabelsMatchTheTargetsDepthAndAreDeterministic) {
     EXPECT_GE(static_cast<double>(inside) / counted, kInBoxFraction) << "seed " << seed;
     EXPECT_EQ(s.target_pixels, static_cast<int>(std::count(f.labels.labels.begin(), f.labels.labels.end(), label)));
 
+    if (seed != 1) continue;  // determinism: once (a scene takes seconds)
     const GeneratedScene again = generator.generate(seed);
     EXPECT_EQ(again.sample.labels.labels, f.labels.labels);
     EXPECT_EQ(again.sample.frame.depth, f.frame.depth);

@@ -12,8 +12,10 @@ namespace dualpick::perception {
 
 struct ObjectCloudOptions {
   double voxel = 0.004;        // m, voxel grid leaf
-  int outlier_neighbours = 16;  // statistical outlier removal: k nearest
-  double outlier_stddev = 1.5;  // points farther than mean + this many sigma are removed
+  // Statistical outlier removal: k nearest, and points farther than mean + this many sigma are
+  // removed. Lenient: a can's spout (a 1-2 cm tube) must survive, it gives the yaw.
+  int outlier_neighbours = 8;
+  double outlier_stddev = 3.0;
   int min_points = 30;          // fewer points after filtering: kTooFewPoints
 };
 

@@ -20,6 +20,11 @@ struct CategoryPosePrior {
   // horizontally (a can's spout tip reaches farthest); 0: the principal axis of all points, its
   // sign towards the longer side (a drill's chuck).
   double farthest_fraction = 0.0;
+  // The principal axis from the points in this top fraction of the height range only (a drill's
+  // motor body and chuck: the battery's big vertical faces would otherwise dominate), its sign
+  // towards where the top part lies ahead of the bottom slice; 1: all points, the sign towards
+  // the longer side.
+  double axis_top_fraction = 1.0;
 };
 
 struct PoseEstimationOptions {
@@ -30,8 +35,8 @@ struct PoseEstimationOptions {
   // Sign of the principal axis: the side whose extent (this quantile) from the centre is longer
   // (a can's spout reaches farther than its handle, a drill's chuck farther than its back).
   double extent_quantile = 0.02;
-  CategoryPosePrior watering_can{0.04, 0.045, 0.03};
-  CategoryPosePrior drill{0.04, 0.035, 0.0};
+  CategoryPosePrior watering_can{0.04, 0.065, 0.03, 1.0};
+  CategoryPosePrior drill{0.04, 0.043, 0.0, 0.35};
   // The camera position in the base frame (for the view direction); NaN: the base origin (the
   // camera is on the robot's chest, above it, within a few centimetres horizontally).
   Eigen::Vector3d camera_base = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());

@@ -57,7 +57,7 @@ SegmentationTrainResult trainSegmenter(Segmenter& segmenter, const std::vector<L
 // normalisation, `provenance`), then the tensors. Throws std::runtime_error naming the file.
 void saveSegmenter(const Segmenter& segmenter, const std::string& path, const std::string& provenance = "");
 
-// Mean IoU per class over frames (the network's labels against the truth).
+// Mean IoU per class over the frames whose truth has the class (1 when no frame has it).
 std::vector<double> evaluateIou(const Segmenter& segmenter, const std::vector<LabelledFrame>& frames);
 
 }  // namespace dualpick::perception
