@@ -17,6 +17,7 @@ PACKAGES=(
   liborocos-kdl-dev  # bench ik: the KDL ChainIkSolverPos_NR_JL baseline
   ros-core-dev libsensor-msgs-dev libtrajectory-msgs-dev libtf2-ros-dev libmessage-filters-dev  # ROS 1 backend
   python3-rosmaster  # the tests' private loopback ROS master
+  libtorch-dev libopencv-dev  # perception: segmentation network (CPU), contours, dataset PNGs
 )
 
 missing=()

@@ -13,6 +13,7 @@ add_library(dualpick_sim
   rest_check.cc
   partial_cloud.cc
   pick_check.cc
+  scene_generator.cc
 )
 add_library(dualpick::sim ALIAS dualpick_sim)
 target_include_directories(dualpick_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)

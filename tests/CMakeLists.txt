@@ -55,7 +55,7 @@ dualpick_test(deformation_field_test core/shape/deformation_field_test.cc dualpi
 dualpick_test(pca_em_test core/shape/pca_em_test.cc dualpick::core)
 dualpick_test(registration_test core/shape/registration_test.cc dualpick::core)
 dualpick_test(shape_space_test core/shape/shape_space_test.cc dualpick::core)
-dualpick_test(object_detector_test core/pipeline/object_detector_test.cc dualpick::core)
+dualpick_test(object_detector_test core/pipeline/object_detector_test.cc dualpick::pipeline)
 dualpick_test(shape_training_test core/shape/shape_training_test.cc dualpick::core)
 dualpick_test(shape_space_io_test core/shape/shape_space_io_test.cc dualpick::core nlohmann_json::nlohmann_json)
 
@@ -94,3 +94,11 @@ add_test(NAME cli_merge_regress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mer
 set_tests_properties(cli_merge_regress PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 add_test(NAME cli_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 300)
+# perception
+dualpick_test(labels_test core/perception/labels_test.cc dualpick::perception)
+dualpick_test(dominant_object_test core/perception/dominant_object_test.cc dualpick::perception)
+dualpick_test(object_cloud_test core/perception/object_cloud_test.cc dualpick::perception)
+dualpick_test(pose_estimation_test core/perception/pose_estimation_test.cc dualpick::perception)
+dualpick_test(segmentation_training_test core/perception/segmentation_training_test.cc dualpick::perception)
+dualpick_test(segmenter_test core/perception/segmenter_test.cc dualpick::perception dualpick::sim)
+dualpick_test(scene_generator_test sim/scene_generator_test.cc dualpick::sim)

@@ -9,10 +9,8 @@ const std::vector<DetectorEntry>& detectors() {
   static const std::vector<DetectorEntry> list = {
       {"tabletop", "points above the table, largest cluster, footprint principal axis (no learning)",
        &makeTabletopDetector},
-#ifdef DUALPICK_WITH_PERCEPTION
       {"network", "RefineNet-style segmentation (libtorch), dominant object, filtered cloud, PCA pose (issue 6)",
        &makeNetworkDetector},
-#endif
   };
   return list;
 }

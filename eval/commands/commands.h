@@ -26,6 +26,7 @@ Runner setupTrain(CLI::App& app);
 Runner setupRun(CLI::App& app);
 Runner setupMerge(CLI::App& app);
 Runner setupRegress(CLI::App& app);
+Runner setupPerception(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -40,6 +41,7 @@ inline const std::vector<Command>& commands() {
       {"merge", "Merge the shard directories of a batch (run --shard I/N) into one result directory", &setupMerge},
       {"regress", "Compare two summary.json: one-sided test for a success-rate drop (exit 1 on a drop)",
        &setupRegress},
+      {"perception", "Perception data: synthetic labelled scenes for the segmentation network", &setupPerception},
   };
   return list;
 }

@@ -70,6 +70,8 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   const double rest_z = sim::bodyPose(robot, kObjectBody).translation().z();
 
   pipeline::PickOptions pick = s.pick;
+  if (pick.detector == "network" && pick.detection.weights.empty())
+    pick.detection.weights = sim::resolveModelPath("segmentation/refinenet_small.pt");
   pick.planning.seed = seed;
   pick.ik.seed = seed;
   // The table in the base frame (the base is upright in the world).
