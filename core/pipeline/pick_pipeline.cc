@@ -281,7 +281,19 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   t = Clock::now();
   auto lift_obstacles = obstacles(model, o, T_root_base, nullptr);
   planning::DualArmProblem up = reach;
-  up.start = armsOf(model, fullConfiguration(model, robot.jointState()));
+  // From where the hands are now (they stopped on the object, not at the planned grasp): both
+  // raised by lift_height, so the closure holds exactly between start and goal.
+  const Eigen::VectorXd q_held = fullConfiguration(model, robot.jointState());
+  const auto held_poses = kinematics::linkPoses(model, q_held);
+  kinematics::IkResult lift_held;
+  const std::string lift_failure =
+      solveFree(raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))], o.lift_height),
+                raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height),
+                q_held, "lift", lift_held);
+  if (!trial.record(Stage::kLift, t, lift_failure.empty(), "ik: " + lift_failure)) return r;
+  r.stages.pop_back();
+  r.q_lift = armsOf(model, lift_held.q);
+  up.start = armsOf(model, q_held);
   up.goal = r.q_lift;
   up.closure = true;
   up.obstacles = lift_obstacles.get();

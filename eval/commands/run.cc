@@ -117,6 +117,8 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   }
   const sim::PickCheck check = sim::checkPick(robot, kObjectBody, o, rest_z);
 
+  // Diagnostics against the simulation's truth (-1: registration did not run).
+  const bool registered = r.registration.ok();
   TrialOutput out;
   out.success = r.completed && check.success;
   nlohmann::json stages = nlohmann::json::object();
@@ -143,6 +145,8 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"stages", stages},
                 {"times_s", r.times_s},
                 {"lift_height_m", check.lift_height},
+                {"object_pose_error_m", registered ? (r.registration.T_base_object.translation() - T_base_object.translation()).norm() : -1.0},
+                {"object_yaw_error_rad", registered ? Eigen::AngleAxisd(r.registration.T_base_object.linear().transpose() * T_base_object.linear()).angle() : -1.0},
                 {"regions_touched", check.regions_touched},
                 {"sim_time_s", robot.now()},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
