@@ -26,6 +26,8 @@ add_executable(dualpick
   commands/train.cc
   commands/common.cc
   commands/run.cc
+  commands/trial_world.cc
+  commands/bench_grasp_execution.cc
   commands/scenario.cc
   commands/robot_backends.cc
   commands/merge.cc

@@ -1,4 +1,5 @@
 // dualpick: one program, subcommands by verb (see commands/commands.h).
+#include <spdlog/cfg/env.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@
 int main(int argc, char** argv) {
   // Off-screen rendering only: never look for a display.
   setenv("MUJOCO_GL", "osmesa", 0);
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug shows the diagnostics
   CLI::App app{"dualpick: autonomous dual-arm picking with CENTAURO (MuJoCo simulation or the real robot)"};
   app.require_subcommand(1);
   std::map<CLI::App*, dualpick::eval::Runner> runners;

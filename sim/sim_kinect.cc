@@ -175,6 +175,7 @@ std::vector<std::uint8_t> SimKinect::renderRgb(const mjData* data, int width, in
   mjv_updateScene(model_, const_cast<mjData*>(data), &video_->option(), nullptr, &cam, mjCAT_ALL, &video_->scene());
   const mjrRect viewport{0, 0, width, height};
   mjr_render(viewport, &video_->scene(), &video_->context());
+  if (!view.label.empty()) mjr_overlay(mjFONT_BIG, mjGRID_TOPLEFT, viewport, view.label.c_str(), nullptr, &video_->context());
   std::vector<std::uint8_t> gl_rgb(static_cast<size_t>(width) * static_cast<size_t>(height) * 3);
   mjr_readPixels(gl_rgb.data(), nullptr, viewport, &video_->context());
   std::vector<std::uint8_t> rgb;

@@ -3,7 +3,9 @@
 #include "dualpick/core/pipeline/pick_pipeline.h"
 
 #include <algorithm>
+#include <map>
 #include <random>
+#include <tuple>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -18,10 +20,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The planned joints: both arms, in the planning problem's order.
 const std::vector<std::string>& armJoints() {
-  static const std::vector<std::string> names = {"j_arm1_1", "j_arm1_2", "j_arm1_3", "j_arm1_4", "j_arm1_5",
-                                                 "j_arm1_6", "j_arm1_7", "j_arm2_1", "j_arm2_2", "j_arm2_3",
-                                                 "j_arm2_4", "j_arm2_5", "j_arm2_6", "j_arm2_7"};
+  static const std::vector<std::string> names = planning::DualArmProblem{}.joints;
   return names;
 }
 
@@ -79,6 +80,123 @@ std::unique_ptr<planning::CheckerDistance> obstacles(const kinematics::RobotMode
   return std::make_unique<planning::CheckerDistance>(collision::CollisionChecker(model, env, co));
 }
 
+// IK whose solutions are free of collisions (self and table; the object is allowed at the
+// grasp). One arm after the other (the left first, the right with the left in place), each
+// from the given configuration first, then from seeded random ones: an arm's retries do not
+// depend on the other arm's luck.
+class FreeIk {
+ public:
+  FreeIk(const kinematics::RobotModel& model, const PickOptions& o, const Eigen::Isometry3d& T_root_base)
+      : model_(model), o_(o), checker_(obstacles(model, o, T_root_base, nullptr)) {}
+
+  // Empty on success, else "<what>: <arm>: <last failure>".
+  std::string operator()(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
+                         const char* what, kinematics::IkResult& out) {
+    Eigen::VectorXd q = seed_q;
+    for (const auto& [link, target, side] : {std::make_tuple(kinematics::kLeftHandLink, &left, "left hand"),
+                                             std::make_tuple(kinematics::kRightHandLink, &right, "right hand")}) {
+      const std::string failure = solveArm(link, *target, q, out);
+      if (!failure.empty()) return std::string(what) + ": " + side + ": " + failure;
+      q = out.q;
+    }
+    return "";
+  }
+
+ private:
+  std::string solveArm(const char* link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
+                       kinematics::IkResult& out) {
+    std::string last;
+    const std::vector<std::string> joints = kinematics::defaultArmJoints(model_, link);
+    const std::vector<bool> moved = linksMovedBy(joints);
+    const std::vector<Eigen::VectorXd> seeds = seedsNear(link, joints, target, seed_q);
+    std::vector<double> per_link;
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+      kinematics::IkOptions ik = o_.ik;
+      ik.seed = o_.ik.seed + static_cast<unsigned>(k);
+      out = kinematics::solveArm(model_, link, joints, target, seeds[k], ik);
+      if (!out.ok()) {
+        last = out.reason;
+        continue;
+      }
+      // Only this arm's links count: the other arm may still be where the seed had it.
+      checker_->checker().setLinkPoses(kinematics::linkPoses(model_, out.q));
+      checker_->checker().linkDistances(per_link);
+      int worst = -1;
+      for (std::size_t i = 0; i < per_link.size(); ++i)
+        if (moved[i] && per_link[i] <= 0.0 && (worst < 0 || per_link[i] < per_link[static_cast<std::size_t>(worst)]))
+          worst = static_cast<int>(i);
+      if (worst < 0) return "";
+      last = "in collision (" + model_.links()[static_cast<std::size_t>(worst)].name + ")";
+    }
+    return last;
+  }
+
+  // The seeds of one arm's solves: the given configuration, then the configurations of a fixed
+  // random sample of the arm whose hand pose is nearest the target (they lie on the branches
+  // that reach it, elbows where the sample had them, instead of anywhere).
+  std::vector<Eigen::VectorXd> seedsNear(const char* link, const std::vector<std::string>& joints,
+                                         const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q) {
+    constexpr int kSampleSize = 3000;
+    constexpr double kMetresPerRadian = 0.1;
+    auto& sample = samples_[link];
+    const int tip = model_.linkIndex(link);
+    std::vector<int> qi;
+    for (const auto& name : joints) qi.push_back(model_.joints()[static_cast<std::size_t>(model_.jointIndex(name))].q_index);
+    if (sample.empty()) {
+      std::mt19937 rng(o_.ik.seed);
+      const Eigen::VectorXd lo = model_.lowerLimits(), hi = model_.upperLimits();
+      Eigen::VectorXd q = seed_q;
+      for (int n = 0; n < kSampleSize; ++n) {
+        Eigen::VectorXd arm(static_cast<Eigen::Index>(qi.size()));
+        for (std::size_t c = 0; c < qi.size(); ++c) {
+          arm[static_cast<Eigen::Index>(c)] = std::uniform_real_distribution<double>(lo[qi[c]], hi[qi[c]])(rng);
+          q[qi[c]] = arm[static_cast<Eigen::Index>(c)];
+        }
+        sample.push_back({arm, kinematics::linkPoses(model_, q)[static_cast<std::size_t>(tip)]});
+      }
+    }
+    std::vector<std::pair<double, std::size_t>> order;
+    for (std::size_t n = 0; n < sample.size(); ++n) {
+      const Eigen::Isometry3d& T = sample[n].second;
+      const double angle = Eigen::AngleAxisd(T.linear().transpose() * target.linear()).angle();
+      order.push_back({(T.translation() - target.translation()).norm() + kMetresPerRadian * angle, n});
+    }
+    const std::size_t keep = std::min<std::size_t>(static_cast<std::size_t>(o_.ik_collision_retries), order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(keep), order.end());
+    std::vector<Eigen::VectorXd> seeds = {seed_q};
+    for (std::size_t k = 0; k < keep; ++k) {
+      Eigen::VectorXd q = seed_q;
+      for (std::size_t c = 0; c < qi.size(); ++c) q[qi[c]] = sample[order[k].second].first[static_cast<Eigen::Index>(c)];
+      seeds.push_back(q);
+    }
+    return seeds;
+  }
+
+  // Per link: whether one of `joints` is between it and the root.
+  std::vector<bool> linksMovedBy(const std::vector<std::string>& joints) const {
+    const auto& links = model_.links();
+    std::vector<bool> moved(links.size(), false);
+    for (std::size_t i = 0; i < links.size(); ++i) {  // parents come before children
+      const int pj = links[i].parent_joint;
+      if (pj < 0) continue;
+      const auto& j = model_.joints()[static_cast<std::size_t>(pj)];
+      moved[i] = std::find(joints.begin(), joints.end(), j.name) != joints.end() ||
+                 (j.parent_link >= 0 && moved[static_cast<std::size_t>(j.parent_link)]);
+    }
+    return moved;
+  }
+
+  const kinematics::RobotModel& model_;
+  const PickOptions& o_;
+  std::unique_ptr<planning::CheckerDistance> checker_;
+  std::map<std::string, std::vector<std::pair<Eigen::VectorXd, Eigen::Isometry3d>>> samples_;  // per hand link
+};
+
+Eigen::Isometry3d rootToBase(const kinematics::RobotModel& model, const PickOptions& o, const Eigen::VectorXd& q) {
+  if (!model.hasLink(o.base_link)) throw std::invalid_argument("runPick: options.base_link '" + o.base_link + "' is not a link of the model");
+  return kinematics::linkPoses(model, q)[static_cast<std::size_t>(model.linkIndex(o.base_link))];
+}
+
 robot::JointTrajectory holdTrajectory(const Eigen::VectorXd& q, double seconds) {
   robot::JointTrajectory t;
   t.joint_names = armJoints();
@@ -89,7 +207,11 @@ robot::JointTrajectory holdTrajectory(const Eigen::VectorXd& q, double seconds) 
 
 class Trial {
  public:
-  explicit Trial(PickResult& result) : r_(result) {}
+  Trial(PickResult& result, const std::function<void(Stage)>& on_stage) : r_(result), on_stage_(on_stage) {}
+  Clock::time_point start(Stage stage) {
+    if (on_stage_) on_stage_(stage);
+    return Clock::now();
+  }
   // Records a stage; returns its ok so the caller can stop at the first failure.
   bool record(Stage stage, Clock::time_point start, bool ok, const std::string& reason = "") {
     r_.stages.push_back({stage, ok, since(start), ok ? std::string() : reason});
@@ -102,7 +224,82 @@ class Trial {
 
  private:
   PickResult& r_;
+  const std::function<void(Stage)>& on_stage_;
 };
+
+void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& model, const planning::PlannerEntry& planner,
+                  const PickOptions& o, PickResult& r, Clock::time_point approach_start,
+                  const std::function<void(Stage)>& on_stage) {
+  Trial trial(r, on_stage);
+  Clock::time_point t = approach_start;
+  const Eigen::Isometry3d T_root_base = rootToBase(model, o, fullConfiguration(model, robot.jointState()));
+  FreeIk solveFree(model, o, T_root_base);
+  planning::Termination termination;
+  termination.time_limit_s = o.planning_time_limit_s;
+  planning::PlanningOptions slow = o.planning;
+  slow.velocity_scale = o.approach_speed;
+  const robot::ExecutionResult in =
+      robot.execute(planning::timePlan(armJoints(), {r.q_pregrasp, r.q_grasp}, armVelocityLimits(model), slow));
+  // A guarded move: stopping on contact with the object (a tracking error) ends the approach;
+  // the hands close from there.
+  const bool approached = in.ok() || in.status == robot::ExecutionStatus::kTrackingError;
+  if (!trial.record(Stage::kApproach, t, approached, "approach: " + in.reason)) return;
+  if (!in.ok()) r.stages.back().reason = "stopped on contact: " + in.reason;
+
+  // Grasping: both hands close; each must stop on the object.
+  t = trial.start(Stage::kGrasping);
+  std::string grasp_failure;
+  for (const robot::Arm arm : {robot::Arm::kLeft, robot::Arm::kRight}) {
+    const robot::HandResult h = robot.closeHand(arm, o.posture, o.force_limit);
+    const char* side = arm == robot::Arm::kLeft ? "left" : "right";
+    if (!h.ok()) grasp_failure += std::string(side) + " hand: " + h.reason + "; ";
+    else if (!robot.handState(arm).in_contact) grasp_failure += std::string(side) + " hand closed on nothing; ";
+  }
+  if (!trial.record(Stage::kGrasping, t, grasp_failure.empty(), grasp_failure)) return;
+
+  // Lift with the closure constraint (the hands keep their relative pose), the table only.
+  t = trial.start(Stage::kLift);
+  auto lift_obstacles = obstacles(model, o, T_root_base, nullptr);
+  planning::DualArmProblem up;
+  up.model = &model;
+  up.joints = armJoints();
+  // From where the hands are now (they stopped on the object, not at the planned grasp): both
+  // raised by lift_height, so the closure holds exactly between start and goal.
+  const Eigen::VectorXd q_held = fullConfiguration(model, robot.jointState());
+  const auto held_poses = kinematics::linkPoses(model, q_held);
+  kinematics::IkResult lift_held;
+  const std::string lift_failure =
+      solveFree(raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))], o.lift_height),
+                raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height),
+                q_held, "lift", lift_held);
+  if (!trial.record(Stage::kLift, t, lift_failure.empty(), "ik: " + lift_failure)) return;
+  r.stages.pop_back();
+  r.q_lift = armsOf(model, lift_held.q);
+  up.fixed_q = q_held;
+  // A joint holding a load may stand a little past its limit; the plan starts from the limit.
+  up.start = armsOf(model, q_held)
+                 .cwiseMax(armsOf(model, model.lowerLimits()))
+                 .cwiseMin(armsOf(model, model.upperLimits()));
+  up.goal = r.q_lift;
+  up.closure = true;
+  up.obstacles = lift_obstacles.get();
+  planning::PlanningOptions lift_options = o.planning;
+  lift_options.velocity_scale = o.approach_speed;
+  const planning::PlanResult lift_plan = planner.solve(up, lift_options, o.planner_config, termination);
+  if (!trial.record(Stage::kLift, t, lift_plan.valid(),
+                    "plan: " + std::string(planning::toString(lift_plan.status)) + ": " + lift_plan.reason))
+    return;
+  const robot::ExecutionResult lifted = robot.execute(lift_plan.trajectory);
+  r.stages.pop_back();
+  if (!trial.record(Stage::kLift, t, lifted.ok(), "execute: " + lifted.reason)) return;
+
+  // Hold.
+  t = trial.start(Stage::kHold);
+  const robot::ExecutionResult held = robot.execute(holdTrajectory(r.q_lift, o.hold_time));
+  if (!trial.record(Stage::kHold, t, held.ok(), held.reason)) return;
+  r.completed = true;
+}
+
 
 }  // namespace
 
@@ -141,16 +338,16 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   std::unique_ptr<ObjectDetector> detector = pipeline::detector(o.detector).make(o.detection);
 
   PickResult r;
-  Trial trial(r);
+  Trial trial(r, request.on_stage);
   const Clock::time_point pipeline_start = Clock::now();
 
   // Capture.
-  Clock::time_point t = Clock::now();
+  Clock::time_point t = trial.start(Stage::kCapture);
   const robot::FrameResult frame = robot.captureRgbd();
   if (!trial.record(Stage::kCapture, t, frame.ok, frame.reason)) return r;
 
   // Detection: segmentation, cloud, pose (their own times from the detector).
-  t = Clock::now();
+  t = trial.start(Stage::kSegmentation);
   r.detection = detector->detect(frame.frame, request.category);
   const Detection& d = r.detection;
   r.times_s["segmentation"] = d.segmentation_s;
@@ -178,62 +375,26 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   r.stages.push_back({Stage::kPose, true, d.pose_s, ""});
 
   // Grasp: registration and transfer (the control poses in the base frame).
-  t = Clock::now();
+  t = trial.start(Stage::kGrasp);
   const robot::JointState state = robot.jointState();
   const Eigen::VectorXd q_now = fullConfiguration(model, state);
-  if (!model.hasLink(o.base_link)) throw std::invalid_argument("runPick: options.base_link '" + o.base_link + "' is not a link of the model");
-  const Eigen::Isometry3d T_root_base = kinematics::linkPoses(model, q_now)[static_cast<std::size_t>(model.linkIndex(o.base_link))];
+  const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   r.registration = shape::registerView(shape_model, d.points_base, T_initial, o.registration);
   const double grasp_registration_s = since(t);
   if (!trial.record(Stage::kGrasp, t, r.registration.ok(), r.registration.reason)) return r;
-  const shape::ControlPoses& gb = request.oracle_grasps ? *request.oracle_grasps : r.registration.grasp_base;
-  const shape::ControlPoses g = {T_root_base * gb.left_pregrasp, T_root_base * gb.left_grasp,
-                                 T_root_base * gb.right_pregrasp, T_root_base * gb.right_grasp};
+  const shape::ControlPoses& g_base_frame = request.oracle_grasps ? *request.oracle_grasps : r.registration.grasp_base;
 
   // IK: both pre-grasps near the current configuration, the grasps from there, the lift above.
-  t = Clock::now();
-  // IK solutions must be free of collisions (self and table; the object is allowed at the
-  // grasp): the solve from the current configuration first, then from seeded random ones.
-  auto free_checker = obstacles(model, o, T_root_base, nullptr);
-  std::mt19937 rng(o.ik.seed);
-  auto solveFree = [&](const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
-                       const char* what, kinematics::IkResult& out) -> std::string {
-    std::string last;
-    const Eigen::VectorXd lo = model.lowerLimits(), hi = model.upperLimits();
-    for (int k = 0; k < o.ik_collision_retries + 1; ++k) {
-      Eigen::VectorXd q0 = seed_q;
-      if (k > 0)
-        for (const auto& name : armJoints()) {
-          const int qi = model.joints()[static_cast<std::size_t>(model.jointIndex(name))].q_index;
-          q0[qi] = std::uniform_real_distribution<double>(lo[qi], hi[qi])(rng);
-        }
-      kinematics::IkOptions ik = o.ik;
-      ik.seed = o.ik.seed + static_cast<unsigned>(k);
-      out = kinematics::solveBothArms(model, left, right, q0, ik);
-      if (!out.ok()) {
-        last = out.reason;
-        continue;
-      }
-      free_checker->checker().setLinkPoses(kinematics::linkPoses(model, out.q));
-      const collision::DistanceResult dr = free_checker->checker().minDistance();
-      if (dr.distance > 0.0) return "";
-      last = "in collision (" + dr.first + " / " + dr.second + ")";
-    }
-    return std::string(what) + ": " + last;
-  };
-  kinematics::IkResult pre, grasp, lift;
-  std::string ik_failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
-  if (ik_failure.empty()) ik_failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
-  if (ik_failure.empty())
-    ik_failure = solveFree(raised(g.left_grasp, o.lift_height), raised(g.right_grasp, o.lift_height), grasp.q, "lift", lift);
-  if (!trial.record(Stage::kIk, t, ik_failure.empty(), ik_failure)) return r;
-  r.q_pregrasp = armsOf(model, pre.q);
-  r.q_grasp = armsOf(model, grasp.q);
-  r.q_lift = armsOf(model, lift.q);
+  t = trial.start(Stage::kIk);
+  const GraspConfigurations ik = solveGraspIk(model, g_base_frame, q_now, o);
+  if (!trial.record(Stage::kIk, t, ik.failure.empty(), ik.failure)) return r;
+  r.q_pregrasp = ik.q_pregrasp;
+  r.q_grasp = ik.q_grasp;
+  r.q_lift = ik.q_lift;
   r.times_s["grasp"] = grasp_registration_s + r.stages.back().time_s;
 
   // Trajectory to both pre-grasps around the table and the reconstructed object.
-  t = Clock::now();
+  t = trial.start(Stage::kTrajectory);
   const Eigen::MatrixXd& object_points = r.registration.shape_base;
   auto reach_obstacles = obstacles(model, o, T_root_base, &object_points);
   planning::DualArmProblem reach;
@@ -251,68 +412,40 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   r.times_s["pipeline"] = since(pipeline_start);
   if (!planned) return r;
 
-  // Approach: execute the reach, then straight in to the grasps.
-  t = Clock::now();
+  // Approach: execute the reach, then the rest from the pre-grasp.
+  t = trial.start(Stage::kApproach);
   const robot::ExecutionResult reached = robot.execute(plan.trajectory);
   if (!trial.record(Stage::kApproach, t, reached.ok(), "reach: " + reached.reason)) return r;
-  planning::PlanningOptions slow = o.planning;
-  slow.velocity_scale = o.approach_speed;
-  const robot::ExecutionResult in =
-      robot.execute(planning::timePlan(armJoints(), {r.q_pregrasp, r.q_grasp}, armVelocityLimits(model), slow));
   r.stages.pop_back();
-  // A guarded move: stopping on contact with the object (a tracking error) ends the approach;
-  // the hands close from there.
-  const bool approached = in.ok() || in.status == robot::ExecutionStatus::kTrackingError;
-  if (!trial.record(Stage::kApproach, t, approached, "approach: " + in.reason)) return r;
-  if (!in.ok()) r.stages.back().reason = "stopped on contact: " + in.reason;
-
-  // Grasping: both hands close; each must stop on the object.
-  t = Clock::now();
-  std::string grasp_failure;
-  for (const robot::Arm arm : {robot::Arm::kLeft, robot::Arm::kRight}) {
-    const robot::HandResult h = robot.closeHand(arm, o.posture, o.force_limit);
-    const char* side = arm == robot::Arm::kLeft ? "left" : "right";
-    if (!h.ok()) grasp_failure += std::string(side) + " hand: " + h.reason + "; ";
-    else if (!robot.handState(arm).in_contact) grasp_failure += std::string(side) + " hand closed on nothing; ";
-  }
-  if (!trial.record(Stage::kGrasping, t, grasp_failure.empty(), grasp_failure)) return r;
-
-  // Lift with the closure constraint (the hands keep their relative pose), the table only.
-  t = Clock::now();
-  auto lift_obstacles = obstacles(model, o, T_root_base, nullptr);
-  planning::DualArmProblem up = reach;
-  // From where the hands are now (they stopped on the object, not at the planned grasp): both
-  // raised by lift_height, so the closure holds exactly between start and goal.
-  const Eigen::VectorXd q_held = fullConfiguration(model, robot.jointState());
-  const auto held_poses = kinematics::linkPoses(model, q_held);
-  kinematics::IkResult lift_held;
-  const std::string lift_failure =
-      solveFree(raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))], o.lift_height),
-                raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height),
-                q_held, "lift", lift_held);
-  if (!trial.record(Stage::kLift, t, lift_failure.empty(), "ik: " + lift_failure)) return r;
-  r.stages.pop_back();
-  r.q_lift = armsOf(model, lift_held.q);
-  up.start = armsOf(model, q_held);
-  up.goal = r.q_lift;
-  up.closure = true;
-  up.obstacles = lift_obstacles.get();
-  planning::PlanningOptions lift_options = o.planning;
-  lift_options.velocity_scale = o.approach_speed;
-  const planning::PlanResult lift_plan = planner.solve(up, lift_options, o.planner_config, termination);
-  if (!trial.record(Stage::kLift, t, lift_plan.valid(),
-                    "plan: " + std::string(planning::toString(lift_plan.status)) + ": " + lift_plan.reason))
-    return r;
-  const robot::ExecutionResult lifted = robot.execute(lift_plan.trajectory);
-  r.stages.pop_back();
-  if (!trial.record(Stage::kLift, t, lifted.ok(), "execute: " + lifted.reason)) return r;
-
-  // Hold.
-  t = Clock::now();
-  const robot::ExecutionResult held = robot.execute(holdTrajectory(r.q_lift, o.hold_time));
-  if (!trial.record(Stage::kHold, t, held.ok(), held.reason)) return r;
-  r.completed = true;
+  executeGrasp(robot, model, planner, o, r, t, request.on_stage);
   return r;
+}
+
+GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const shape::ControlPoses& gb,
+                                 const Eigen::VectorXd& q_now, const PickOptions& o) {
+  const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
+  const shape::ControlPoses g = {T_root_base * gb.left_pregrasp, T_root_base * gb.left_grasp,
+                                 T_root_base * gb.right_pregrasp, T_root_base * gb.right_grasp};
+  FreeIk solveFree(model, o, T_root_base);
+  kinematics::IkResult pre, grasp, lift;
+  GraspConfigurations out;
+  out.failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
+  if (out.failure.empty()) out.failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
+  if (out.failure.empty())
+    out.failure = solveFree(raised(g.left_grasp, o.lift_height), raised(g.right_grasp, o.lift_height), grasp.q, "lift", lift);
+  if (!out.failure.empty()) return out;
+  out.q_pregrasp = armsOf(model, pre.q);
+  out.q_grasp = armsOf(model, grasp.q);
+  out.q_lift = armsOf(model, lift.q);
+  return out;
+}
+
+const std::vector<std::string>& plannedJoints() { return armJoints(); }
+
+void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& model, const PickOptions& o,
+                  PickResult& r, const std::function<void(Stage)>& on_stage) {
+  if (on_stage) on_stage(Stage::kApproach);
+  executeGrasp(robot, model, planning::planner(o.planner), o, r, Clock::now(), on_stage);
 }
 
 }  // namespace dualpick::pipeline

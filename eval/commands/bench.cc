@@ -10,6 +10,7 @@ Runner setupBenchIk(CLI::App& app);
 Runner setupBenchTrajopt(CLI::App& app);
 Runner setupBenchGraspTransfer(CLI::App& app);
 Runner setupBenchPerception(CLI::App& app);
+Runner setupBenchGraspExecution(CLI::App& app);
 
 namespace {
 
@@ -31,6 +32,8 @@ const std::vector<Benchmark>& benchmarks() {
        &setupBenchGraspTransfer},
       {"perception", "Segmentation IoU, detection rate, pose error and times on held-out scenes (test split)",
        &setupBenchPerception},
+      {"grasp-execution", "Approach, closing, closure lift and hold from the pre-grasps: true vs transferred control poses",
+       &setupBenchGraspExecution},
   };
   return list;
 }

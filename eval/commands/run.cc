@@ -14,6 +14,7 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/scenario.h"
+#include "commands/trial_world.h"
 #include "run/batch.h"
 #include "run/shard.h"
 #include "run/trial_record.h"
@@ -23,12 +24,9 @@
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/pick_check.h"
 #include "dualpick/sim/sim_kinect.h"
-#include "dualpick/sim/video_recorder.h"
 
 namespace dualpick::eval {
 namespace {
-
-constexpr const char* kObjectBody = "target";
 
 struct Cell {
   const objects::ObjectInstance* instance;
@@ -57,30 +55,12 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   const objects::ObjectInstance& o = *cell.instance;
   const double yaw = s.yaws[static_cast<std::size_t>(cell.orientation)];
 
-  sim::SimOptions so = sim_options;
-  so.kinect_noise.seed = seed;
-  Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
-  T_world_object.linear() = Eigen::AngleAxisd(s.yaw_offset + yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T_world_object.translation() = Eigen::Vector3d(s.x, s.y, so.table.height - sim::lowestCollisionPoint(o));
-  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kObjectBody, T_world_object);
-  sim::MujocoRobot robot(so, mjcf.body, mjcf.assets);
-  robot.step(static_cast<int>(std::lround(s.settle_time / robot.model()->opt.timestep)));
-  const Eigen::Isometry3d T_world_base = robot.T_world_base();
-  const Eigen::Isometry3d T_base_object = T_world_base.inverse() * sim::bodyPose(robot, kObjectBody);
-  const double rest_z = sim::bodyPose(robot, kObjectBody).translation().z();
-
-  pipeline::PickOptions pick = s.pick;
-  if (pick.detector == "network" && pick.detection.weights.empty())
-    pick.detection.weights = sim::resolveModelPath("segmentation/refinenet_small.pt");
-  pick.planning.seed = seed;
-  pick.ik.seed = seed;
-  // The table in the base frame (the base is upright in the world).
-  const Eigen::Vector3d b = T_world_base.translation();
-  pick.detection.table.top_z = so.table.height - b.z();
-  pick.detection.table.min_x = so.table.front_x - b.x();
-  pick.detection.table.max_x = so.table.front_x + so.table.depth - b.x();
-  pick.detection.table.min_y = -0.5 * so.table.width - b.y();
-  pick.detection.table.max_y = 0.5 * so.table.width - b.y();
+  TrialWorld world = makeTrialWorld(s, sim_options, o, yaw, seed);
+  sim::MujocoRobot& robot = *world.robot;
+  const sim::SimOptions& so = robot.options();
+  const Eigen::Isometry3d& T_base_object = world.T_base_object;
+  const double rest_z = world.rest_z;
+  const pipeline::PickOptions& pick = world.pick;
   pipeline::PickRequest request;
   request.category = s.category;
   if (s.yaw_noise >= 0.0) {
@@ -90,32 +70,18 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
     request.T_base_object_prior = prior;
   }
   if (s.oracle_grasps)
-    request.oracle_grasps = shape::ControlPoses{T_base_object * o.left.T_object_pregrasp, T_base_object * o.left.T_object_grasp,
-                                                T_base_object * o.right.T_object_pregrasp, T_base_object * o.right.T_object_grasp};
+    request.oracle_grasps = trueControlPoses(o, T_base_object);
   pipeline::PickModels models;
   models.robot = &model;
   models.shape_spaces[s.category] = &space;
-  // Video: a scene camera beside the table, 30 fps of simulated time.
-  std::unique_ptr<sim::VideoRecorder> video;
+  std::unique_ptr<TrialVideo> video;
   if (!video_path.empty()) {
-    constexpr int kWidth = 640, kHeight = 480;
-    constexpr double kFps = 30.0;
-    video = std::make_unique<sim::VideoRecorder>(video_path, kWidth, kHeight, kFps);
-    sim::ViewCamera view;
-    view.lookat = Eigen::Vector3d(s.x, s.y, so.table.height + 0.15);
-    view.distance = 1.6;
-    view.azimuth = 150.0;
-    view.elevation = -25.0;
-    robot.setObserver(1.0 / kFps, [&robot, &video, view](const mjModel*, const mjData*) {
-      video->addFrame(robot.renderView(kWidth, kHeight, view));
-    });
+    video = std::make_unique<TrialVideo>(robot, video_path, Eigen::Vector3d(s.x, s.y, so.table.height + 0.15));
+    request.on_stage = [&video](pipeline::Stage stage) { video->setLabel(pipeline::toString(stage)); };
   }
   const pipeline::PickResult r = pipeline::runPick(robot, models, request, pick);
-  if (video) {
-    robot.setObserver(0.0, nullptr);
-    video->finish();
-  }
-  const sim::PickCheck check = sim::checkPick(robot, kObjectBody, o, rest_z);
+  if (video) video->finish();
+  const sim::PickCheck check = sim::checkPick(robot, kTargetBody, o, rest_z);
 
   // Diagnostics against the simulation's truth (-1: registration did not run).
   const bool registered = r.registration.ok();
@@ -179,17 +145,11 @@ Runner setupRun(CLI::App& app) {
     makeDirectories(out);
     const sim::SimOptions sim_options = simOptionsFrom(s.sim_options);
     const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(sim_options.urdf));
-    const std::string space_path =
-        s.shape_space.empty() ? std::string(DUALPICK_SOURCE_DIR) + "/models/shape_spaces/" + s.category + ".json" : s.shape_space;
-    const shape::ShapeSpaceModel space = shape::loadShapeSpace(space_path);
-    const auto& category = objects::category(s.category);
-    const auto instances = objects::generateSplit(category, objects::GenerateOptions{}, objects::splitFromString(s.split));
+    const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));
+    const std::vector<objects::ObjectInstance> instances = scenarioInstances(s, a->scenario);
     std::vector<Cell> cells;
-    for (const auto& o : instances) {
-      if (!s.instances.empty() && std::find(s.instances.begin(), s.instances.end(), o.name) == s.instances.end()) continue;
+    for (const auto& o : instances)
       for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
-    }
-    if (cells.empty()) throw std::runtime_error("scenario '" + a->scenario + "': 'instances': none of the split");
 
     if (a->video) makeDirectories(out + "/videos");
     auto videoOf = [&](int trial) { return a->video ? out + "/videos/trial_" + std::to_string(trial) + ".mp4" : std::string(); };

@@ -35,6 +35,7 @@ struct ViewCamera {
   double distance = 2.8;
   double azimuth = 200.0;
   double elevation = -25.0;
+  std::string label;  // drawn at the top left when not empty (stage names in trial videos)
 };
 
 // Renders the camera with an off-axis frustum built from the intrinsics, so that the principal

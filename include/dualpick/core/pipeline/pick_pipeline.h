@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -71,6 +72,8 @@ struct PickRequest {
   // Ablation: these control poses (base frame) replace the transferred ones after registration
   // (ground truth in the simulation: separates grasp-transfer error from the rest of the loop).
   std::optional<shape::ControlPoses> oracle_grasps;
+  // Called as each stage starts (videos label their frames with it); may be empty.
+  std::function<void(Stage)> on_stage;
 };
 
 struct PickResult {
@@ -102,5 +105,24 @@ double resolveYaw(const Eigen::MatrixXd& points_base, double axis_yaw, const sha
 // planner, or a category without a shape space; failures of the stages come back in the result.
 PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const PickRequest& request,
                    const PickOptions& options);
+
+// The IK stage: collision-free configurations (self and table) at both pre-grasps (from q_now,
+// all model coordinates), the grasps (from there) and the grasps raised by lift_height, over
+// plannedJoints(); `failure` names the first pose without one (empty on success).
+struct GraspConfigurations {
+  std::string failure;
+  Eigen::VectorXd q_pregrasp, q_grasp, q_lift;
+};
+GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const shape::ControlPoses& grasps_base,
+                                 const Eigen::VectorXd& q_now, const PickOptions& options);
+// The joints the loop plans and commands (both arms).
+const std::vector<std::string>& plannedJoints();
+
+// The execution half of the loop, from the robot standing at result.q_pregrasp (over the
+// planned arm joints, as result.q_grasp): the guarded approach to q_grasp, both hands closed,
+// the closure lift and the hold. Appends those stages to `result` (sets completed, or the
+// failed stage). runPick ends with it; benchmarks of grasp execution start with it.
+void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& model, const PickOptions& options,
+                  PickResult& result, const std::function<void(Stage)>& on_stage = {});
 
 }  // namespace dualpick::pipeline

@@ -1,0 +1,88 @@
+#include "commands/trial_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "dualpick/core/objects/categories.h"
+
+#include "dualpick/sim/object_mjcf.h"
+#include "dualpick/sim/pick_check.h"
+
+namespace dualpick::eval {
+
+std::string shapeSpacePath(const Scenario& s) {
+  return s.shape_space.empty() ? std::string(DUALPICK_SOURCE_DIR) + "/models/shape_spaces/" + s.category + ".json"
+                               : s.shape_space;
+}
+
+std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const std::string& path) {
+  const auto& category = objects::category(s.category);
+  std::vector<objects::ObjectInstance> out;
+  for (auto& o : objects::generateSplit(category, objects::GenerateOptions{}, objects::splitFromString(s.split)))
+    if (s.instances.empty() || std::find(s.instances.begin(), s.instances.end(), o.name) != s.instances.end())
+      out.push_back(std::move(o));
+  if (out.empty()) throw std::runtime_error("scenario '" + path + "': 'instances': none of the split");
+  return out;
+}
+
+TrialWorld makeTrialWorld(const Scenario& s, const sim::SimOptions& sim_options, const objects::ObjectInstance& o,
+                          double yaw, unsigned seed) {
+  sim::SimOptions so = sim_options;
+  so.kinect_noise.seed = seed;
+  Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
+  T_world_object.linear() = Eigen::AngleAxisd(s.yaw_offset + yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_object.translation() = Eigen::Vector3d(s.x, s.y, so.table.height - sim::lowestCollisionPoint(o));
+  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kTargetBody, T_world_object);
+  TrialWorld w;
+  w.robot = std::make_unique<sim::MujocoRobot>(so, mjcf.body, mjcf.assets);
+  w.robot->step(static_cast<int>(std::lround(s.settle_time / w.robot->model()->opt.timestep)));
+  const Eigen::Isometry3d T_world_base = w.robot->T_world_base();
+  w.T_base_object = T_world_base.inverse() * sim::bodyPose(*w.robot, kTargetBody);
+  w.rest_z = sim::bodyPose(*w.robot, kTargetBody).translation().z();
+
+  w.pick = s.pick;
+  if (w.pick.detector == "network" && w.pick.detection.weights.empty())
+    w.pick.detection.weights = sim::resolveModelPath("segmentation/refinenet_small.pt");
+  w.pick.planning.seed = seed;
+  w.pick.ik.seed = seed;
+  // The table in the base frame (the base is upright in the world).
+  const Eigen::Vector3d b = T_world_base.translation();
+  auto& table = w.pick.detection.table;
+  table.top_z = so.table.height - b.z();
+  table.min_x = so.table.front_x - b.x();
+  table.max_x = so.table.front_x + so.table.depth - b.x();
+  table.min_y = -0.5 * so.table.width - b.y();
+  table.max_y = 0.5 * so.table.width - b.y();
+  return w;
+}
+
+namespace {
+constexpr int kVideoWidth = 640, kVideoHeight = 480;
+constexpr double kVideoFps = 30.0;
+}  // namespace
+
+TrialVideo::TrialVideo(sim::MujocoRobot& robot, const std::string& path, const Eigen::Vector3d& lookat)
+    : robot_(robot), recorder_(std::make_unique<sim::VideoRecorder>(path, kVideoWidth, kVideoHeight, kVideoFps)) {
+  view_.lookat = lookat;
+  view_.distance = 1.6;
+  view_.azimuth = 150.0;
+  view_.elevation = -25.0;
+  robot_.setObserver(1.0 / kVideoFps, [this](const mjModel*, const mjData*) {
+    recorder_->addFrame(robot_.renderView(kVideoWidth, kVideoHeight, view_));
+  });
+}
+
+TrialVideo::~TrialVideo() { robot_.setObserver(0.0, nullptr); }
+
+void TrialVideo::finish() {
+  robot_.setObserver(0.0, nullptr);
+  recorder_->finish();
+}
+
+shape::ControlPoses trueControlPoses(const objects::ObjectInstance& o, const Eigen::Isometry3d& T) {
+  return {T * o.left.T_object_pregrasp, T * o.left.T_object_grasp, T * o.right.T_object_pregrasp,
+          T * o.right.T_object_grasp};
+}
+
+}  // namespace dualpick::eval

@@ -1,0 +1,59 @@
+// The simulated world of one pick trial: the robot, the object on the table at the scenario's
+// pose, settled; the truth the checks compare with; and the pick options fitted to this world
+// (the table in the base frame, seeds). Shared by `dualpick run` and the grasp-execution bench.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands/scenario.h"
+#include "dualpick/core/objects/object_instance.h"
+#include "dualpick/core/pipeline/pick_pipeline.h"
+#include "dualpick/sim/mujoco_robot.h"
+#include "dualpick/sim/sim_kinect.h"
+#include "dualpick/sim/video_recorder.h"
+
+namespace dualpick::eval {
+
+inline constexpr const char* kTargetBody = "target";
+
+struct TrialWorld {
+  std::unique_ptr<sim::MujocoRobot> robot;
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // truth after settling
+  double rest_z = 0.0;         // m, the object's origin height in the world after settling
+  pipeline::PickOptions pick;  // the scenario's, with this world's table and `seed`
+};
+
+// The scenario's shape-space model file (default models/shape_spaces/<category>.json).
+std::string shapeSpacePath(const Scenario& scenario);
+// The instances of the scenario's split it names (all when it names none); throws naming
+// `scenario_path` when none is left.
+std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& scenario, const std::string& scenario_path);
+
+// The world of `instance` at the scenario's (x, y) and yaw_offset + yaw, after settle_time.
+TrialWorld makeTrialWorld(const Scenario& scenario, const sim::SimOptions& sim_options,
+                          const objects::ObjectInstance& instance, double yaw, unsigned seed);
+
+// An mp4 of a trial from a scene camera beside the table, 30 fps of simulated time, each frame
+// labelled (the running stage). Detaches from the robot when destroyed; finish() writes it.
+class TrialVideo {
+ public:
+  TrialVideo(sim::MujocoRobot& robot, const std::string& path, const Eigen::Vector3d& lookat_world);
+  ~TrialVideo();
+  TrialVideo(const TrialVideo&) = delete;
+  TrialVideo& operator=(const TrialVideo&) = delete;
+  void setLabel(const std::string& label) { view_.label = label; }
+  void finish();
+
+ private:
+  sim::MujocoRobot& robot_;
+  std::unique_ptr<sim::VideoRecorder> recorder_;
+  sim::ViewCamera view_;
+};
+
+// The instance's ground-truth control poses in the base frame.
+shape::ControlPoses trueControlPoses(const objects::ObjectInstance& instance, const Eigen::Isometry3d& T_base_object);
+
+}  // namespace dualpick::eval
