@@ -3,7 +3,7 @@
 # attempts repeated until each orientation succeeds once (at most 4).
 category: watering_can
 split: test
-x: 0.85
+x: 0.95
 y: 0.0
 yaw_offset: 1.5708
 yaws: [0.25, 0.0, -0.25]

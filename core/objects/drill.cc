@@ -90,8 +90,8 @@ ObjectInstance generateDrill(const GenerateOptions& options, Split split, int in
 
   // Placed with the chuck away from the robot (object x = world +x): the right hand (SVH)
   // holds the grip from the drill's right side, fingers wrapping its front with the index at
-  // the trigger; the left hand (HERI) the side handle from above or, on a pistol drill, the
-  // back of the motor body from above.
+  // the trigger; the left hand (HERI) the side handle or, on a pistol drill, the back of the
+  // motor body from above, between its fingers (above) and thumb (below).
   const Eigen::Vector3d grip_centre = grip_bottom + 0.6 * gl * grip_dir;
   o.right = detail::barGrasp("grip", true, grip_centre, grip_dir, Eigen::Vector3d::UnitY(), gr);
   if (two_handed) {

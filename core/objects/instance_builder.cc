@@ -194,8 +194,11 @@ HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vect
   g.region = region;
   g.T_object_grasp.linear() = R;
   g.T_object_grasp.translation() = centre - R * barCentreInPalm(right_hand, bar_radius);
+  // The SVH wraps the bar from its palm: it comes along the palm normal. The HERI holds it
+  // between its finger row and its thumb, which lie on either side of the palm normal: it
+  // slides on along its fingers, the bar entering between them from the tips.
   g.T_object_pregrasp = g.T_object_grasp;
-  g.T_object_pregrasp.translation() -= retreat * R.col(0);
+  g.T_object_pregrasp.translation() -= retreat * (right_hand ? R.col(0) : R.col(2));
   g.posture = "power";
   return g;
 }

@@ -72,7 +72,8 @@ ObjectInstance newInstance(const std::string& category, const GenerateOptions& o
 void finishInstance(ObjectInstance& instance, const PartBuilder& parts, double density, double wall, double cell);
 
 // A power grasp of the bar through `centre` along unit `axis`, the palm normal along unit
-// `approach` (perpendicular to axis); the pre-grasp backs off `retreat` along the normal.
+// `approach` (perpendicular to axis); the pre-grasp backs off `retreat` along the normal (SVH,
+// right hand) or along the fingers (HERI, left hand: the bar goes between fingers and thumb).
 HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vector3d& centre,
                    const Eigen::Vector3d& axis, const Eigen::Vector3d& approach, double bar_radius,
                    double retreat = 0.10);

@@ -79,13 +79,15 @@ ObjectInstance generateWateringCan(const GenerateOptions& options, Split split, 
   detail::finishInstance(o, parts, p.at("density"), p.at("wall"), options.mesh_cell);
 
   // Placed with the spout to the robot's left (object x = world +y), the left hand (HERI) takes
-  // the top handle from above, fingers away from the robot; the right hand (SVH) the rear
-  // handle from the robot's side, fingers into the loop (the wrist stays clear of the body).
+  // the top handle between its fingers (above) and thumb (below), fingers away from the robot;
+  // the right hand (SVH) the rear
+  // handle from outside the loop (palm towards the body), fingers away from the robot and
+  // through the loop, the forearm coming from behind: the natural reach of the right arm.
   const Eigen::Vector3d top_centre = 0.5 * (top[1] + top[2]);
   o.left = detail::barGrasp("top_handle", false, top_centre, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ(), rt);
   const Eigen::Vector3d rear_centre = 0.5 * (rear[1] + rear[2]);
-  o.right = detail::barGrasp("rear_handle", true, rear_centre, (rear[2] - rear[1]).normalized(),
-                             -Eigen::Vector3d::UnitY(), rr);
+  o.right = detail::barGrasp("rear_handle", true, rear_centre, (rear[1] - rear[2]).normalized(),
+                             Eigen::Vector3d::UnitX(), rr);
   o.functional = {{"top_handle", top_centre, 0.5 * (top[1] - top[2]).norm()},
                   {"rear_handle", rear_centre, 0.5 * (rear[1] - rear[2]).norm()}};
   return o;
