@@ -1,8 +1,9 @@
-# Two-handed and pistol drills of the test split, chuck away from the robot, at yaw +0.25, 0 and
-# -0.25 rad, yaw noise +-0.2 rad on the pose given to registration; attempts until each
-# orientation succeeds once (at most 4).
+# The two-handed drills of the test split (the side handle for the left hand), chuck away from
+# the robot, at yaw +0.25, 0 and -0.25 rad, yaw noise +-0.2 rad on the pose given to
+# registration; attempts until each orientation succeeds once (at most 4).
 category: drill
 split: test
+instances: [drill_test_00, drill_test_01, drill_test_03]
 x: 0.90
 y: 0.0
 yaw_offset: 0.0

@@ -37,6 +37,13 @@ cp "$tmp/a/trials.jsonl" "$tmp/before.jsonl"
 "$bin" run "$tmp/one.yaml" --out "$tmp/a" --resume >/dev/null 2>&1 || fail "resume exited non-zero"
 cmp -s "$tmp/before.jsonl" "$tmp/a/trials.jsonl" || fail "resume changed trials.jsonl"
 
+# The execution half alone (bench grasp-execution): one cell, ground-truth control poses,
+# with its labelled video; the summary line names the count.
+"$bin" bench grasp-execution "$tmp/one.yaml" --grasps true --videos "$tmp/gx" >"$tmp/gx.log" 2>&1 ||
+  fail "bench grasp-execution exited non-zero: $(tail -3 "$tmp/gx.log")"
+grep -qE 'true grasps: [01]/1 succeeded' "$tmp/gx.log" || fail "bench grasp-execution printed no summary: $(tail -3 "$tmp/gx.log")"
+[ -s "$tmp/gx/drill_test_00_0_true.mp4" ] || fail "bench grasp-execution wrote no video"
+
 expect_error() {
   local name="$1" needle="$2"; shift 2
   local msg

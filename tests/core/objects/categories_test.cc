@@ -90,6 +90,21 @@ TEST_P(CategoryTest, GraspsFaceTheirHandleFromOutside) {
   }
 }
 
+TEST_P(CategoryTest, PregraspsBackOffTheWayEachHandTakesItsBar) {
+  // The SVH (right) closes from its palm, so it comes along the palm normal; the HERI (left)
+  // takes the bar between its finger row and its thumb, so it slides on along its fingers.
+  constexpr double kAlignedTol = 1e-9;
+  for (const auto& o : instances(GetParam().category, Split::kTrain)) {
+    for (const HandGrasp* g : {&o.left, &o.right}) {
+      SCOPED_TRACE(o.name + " " + g->region);
+      const Eigen::Vector3d back = g->T_object_grasp.inverse() * g->T_object_pregrasp.translation();
+      const Eigen::Vector3d expected = g == &o.right ? -Eigen::Vector3d::UnitX() : -Eigen::Vector3d::UnitZ();
+      EXPECT_LT((back.normalized() - expected).norm(), kAlignedTol);
+      EXPECT_LT((g->T_object_pregrasp.linear() - g->T_object_grasp.linear()).norm(), kAlignedTol);
+    }
+  }
+}
+
 TEST_P(CategoryTest, TestInstancesLeaveTheTrainingRange) {
   // Every test instance has a parameter outside the range all training instances span.
   const auto& train = instances(GetParam().category, Split::kTrain);
