@@ -246,7 +246,9 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   result.T_base_object = T_base_object_initial * theta;
   result.shape_base = ((shape.at(best.x) * result.T_base_object.linear().transpose()).rowwise() +
                        result.T_base_object.translation().transpose());
-  const ControlPoses g = model.transferGrasp(best.x, options.axis_length);
+  const int variant = model.graspVariant(best.x);
+  result.grasp_variant = model.grasp_regressions[static_cast<std::size_t>(variant)].variant;
+  const ControlPoses g = model.transferGrasp(best.x, options.axis_length, variant);
   const Eigen::Isometry3d& T = result.T_base_object;
   result.grasp_base = {T * g.left_pregrasp, T * g.left_grasp, T * g.right_pregrasp, T * g.right_grasp};
   result.energy = best.energy;

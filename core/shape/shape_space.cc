@@ -116,15 +116,37 @@ DeformationField ShapeSpaceModel::field(const Eigen::VectorXd& x) const { return
 
 Eigen::MatrixXd ShapeSpaceModel::shape(const Eigen::VectorXd& x) const { return field(x).warpedTemplate(); }
 
-AnchoredGrasp ShapeSpaceModel::canonicalGrasp(const Eigen::VectorXd& x) const {
+int ShapeSpaceModel::graspVariant(const Eigen::VectorXd& x) const {
+  if (x.size() != latentDimension())
+    throw std::invalid_argument("ShapeSpaceModel::graspVariant: latent has " + std::to_string(x.size()) +
+                                " values, the model " + std::to_string(latentDimension()));
+  if (grasp_regressions.empty()) throw std::logic_error("ShapeSpaceModel::graspVariant: the model has no grasp knowledge");
+  if (grasp_regressions.size() == 1) return 0;
+  if (training_latents.rows() != static_cast<Eigen::Index>(grasp_variants.size()))
+    throw std::logic_error("ShapeSpaceModel::graspVariant: " + std::to_string(grasp_variants.size()) +
+                           " grasp variants for " + std::to_string(training_latents.rows()) + " training latents");
+  Eigen::Index nearest = 0;
+  (training_latents.rowwise() - x.transpose()).rowwise().squaredNorm().minCoeff(&nearest);
+  const std::string& name = grasp_variants[static_cast<std::size_t>(nearest)];
+  for (std::size_t v = 0; v < grasp_regressions.size(); ++v)
+    if (grasp_regressions[v].variant == name) return static_cast<int>(v);
+  throw std::logic_error("ShapeSpaceModel::graspVariant: variant '" + name + "' has no regression");
+}
+
+AnchoredGrasp ShapeSpaceModel::canonicalGrasp(const Eigen::VectorXd& x, int variant) const {
+  if (variant < 0) variant = graspVariant(x);
   if (x.size() != latentDimension())
     throw std::invalid_argument("ShapeSpaceModel::canonicalGrasp: latent has " + std::to_string(x.size()) +
                                 " values, the model " + std::to_string(latentDimension()));
-  return fromDescriptor(regression_offset + regression_matrix * x);
+  if (variant >= static_cast<int>(grasp_regressions.size()))
+    throw std::invalid_argument("ShapeSpaceModel::canonicalGrasp: variant " + std::to_string(variant) + ", the model has " +
+                                std::to_string(grasp_regressions.size()));
+  const GraspRegression& r = grasp_regressions[static_cast<std::size_t>(variant)];
+  return fromDescriptor(r.offset + r.matrix * x);
 }
 
-ControlPoses ShapeSpaceModel::transferGrasp(const Eigen::VectorXd& x, double axis_length) const {
-  return handPoses(warpGrasp(field(x), canonicalGrasp(x), rotation_radius, axis_length));
+ControlPoses ShapeSpaceModel::transferGrasp(const Eigen::VectorXd& x, double axis_length, int variant) const {
+  return handPoses(warpGrasp(field(x), canonicalGrasp(x, variant), rotation_radius, axis_length));
 }
 
 }  // namespace dualpick::shape

@@ -1,4 +1,4 @@
-// The shape-space file: versioned JSON (format "dualpick-shape-space", version 2).
+// The shape-space file: versioned JSON (format "dualpick-shape-space", version 3).
 //
 // Layout (top-level keys in this order; each row of a matrix on its own line):
 //   format, version, category, canonical_instance, training_instances (n names),
@@ -7,11 +7,13 @@
 //   w_mean: 3M values (row-major x y z per canonical point),
 //   w_basis: q COLUMNS, each a list of 3M values (column k = principal axis k),
 //   latent_variances: q, explained_ratio: q, training_latents: n rows of q,
-//   regression_offset: 48, regression_matrix: 48 rows of q (descriptor = offset + matrix x),
-//   canonical_grasps: n objects {"instance", "left_pregrasp", "left_grasp", "right_pregrasp",
-//     "right_grasp"}, each an anchored pose {"translation": [x, y, z], "rotation": 3 rows of 3,
-//     "anchor_in_hand": [x, y, z]} (AnchoredGrasp).
-// Version 1 (hand poses without anchors) is refused: retrain (models/shape_spaces/README.md).
+//   canonical_grasps: n objects {"instance", "variant", "left_pregrasp", "left_grasp",
+//     "right_pregrasp", "right_grasp"}, each pose anchored {"translation": [x, y, z],
+//     "rotation": 3 rows of 3, "anchor_in_hand": [x, y, z]} (AnchoredGrasp),
+//   grasp_regressions: one object per distinct variant {"variant", "offset": 48,
+//     "matrix": 48 rows of q} (descriptor = offset + matrix x).
+// Versions 1 (hand poses without anchors) and 2 (one regression for all variants) are refused:
+// retrain (models/shape_spaces/README.md).
 // Doubles are written by nlohmann's shortest round-trip formatting (17 significant digits at
 // most), so a load returns bit-identical values. Non-finite values are refused on save (JSON
 // has none). Loading checks every field's presence, type and size and their consistency, and
@@ -110,13 +112,6 @@ void checkModel(const ShapeSpaceModel& m, const FileError& fail) {
     fail("training_latents", "is " + str(m.training_latents.rows()) + " x " + str(m.training_latents.cols()) +
                                  ", expected " + str(n) + " x " + str(q) + " (training_instances x w_basis columns)");
   checkFinite(fail, "training_latents", m.training_latents);
-  if (m.regression_offset.size() != kDescriptorSize)
-    fail("regression_offset", "has " + str(m.regression_offset.size()) + " values, expected " + str(static_cast<Eigen::Index>(kDescriptorSize)));
-  checkFinite(fail, "regression_offset", m.regression_offset);
-  if (m.regression_matrix.rows() != kDescriptorSize || m.regression_matrix.cols() != q)
-    fail("regression_matrix", "is " + str(m.regression_matrix.rows()) + " x " + str(m.regression_matrix.cols()) +
-                                  ", expected " + str(static_cast<Eigen::Index>(kDescriptorSize)) + " x " + str(q) + " (w_basis columns)");
-  checkFinite(fail, "regression_matrix", m.regression_matrix);
   if (static_cast<Eigen::Index>(m.canonical_grasps.size()) != n)
     fail("canonical_grasps", "has " + str(m.canonical_grasps.size()) + " entries, expected " + str(n) +
                                  " (training_instances)");
@@ -130,6 +125,26 @@ void checkModel(const ShapeSpaceModel& m, const FileError& fail) {
     for (std::size_t k = 0; k < 4; ++k)
       checkFinite(fail, f + kPoseNames[k] + ".anchor_in_hand", m.canonical_grasps[i].anchor_in_hand[k]);
   }
+  if (static_cast<Eigen::Index>(m.grasp_variants.size()) != n)
+    fail("canonical_grasps", "has " + str(m.grasp_variants.size()) + " variants, expected " + str(n) +
+                                 " (training_instances)");
+  if (m.grasp_regressions.empty()) fail("grasp_regressions", "is empty");
+  std::set<std::string> regressed;
+  for (std::size_t v = 0; v < m.grasp_regressions.size(); ++v) {
+    const GraspRegression& g = m.grasp_regressions[v];
+    const std::string f = "grasp_regressions[" + str(v) + "]";
+    if (!regressed.insert(g.variant).second) fail(f + ".variant", "'" + g.variant + "' appears twice");
+    if (g.offset.size() != kDescriptorSize)
+      fail(f + ".offset", "has " + str(g.offset.size()) + " values, expected " + str(static_cast<Eigen::Index>(kDescriptorSize)));
+    checkFinite(fail, f + ".offset", g.offset);
+    if (g.matrix.rows() != kDescriptorSize || g.matrix.cols() != q)
+      fail(f + ".matrix", "is " + str(g.matrix.rows()) + " x " + str(g.matrix.cols()) + ", expected " +
+                              str(static_cast<Eigen::Index>(kDescriptorSize)) + " x " + str(q) + " (w_basis columns)");
+    checkFinite(fail, f + ".matrix", g.matrix);
+  }
+  for (std::size_t i = 0; i < m.grasp_variants.size(); ++i)
+    if (!regressed.count(m.grasp_variants[i]))
+      fail("canonical_grasps[" + str(i) + "].variant", "'" + m.grasp_variants[i] + "' has no entry in grasp_regressions");
 }
 
 // ---- writing -------------------------------------------------------------------------------
@@ -246,7 +261,7 @@ void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
     const AnchoredGrasp& g = m.canonical_grasps[i];
     const Eigen::Isometry3d* poses[4] = {&g.anchors.left_pregrasp, &g.anchors.left_grasp, &g.anchors.right_pregrasp,
                                          &g.anchors.right_grasp};
-    json entry = {{"instance", m.training_instances[i]}};
+    json entry = {{"instance", m.training_instances[i]}, {"variant", m.grasp_variants[i]}};
     for (std::size_t k = 0; k < 4; ++k) {
       json pose = poseJson(*poses[k]);
       pose["anchor_in_hand"] = vectorJson(g.anchor_in_hand[k]);
@@ -254,6 +269,9 @@ void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
     }
     grasps.push_back(entry);
   }
+  json regressions = json::array();
+  for (const GraspRegression& g : m.grasp_regressions)
+    regressions.push_back({{"variant", g.variant}, {"offset", vectorJson(g.offset)}, {"matrix", rowsJson(g.matrix)}});
   const std::vector<std::pair<std::string, json>> fields = {
       {"format", kFormat},
       {"version", ShapeSpaceModel::kFormatVersion},
@@ -269,9 +287,8 @@ void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
       {"latent_variances", vectorJson(m.latent_variances)},
       {"explained_ratio", vectorJson(m.explained_ratio)},
       {"training_latents", latents},
-      {"regression_offset", vectorJson(m.regression_offset)},
-      {"regression_matrix", rowsJson(m.regression_matrix)},
       {"canonical_grasps", grasps},
+      {"grasp_regressions", regressions},
   };
   const std::string text = render(fields);
   const std::string tmp = path + ".tmp";
@@ -338,8 +355,6 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
   m.latent_variances = r.vector(get("latent_variances"), "latent_variances", q);
   m.explained_ratio = r.vector(get("explained_ratio"), "explained_ratio", q);
   m.training_latents = r.rows(get("training_latents"), "training_latents", q);
-  m.regression_offset = r.vector(get("regression_offset"), "regression_offset", kDescriptorSize);
-  m.regression_matrix = r.rows(get("regression_matrix"), "regression_matrix", q);
   const json& grasps = r.array(get("canonical_grasps"), "canonical_grasps");
   for (std::size_t i = 0; i < grasps.size(); ++i) {
     const std::string f = "canonical_grasps[" + str(i) + "]";
@@ -348,6 +363,7 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
       if (who != m.training_instances[i])
         fail(f + ".instance", "is '" + who + "', expected '" + m.training_instances[i] + "' (training_instances order)");
     }
+    m.grasp_variants.push_back(r.string(r.member(grasps[i], "variant", f + ".variant"), f + ".variant"));
     AnchoredGrasp g;
     Eigen::Isometry3d* poses[4] = {&g.anchors.left_pregrasp, &g.anchors.left_grasp, &g.anchors.right_pregrasp,
                                    &g.anchors.right_grasp};
@@ -359,6 +375,15 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
                                      field + ".anchor_in_hand", 3);
     }
     m.canonical_grasps.push_back(g);
+  }
+  const json& regressions = r.array(get("grasp_regressions"), "grasp_regressions");
+  for (std::size_t v = 0; v < regressions.size(); ++v) {
+    const std::string f = "grasp_regressions[" + str(v) + "]";
+    GraspRegression g;
+    g.variant = r.string(r.member(regressions[v], "variant", f + ".variant"), f + ".variant");
+    g.offset = r.vector(r.member(regressions[v], "offset", f + ".offset"), f + ".offset", kDescriptorSize);
+    g.matrix = r.rows(r.member(regressions[v], "matrix", f + ".matrix"), f + ".matrix", q);
+    m.grasp_regressions.push_back(std::move(g));
   }
   checkModel(m, fail);  // the cross-field consistency (counts, orthonormality, rotations)
   return m;

@@ -303,6 +303,29 @@ Eigen::Isometry3d canonicalPose(const DeformationField& f, const Eigen::Isometry
   return c;
 }
 
+// descriptor_i = offset + A x_i: centred ridge least squares (the slopes only). With one
+// instance (or latents that do not spread) the slopes are zero and the offset is its descriptor.
+bool fitGraspRegression(const Eigen::MatrixXd& X, const Eigen::MatrixXd& D, double ridge, GraspRegression& out) {
+  const Eigen::Index q = X.cols();
+  const Eigen::RowVectorXd x_mean = X.colwise().mean();
+  const Eigen::RowVectorXd d_mean = D.colwise().mean();
+  const Eigen::MatrixXd Xc = X.rowwise() - x_mean;
+  const Eigen::MatrixXd Dc = D.rowwise() - d_mean;
+  Eigen::MatrixXd XtX = Xc.transpose() * Xc;
+  const double trace = XtX.trace();
+  Eigen::MatrixXd At = Eigen::MatrixXd::Zero(q, D.cols());  // q x kGraspDescriptorSize
+  if (trace > 0.0) {
+    const double lambda = ridge * trace / static_cast<double>(q);
+    XtX.diagonal().array() += std::max(lambda, 1e-15 * trace);
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(XtX);
+    At = ldlt.solve(Xc.transpose() * Dc);
+    if (ldlt.info() != Eigen::Success || !At.allFinite()) return false;
+  }
+  out.matrix = At.transpose();
+  out.offset = (d_mean - x_mean * At).transpose();
+  return true;
+}
+
 }  // namespace
 
 TrainResult trainShapeSpace(const std::string& category, const std::vector<TrainingInstance>& instances,
@@ -448,22 +471,21 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
     model.canonical_grasps.push_back(c);
     D.row(i) = toDescriptor(c).transpose();
   }
-  // descriptor_i = offset + A x_i: centred ridge least squares (the slopes only). The training
-  // latents are centred already (projections of centred data), but centre them again exactly.
-  const Eigen::MatrixXd& X = model.training_latents;
-  const Eigen::RowVectorXd x_mean = X.colwise().mean();
-  const Eigen::RowVectorXd d_mean = D.colwise().mean();
-  const Eigen::MatrixXd Xc = X.rowwise() - x_mean;
-  const Eigen::MatrixXd Dc = D.rowwise() - d_mean;
-  Eigen::MatrixXd XtX = Xc.transpose() * Xc;
-  const double lambda = options.regression_ridge * XtX.trace() / static_cast<double>(q);
-  XtX.diagonal().array() += std::max(lambda, 1e-15 * XtX.trace());
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(XtX);
-  const Eigen::MatrixXd At = ldlt.solve(Xc.transpose() * Dc);  // q x kGraspDescriptorSize
-  if (ldlt.info() != Eigen::Success || !At.allFinite())
-    return failed(std::move(result), "trainShapeSpace: the grasp regression is singular");
-  model.regression_matrix = At.transpose();
-  model.regression_offset = (d_mean - x_mean * At).transpose();
+  // One regression per grasp variant, on that variant's instances only.
+  for (const TrainingInstance& t : instances) model.grasp_variants.push_back(t.grasp_variant);
+  for (const std::string& variant : model.grasp_variants) {
+    bool known = false;
+    for (const GraspRegression& r : model.grasp_regressions) known = known || r.variant == variant;
+    if (known) continue;
+    std::vector<Eigen::Index> rows;
+    for (int i = 0; i < n; ++i)
+      if (model.grasp_variants[static_cast<std::size_t>(i)] == variant) rows.push_back(i);
+    GraspRegression r;
+    r.variant = variant;
+    if (!fitGraspRegression(model.training_latents(rows, Eigen::all), D(rows, Eigen::all), options.regression_ridge, r))
+      return failed(std::move(result), "trainShapeSpace: the grasp regression of variant '" + variant + "' is singular");
+    model.grasp_regressions.push_back(std::move(r));
+  }
 
   result.status = TrainStatus::kTrained;
   result.reason.clear();

@@ -4,12 +4,14 @@
 // (pipeline::executeGrasp) and is judged by sim/pick_check.h. Ground-truth control poses are
 // the baseline; transferred ones (registration from the noisy true pose on the Kinect view)
 // run in the same process and their success rate is printed as a ratio to the baseline's.
+#include <spdlog/fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <map>
 #include <random>
 
+#include "dualpick/sim/image_io.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/scenario.h"
@@ -46,14 +48,24 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
     // Transferred: the tabletop detector's points, registration from the true pose with yaw noise.
     const auto detector = pipeline::detector("tabletop").make(w.pick.detection);
     const robot::FrameResult frame = robot.captureRgbd();
+    if (!video_path.empty())  // what the registration saw: colour and depth side by side
+      sim::writePngSideBySide(video_path.substr(0, video_path.rfind('.')) + "_kinect.png", frame.frame);
     const pipeline::Detection d = detector->detect(frame.frame, s.category);
     if (!d.ok()) return finish("cloud", d.reason);
+    {
+      const Eigen::MatrixXd local = ((d.points_base.rowwise() - w.T_base_object.translation().transpose()) * w.T_base_object.linear());
+      spdlog::debug("{}: {} detected points, object frame min ({:.3f}, {:.3f}, {:.3f}) max ({:.3f}, {:.3f}, {:.3f})", o.name,
+                    local.rows(), local.col(0).minCoeff(), local.col(1).minCoeff(), local.col(2).minCoeff(),
+                    local.col(0).maxCoeff(), local.col(1).maxCoeff(), local.col(2).maxCoeff());
+    }
     std::mt19937 rng(seed);
     Eigen::Isometry3d prior = w.T_base_object;
     prior.linear() = Eigen::AngleAxisd(std::uniform_real_distribution<double>(-s.yaw_noise, s.yaw_noise)(rng),
                                        Eigen::Vector3d::UnitZ()).toRotationMatrix() * prior.linear();
     const shape::RegistrationResult reg = shape::registerView(*space, d.points_base, prior, w.pick.registration);
     if (!reg.ok()) return finish("grasp", reg.reason);
+    spdlog::debug("{}: registered as grasp variant '{}', latent [{}]", o.name, reg.grasp_variant,
+                  fmt::join(reg.latent.data(), reg.latent.data() + reg.latent.size(), ", "));
     grasps = reg.grasp_base;
   }
   spdlog::debug("{}: left grasp at ({:.3f}, {:.3f}, {:.3f}) fingers ({:.2f}, {:.2f}, {:.2f}), right grasp at ({:.3f}, {:.3f}, {:.3f}) fingers ({:.2f}, {:.2f}, {:.2f}) (base frame)",
@@ -102,7 +114,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
   app.add_option("--grasps", a->grasps, "true | transferred | both (true is the baseline)")
       ->check(CLI::IsMember({"true", "transferred", "both"}));
   app.add_option("--cells", a->cells, "Only the first N cells (instance x yaw)")->check(CLI::PositiveNumber);
-  app.add_option("--videos", a->videos, "Write DIR/<instance>_<yaw index>_<grasps>.mp4 per cell");
+  app.add_option("--videos", a->videos, "Write DIR/<instance>_<cell>_<grasps>.mp4 per cell (and the Kinect frame of transferred cells as _kinect.png)");
   app.add_flag("--from-grasp", a->from_grasp, "Start with the hands at the grasps (no approach; diagnostics)");
   return [a]() {
     const Scenario s = loadScenario(a->scenario);

@@ -65,6 +65,7 @@ struct Case {
   double grasp_error_m = 0.0, grasp_error_rad = 0.0;  // the two grasps only
   double object_error_m = 0.0, object_error_rad = 0.0;  // the registered object pose against the true one
   std::string status;
+  bool variant_correct = true;  // the registration chose the instance's own grasp variant
 };
 
 struct Observation {
@@ -108,6 +109,7 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     c.instance = o.name;
     c.status = r.ok() ? shape::toString(r.status) : r.reason;
     c.time_s = r.seconds;
+    c.variant_correct = r.grasp_variant == trainingInstance(o, {}).grasp_variant;
     std::tie(c.error_m, c.error_rad) = poseErrors(r.grasp_base, truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(r.grasp_base, truth, true);
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
@@ -126,7 +128,9 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
   c.time_s = cpd.seconds;
   if (cpd.ok()) {
     const auto it = std::find(model.training_instances.begin(), model.training_instances.end(), model.canonical_instance);
-    const shape::AnchoredGrasp& g = model.canonical_grasps[static_cast<size_t>(it - model.training_instances.begin())];
+    const auto canonical = static_cast<size_t>(it - model.training_instances.begin());
+    const shape::AnchoredGrasp& g = model.canonical_grasps[canonical];
+    c.variant_correct = model.grasp_variants[canonical] == trainingInstance(o, {}).grasp_variant;
     const shape::ControlPoses warped = shape::handPoses(shape::warpGrasp(cpd.field, g, model.rotation_radius));
     std::tie(c.error_m, c.error_rad) = poseErrors(moved(T_initial, warped), truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(moved(T_initial, warped), truth, true);
@@ -143,8 +147,9 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
   nlohmann::json s = nlohmann::json::object();
   for (const auto& [name, list] : groups) {
     std::vector<double> t, em, er, ch, gm, gr;
-    int within = 0;
+    int within = 0, variant_correct = 0;
     for (const Case* c : list) {
+      variant_correct += c->variant_correct ? 1 : 0;
       t.push_back(c->time_s);
       em.push_back(c->error_m);
       er.push_back(c->error_rad);
@@ -160,7 +165,8 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
                {"chamfer_m", {{"median", percentile(ch, 0.5)}}},
                {"grasp_only_error_m", {{"median", percentile(gm, 0.5)}, {"p90", percentile(gm, 0.9)}}},
                {"grasp_only_error_rad", {{"median", percentile(gr, 0.5)}, {"p90", percentile(gr, 0.9)}}},
-               {"within_1cm_0.1rad", static_cast<double>(within) / static_cast<double>(list.size())}};
+               {"within_1cm_0.1rad", static_cast<double>(within) / static_cast<double>(list.size())},
+               {"grasp_variant_correct", static_cast<double>(variant_correct) / static_cast<double>(list.size())}};
   }
   return s;
 }
@@ -239,20 +245,21 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
     run(all, test, test_clouds, test_idx, "test_");
 
     const nlohmann::json summary = summarise(cases);
-    std::printf("%-28s %4s %10s %10s %12s %12s %12s %12s %11s %8s %14s\n", "group", "n", "median s", "p95 s", "pose mm med",
-                "pose mm p90", "pose rad med", "pose rad p90", "chamfer mm", "<=1cm", "grasps mm/rad");
+    std::printf("%-28s %4s %10s %10s %12s %12s %12s %12s %11s %8s %14s %7s\n", "group", "n", "median s", "p95 s", "pose mm med",
+                "pose mm p90", "pose rad med", "pose rad p90", "chamfer mm", "<=1cm", "grasps mm/rad", "variant");
     for (const auto& [name, s] : summary.items()) {
-      std::printf("%-28s %4d %10.3f %10.3f %12.1f %12.1f %12.3f %12.3f %11.1f %7.0f%% %7.1f/%.3f\n", name.c_str(),
+      std::printf("%-28s %4d %10.3f %10.3f %12.1f %12.1f %12.3f %12.3f %11.1f %7.0f%% %7.1f/%.3f %6.0f%%\n", name.c_str(),
                   s["n"].get<int>(), s["time_s"]["median"].get<double>(), s["time_s"]["p95"].get<double>(),
                   1e3 * s["control_pose_error_m"]["median"].get<double>(), 1e3 * s["control_pose_error_m"]["p90"].get<double>(),
                   s["control_pose_error_rad"]["median"].get<double>(), s["control_pose_error_rad"]["p90"].get<double>(),
                   1e3 * s["chamfer_m"]["median"].get<double>(), 100.0 * s["within_1cm_0.1rad"].get<double>(),
-                  1e3 * s["grasp_only_error_m"]["median"].get<double>(), s["grasp_only_error_rad"]["median"].get<double>());
+                  1e3 * s["grasp_only_error_m"]["median"].get<double>(), s["grasp_only_error_rad"]["median"].get<double>(),
+                  100.0 * s["grasp_variant_correct"].get<double>());
     }
     if (!a->json.empty()) {
       nlohmann::json list = nlohmann::json::array();
       for (const auto& c : cases)
-        list.push_back({{"group", c.group}, {"instance", c.instance}, {"status", c.status}, {"time_s", c.time_s},
+        list.push_back({{"group", c.group}, {"instance", c.instance}, {"status", c.status}, {"variant_correct", c.variant_correct}, {"time_s", c.time_s},
                         {"control_pose_error_m", c.error_m}, {"control_pose_error_rad", c.error_rad},
                         {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
                         {"grasp_only_error_rad", c.grasp_error_rad}, {"object_pose_error_m", c.object_error_m},

@@ -52,6 +52,7 @@ shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen
   t.grasp = {o.left.T_object_pregrasp, o.left.T_object_grasp, o.right.T_object_pregrasp, o.right.T_object_grasp};
   t.left_anchor = objects::graspAnchor(o.left, false);
   t.right_anchor = objects::graspAnchor(o.right, true);
+  t.grasp_variant = o.left.region + "+" + o.right.region;
   return t;
 }
 

@@ -82,8 +82,10 @@ ShapeSpaceModel syntheticModel() {
   g.right_pregrasp = pose(-0.15, 1.0);
   g.right_grasp = pose(-0.07, 1.0);
   // Anchored at the hands' own origins (a zero offset): the test is of registration, not anchors.
-  m.regression_offset = toDescriptor(anchorGrasp(g, g.left_grasp.translation(), g.right_grasp.translation()));
-  m.regression_matrix = Eigen::MatrixXd::Zero(m.regression_offset.size(), 2);
+  GraspRegression r;
+  r.offset = toDescriptor(anchorGrasp(g, g.left_grasp.translation(), g.right_grasp.translation()));
+  r.matrix = Eigen::MatrixXd::Zero(r.offset.size(), 2);
+  m.grasp_regressions = {r};
   return m;
 }
 

@@ -55,9 +55,11 @@ ShapeSpaceModel randomModel(int M = 40, int q = 3, int n = 5) {
   m.latent_variances = random(q, 1).cwiseAbs();
   m.explained_ratio = random(q, 1).cwiseAbs() / 10.0;
   m.training_latents = random(n, q);
-  m.regression_offset = random(kGraspDescriptorSize, 1);
-  m.regression_matrix = random(kGraspDescriptorSize, q);
+  // Two grasp variants, the second instance alone in its own.
+  m.grasp_regressions = {{"top_handle+rear_handle", random(kGraspDescriptorSize, 1), random(kGraspDescriptorSize, q)},
+                         {"body+grip", random(kGraspDescriptorSize, 1), random(kGraspDescriptorSize, q)}};
   for (int i = 0; i < n; ++i) {
+    m.grasp_variants.push_back(i == 1 ? "body+grip" : "top_handle+rear_handle");
     AnchoredGrasp grasp;
     grasp.anchors = {randomPose(rng), randomPose(rng), randomPose(rng), randomPose(rng)};
     for (auto& a : grasp.anchor_in_hand) a = random(3, 1);
@@ -135,8 +137,13 @@ TEST_F(ShapeSpaceIo, RoundTripIsExact) {
   EXPECT_EQ(l.latent_variances, m.latent_variances);
   EXPECT_EQ(l.explained_ratio, m.explained_ratio);
   EXPECT_EQ(l.training_latents, m.training_latents);
-  EXPECT_EQ(l.regression_offset, m.regression_offset);
-  EXPECT_EQ(l.regression_matrix, m.regression_matrix);
+  EXPECT_EQ(l.grasp_variants, m.grasp_variants);
+  ASSERT_EQ(l.grasp_regressions.size(), m.grasp_regressions.size());
+  for (std::size_t v = 0; v < m.grasp_regressions.size(); ++v) {
+    EXPECT_EQ(l.grasp_regressions[v].variant, m.grasp_regressions[v].variant);
+    EXPECT_EQ(l.grasp_regressions[v].offset, m.grasp_regressions[v].offset);
+    EXPECT_EQ(l.grasp_regressions[v].matrix, m.grasp_regressions[v].matrix);
+  }
   ASSERT_EQ(l.canonical_grasps.size(), m.canonical_grasps.size());
   for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) expectGraspsEqual(l.canonical_grasps[i], m.canonical_grasps[i]);
   // Saving the loaded model gives the same bytes; no temp file is left behind.
@@ -146,10 +153,12 @@ TEST_F(ShapeSpaceIo, RoundTripIsExact) {
   EXPECT_FALSE(std::filesystem::exists(again + ".tmp"));
   // The layout the header documents.
   EXPECT_EQ(doc_["format"], "dualpick-shape-space");
-  EXPECT_EQ(doc_["version"], 2);
+  EXPECT_EQ(doc_["version"], 3);
   EXPECT_EQ(doc_["w_basis"].size(), 3u);          // columns
   EXPECT_EQ(doc_["w_basis"][0].size(), 120u);     // 3M each
-  EXPECT_EQ(doc_["regression_matrix"].size(), static_cast<std::size_t>(kGraspDescriptorSize));
+  EXPECT_EQ(doc_["grasp_regressions"].size(), 2u);
+  EXPECT_EQ(doc_["grasp_regressions"][1]["matrix"].size(), static_cast<std::size_t>(kGraspDescriptorSize));
+  EXPECT_EQ(doc_["canonical_grasps"][1]["variant"], "body+grip");
   EXPECT_EQ(doc_["canonical_grasps"][1]["instance"], m.training_instances[1]);
 }
 
@@ -185,6 +194,9 @@ TEST_F(ShapeSpaceIo, WrongFormatAndVersion) {
   d = doc_;
   d["version"] = 1;  // hand poses without anchors
   expectLoadError(variant("version", d), "version");
+  d = doc_;
+  d["version"] = 2;  // one grasp regression for all variants
+  expectLoadError(variant("version_2", d), "version");
   d = doc_;
   d["version"] = "1";
   expectLoadError(variant("version_string", d), "version");
@@ -222,9 +234,13 @@ TEST_F(ShapeSpaceIo, InconsistentSizesAreNamed) {
       {"explained_ratio", [&](json& d) { d["explained_ratio"].push_back(0.1); }},
       {"training_latents", [&](json& d) { drop(d["training_latents"]); }},
       {"training_latents[2]", [&](json& d) { drop(d["training_latents"][2]); }},
-      {"regression_offset", [&](json& d) { drop(d["regression_offset"]); }},
-      {"regression_matrix", [&](json& d) { drop(d["regression_matrix"]); }},
-      {"regression_matrix[5]", [&](json& d) { d["regression_matrix"][5].push_back(1.0); }},
+      {"canonical_grasps[1].variant", [&](json& d) { drop(d["grasp_regressions"]); }},
+      {"grasp_regressions", [&](json& d) { d["grasp_regressions"] = json::array(); }},
+      {"grasp_regressions[0].offset", [&](json& d) { drop(d["grasp_regressions"][0]["offset"]); }},
+      {"grasp_regressions[1].matrix[5]", [&](json& d) { d["grasp_regressions"][1]["matrix"][5].push_back(1.0); }},
+      {"grasp_regressions[1].variant", [&](json& d) { d["grasp_regressions"][1]["variant"] = "top_handle+rear_handle"; }},
+      {"canonical_grasps[3].variant", [&](json& d) { d["canonical_grasps"][3]["variant"] = "unknown+grip"; }},
+      {"canonical_grasps[2].variant", [&](json& d) { d["canonical_grasps"][2].erase("variant"); }},
       {"canonical_grasps", [&](json& d) { drop(d["canonical_grasps"]); }},
       {"canonical_grasps[0].left_grasp.rotation", [&](json& d) { d["canonical_grasps"][0]["left_grasp"]["rotation"][0][0] = 2.0; }},
       {"canonical_grasps[1].instance", [&](json& d) { d["canonical_grasps"][1]["instance"] = "other"; }},
@@ -248,14 +264,14 @@ TEST_F(ShapeSpaceIo, InconsistentSizesAreNamed) {
 TEST_F(ShapeSpaceIo, SaveRefusesAnInconsistentModelAndKeepsTheOldFile) {
   const std::string before = readText(good_);
   ShapeSpaceModel m = randomModel();
-  m.regression_matrix.resize(kGraspDescriptorSize, 2);
-  m.regression_matrix.setZero();
+  m.grasp_regressions[1].matrix.resize(kGraspDescriptorSize, 2);
+  m.grasp_regressions[1].matrix.setZero();
   try {
     saveShapeSpace(m, good_);
     ADD_FAILURE();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(good_), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("regression_matrix"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("grasp_regressions[1].matrix"), std::string::npos) << e.what();
   }
   EXPECT_EQ(readText(good_), before);
   m = randomModel();

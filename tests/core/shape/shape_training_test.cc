@@ -22,6 +22,12 @@ constexpr double kRegressionRotation = 0.02;
 constexpr double kTransferTranslation = 3e-3;  // transferGrasp(x_i) vs instance i's true control poses
 constexpr double kTransferRotation = 0.03;
 constexpr double kInverseResidual = 1e-4;      // warpPose(inverseWarpPose(T)) vs T
+// transferGrasp(x_i) vs the true poses with 95 % of the variance kept (least squares, no longer
+// interpolating), one regression per grasp variant; the blend of both variants must be this
+// many times worse in rotation.
+constexpr double kVariantTransferTranslation = 5e-3;
+constexpr double kVariantTransferRotation = 0.06;
+constexpr double kBlendPenalty = 3.0;
 
 struct Semi {
   double a, b, c;
@@ -133,8 +139,9 @@ TEST(ShapeTraining, TrainsTheSyntheticFamily) {
                 .maxCoeff(),
             1e-9);
   EXPECT_EQ(m.training_latents.rows(), 6);
-  EXPECT_EQ(m.regression_matrix.rows(), kGraspDescriptorSize);
-  EXPECT_EQ(m.regression_matrix.cols(), m.latentDimension());
+  ASSERT_EQ(m.grasp_regressions.size(), 1u);  // no variants named: one regression
+  EXPECT_EQ(m.grasp_regressions[0].matrix.rows(), kGraspDescriptorSize);
+  EXPECT_EQ(m.grasp_regressions[0].matrix.cols(), m.latentDimension());
   EXPECT_EQ(m.canonical_grasps.size(), 6u);
   // Timings: the canonical has no CPD.
   ASSERT_EQ(r.cpd_seconds.size(), 6u);
@@ -220,6 +227,57 @@ TEST(ShapeTraining, GraspKnowledgeAtTheTrainingLatents) {
       EXPECT_LT(t, 1e-12);
       EXPECT_LT(rot, 1e-9);
     }
+}
+
+// Two grasp variants: the long ellipsoids (a >= 0.10) are taken by the left hand at their +x
+// tip, the others on the side. One regression per variant reproduces each instance's grasp; one
+// regression over both (the variant names made equal) blends the modes, 90 degrees apart.
+std::vector<TrainingInstance> twoVariantFamily(bool named) {
+  std::vector<TrainingInstance> v = family();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Semi s = kFamily[i];
+    const bool tip = s.a >= 0.10;
+    if (tip) {
+      const Eigen::Vector3d left(s.a, 0.0, s.c);
+      v[i].grasp.left_grasp = pose(left, -Eigen::Vector3d::UnitX());
+      v[i].grasp.left_pregrasp = pose(left + Eigen::Vector3d(0.04, 0, 0), -Eigen::Vector3d::UnitX());
+      v[i].left_anchor = left;
+    }
+    if (named) v[i].grasp_variant = tip ? "tip+side" : "side+side";
+  }
+  return v;
+}
+
+TEST(ShapeTraining, OneRegressionPerGraspVariant) {
+  ShapeSpaceOptions o = smallOptions();
+  const std::vector<TrainingInstance> data = twoVariantFamily(true);
+  const TrainResult r = trainShapeSpace("ellipsoid", data, o);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  const ShapeSpaceModel& m = r.model;
+  ASSERT_EQ(m.grasp_regressions.size(), 2u);
+  EXPECT_EQ(m.grasp_regressions[0].variant, "tip+side");  // first appearance
+  EXPECT_EQ(m.grasp_regressions[1].variant, "side+side");
+  ASSERT_EQ(m.grasp_variants.size(), data.size());
+  const TrainResult blended = trainShapeSpace("ellipsoid", twoVariantFamily(false), o);
+  ASSERT_TRUE(blended.ok()) << blended.reason;
+  ASSERT_EQ(blended.model.grasp_regressions.size(), 1u);
+  double worst_blended = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Eigen::VectorXd x = m.training_latents.row(static_cast<Eigen::Index>(i)).transpose();
+    const int v = m.graspVariant(x);
+    EXPECT_EQ(m.grasp_regressions[static_cast<std::size_t>(v)].variant, data[i].grasp_variant) << data[i].name;
+    const auto [tt, tr] = poseErrors(m.transferGrasp(x), data[i].grasp);
+    EXPECT_LT(tt, kVariantTransferTranslation) << data[i].name;
+    EXPECT_LT(tr, kVariantTransferRotation) << data[i].name;
+    worst = std::max(worst, tr);
+    const Eigen::VectorXd xb = blended.model.training_latents.row(static_cast<Eigen::Index>(i)).transpose();
+    worst_blended = std::max(worst_blended, poseErrors(blended.model.transferGrasp(xb), data[i].grasp).second);
+  }
+  EXPECT_GT(worst_blended, kBlendPenalty * worst);
+  // An explicit variant overrides the nearest-latent choice.
+  const Eigen::VectorXd x0 = m.training_latents.row(0).transpose();
+  EXPECT_GT(poseErrors(m.transferGrasp(x0, 0.01, 1), data[0].grasp).second, 1.0);
+  EXPECT_THROW(m.canonicalGrasp(x0, 2), std::invalid_argument);
 }
 
 // Eq. 11 alone (as printed) leaves a residual that the Newton solve and the rotation steps remove.

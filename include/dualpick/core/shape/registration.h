@@ -61,6 +61,7 @@ struct RegistrationResult {
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // the initial pose refined by theta
   Eigen::MatrixXd shape_base;  // M x 3, the reconstructed full shape in the base frame
   ControlPoses grasp_base;     // per arm pre-grasp and grasp, base frame
+  std::string grasp_variant;   // the variant whose regression gave grasp_base (ShapeSpaceModel::graspVariant)
   double energy = 0.0;         // at selection_sigma, the winning start's
   double sigma2 = 0.0;         // final, m^2
   int iterations = 0;          // of the winning start

@@ -69,6 +69,10 @@ struct TrainingInstance {
   // objects::graspAnchor).
   Eigen::Vector3d left_anchor = Eigen::Vector3d::Zero();
   Eigen::Vector3d right_anchor = Eigen::Vector3d::Zero();
+  // Which way the hands take this instance (e.g. "side_handle+grip" vs "body+grip" on drills):
+  // instances of one variant share a regression; the grasp of another variant is a different
+  // mode (hands on other parts, turned by up to 90 degrees) that no linear map blends with it.
+  std::string grasp_variant;
 };
 
 struct ShapeSpaceOptions {
@@ -107,8 +111,16 @@ struct ShapeSpaceOptions {
   std::function<void(int index, const std::string& name, double cpd_seconds)> progress;
 };
 
+// One grasp variant's knowledge: canonical-space descriptor = offset + matrix * x, fitted on the
+// training instances of that variant only.
+struct GraspRegression {
+  std::string variant;
+  Eigen::VectorXd offset;  // kGraspDescriptorSize
+  Eigen::MatrixXd matrix;  // kGraspDescriptorSize x q
+};
+
 struct ShapeSpaceModel {
-  static constexpr int kFormatVersion = 2;  // 2: anchored grasp knowledge
+  static constexpr int kFormatVersion = 3;  // 2: anchored grasp knowledge; 3: per grasp variant
   std::string category;
   std::string canonical_instance;
   std::vector<std::string> training_instances;
@@ -122,19 +134,24 @@ struct ShapeSpaceModel {
   Eigen::VectorXd latent_variances; // q, the training latents' variances (the prior of registration)
   Eigen::VectorXd explained_ratio;  // q
   Eigen::MatrixXd training_latents; // n x q
-  // Grasp knowledge: canonical-space descriptor = regression_offset + regression_matrix * x.
-  Eigen::VectorXd regression_offset;   // kGraspDescriptorSize
-  Eigen::MatrixXd regression_matrix;   // kGraspDescriptorSize x q
   std::vector<AnchoredGrasp> canonical_grasps;  // per training instance, canonical space (Eq. 11)
+  std::vector<std::string> grasp_variants;      // per training instance (TrainingInstance::grasp_variant)
+  // Grasp knowledge, one regression per distinct variant (in order of first appearance).
+  std::vector<GraspRegression> grasp_regressions;
 
   int latentDimension() const { return static_cast<int>(w_basis.cols()); }
   Eigen::MatrixXd weights(const Eigen::VectorXd& x) const;  // W(x), M x 3
   DeformationField field(const Eigen::VectorXd& x) const;   // C, W(x), beta
   Eigen::MatrixXd shape(const Eigen::VectorXd& x) const;    // C + G W(x), M x 3
-  AnchoredGrasp canonicalGrasp(const Eigen::VectorXd& x) const;  // the regression at x (canonical space)
+  // The grasp variant for latent x (index into grasp_regressions): the variant of the nearest
+  // training latent (Euclidean in x, i.e. in metres of W: the large shape modes decide, which is
+  // where parts like a side handle show).
+  int graspVariant(const Eigen::VectorXd& x) const;
+  // The regression of `variant` at x (canonical space); variant < 0: graspVariant(x).
+  AnchoredGrasp canonicalGrasp(const Eigen::VectorXd& x, int variant = -1) const;
   // The control poses for latent x in the object's own frame: the regressed canonical anchors
   // warped by the field (Eq. 2, 4), re-orthonormalised, the hands at their offsets.
-  ControlPoses transferGrasp(const Eigen::VectorXd& x, double axis_length = 0.01) const;
+  ControlPoses transferGrasp(const Eigen::VectorXd& x, double axis_length = 0.01, int variant = -1) const;
 };
 
 enum class TrainStatus { kTrained, kInvalidInput, kFailed };
