@@ -1,7 +1,9 @@
 # The two-handed drills of the test split (the side handle for the left hand), chuck away from
 # the robot, at yaw +0.25, 0 and -0.25 rad, yaw noise +-0.2 rad on the pose given to
-# registration; attempts until each orientation succeeds once (at most 4).
+# registration; attempts until each orientation succeeds once (at most 4). On a desk-height
+# table, so that the Kinect sees the whole drill (worlds/desk_table.yaml).
 category: drill
+sim_options: worlds/desk_table.yaml
 split: test
 instances: [drill_test_00, drill_test_01, drill_test_03]
 x: 0.90

@@ -67,7 +67,7 @@ target_compile_definitions(ros_robot_options_test PRIVATE DUALPICK_SOURCE_DIR="$
 if(DUALPICK_WITH_ROS)
   add_executable(fake_robot hardware/fake_robot.cc)
   target_include_directories(fake_robot SYSTEM PRIVATE ${ROS1_INCLUDE_DIRS})
-  target_link_libraries(fake_robot PRIVATE dualpick::hardware dualpick::sim PkgConfig::ROS1 CLI11::CLI11
+  target_link_libraries(fake_robot PRIVATE dualpick::hardware dualpick::sim dualpick::core PkgConfig::ROS1 CLI11::CLI11
                                            Threads::Threads dualpick_warnings)
   add_executable(ros_robot_test hardware/ros_robot_test.cc)
   target_include_directories(ros_robot_test PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

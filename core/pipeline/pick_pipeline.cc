@@ -118,17 +118,27 @@ class FreeIk {
         last = out.reason;
         continue;
       }
-      // Only this arm's links count: the other arm may still be where the seed had it.
-      checker_->checker().setLinkPoses(kinematics::linkPoses(model_, out.q));
-      checker_->checker().linkDistances(per_link);
-      int worst = -1;
-      for (std::size_t i = 0; i < per_link.size(); ++i)
-        if (moved[i] && per_link[i] <= 0.0 && (worst < 0 || per_link[i] < per_link[static_cast<std::size_t>(worst)]))
-          worst = static_cast<int>(i);
+      const int worst = clearance(out.q, moved, per_link);
       if (worst < 0) return "";
-      last = "in collision (" + model_.links()[static_cast<std::size_t>(worst)].name + ")";
+      const std::string& name = model_.links()[static_cast<std::size_t>(worst)].name;
+      const collision::DistanceResult closest = checker_->checker().minDistance();
+      const std::string other = closest.first == name ? closest.second : closest.second == name ? closest.first : "";
+      last = "in collision (" + name + (other.empty() ? "" : " with " + other) + ")";
     }
     return last;
+  }
+
+  // The link of this arm deepest in a collision, or -1 when all its links are free; per_link
+  // gets every link's distance. Only this arm's links count: the other arm may
+  // still be where the seed had it.
+  int clearance(const Eigen::VectorXd& q, const std::vector<bool>& moved, std::vector<double>& per_link) {
+    checker_->checker().setLinkPoses(kinematics::linkPoses(model_, q));
+    checker_->checker().linkDistances(per_link);
+    int worst = -1;
+    for (std::size_t i = 0; i < per_link.size(); ++i)
+      if (moved[i] && per_link[i] <= 0.0 && (worst < 0 || per_link[i] < per_link[static_cast<std::size_t>(worst)]))
+        worst = static_cast<int>(i);
+    return worst;
   }
 
   // The seeds of one arm's solves: the given configuration, then the configurations of a fixed

@@ -57,6 +57,10 @@ Scenario loadScenario(const std::string& path) {
   r.get(root, "instances", "", s.instances);
   r.get(root, "shape_space", "", s.shape_space);
   r.get(root, "sim_options", "", s.sim_options);
+  // Files the scenario names are relative to the scenario's folder (scenarios/worlds/...).
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (std::string* file : {&s.sim_options, &s.shape_space})
+    if (!file->empty() && std::filesystem::path(*file).is_relative()) *file = (folder / *file).lexically_normal().string();
   r.get(root, "x", "", s.x);
   r.get(root, "y", "", s.y);
   r.get(root, "yaw_offset", "", s.yaw_offset);

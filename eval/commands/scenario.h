@@ -15,6 +15,7 @@ struct Scenario {
   std::string category = "watering_can";
   std::string split = "test";        // instances: the category's generated split ...
   std::vector<std::string> instances;  // ... or these names of it (empty: all of the split)
+  // Files, relative to the scenario file's folder (loadScenario resolves them).
   std::string shape_space;           // model file; default models/shape_spaces/<category>.json
   std::string sim_options;           // SimOptions YAML (defaults when empty)
   // Object placement: its origin on the table top at (x, y) of the world, yawed by

@@ -57,5 +57,8 @@ expect_error "bad value" "pick.force_limit" run "$tmp/bad2.yaml" --out "$tmp/y"
 printf 'category: drill\npick:\n  planner: nope\n' >"$tmp/bad3.yaml"
 expect_error "unknown planner" "nope" run "$tmp/bad3.yaml" --out "$tmp/z"
 expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
+# A world file is looked for next to the scenario, not in the working directory.
+printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"
+expect_error "missing world file" "$tmp/no_such_world.yaml" run "$tmp/bad4.yaml" --out "$tmp/v"
 
 [ "$failures" -eq 0 ] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }

@@ -4,6 +4,11 @@
 // Kinect frames rendered from the MuJoCo simulation in the commanded configuration with their
 // camera_info and the base -> camera TF. Faults on request: --fault silent|stale|wrong_count|nan|die|frame_size,
 // from the start (--fault-after -1) or S seconds after the first torso/arm command.
+// With --object NAME (a generated instance) the object stands on the table at --x/--y/--yaw and
+// the node runs the MuJoCo physics instead: the commands become the servos' references, the
+// fingers stop on what they close on, and the joint states are the simulated ones (kept in
+// step with the wall clock); --object-report FILE gets the object's rest and highest height
+// (the truth a pick trial over ROS cannot see) when the node stops.
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -13,7 +18,9 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
@@ -21,11 +28,16 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <fstream>
+#include <memory>
 #include <thread>
 
+#include "dualpick/core/objects/categories.h"
 #include "dualpick/hardware/ros_robot_options.h"
 #include "dualpick/robot/joint_trajectory.h"
 #include "dualpick/sim/mujoco_robot.h"
+#include "dualpick/sim/object_mjcf.h"
+#include "dualpick/sim/pick_check.h"
 
 namespace {
 
@@ -99,6 +111,32 @@ void onCommand(State& s, const std::string& topic, bool arm, const trajectory_ms
   s.motions[topic] = std::move(m);
 }
 
+constexpr const char* kObjectBody = "target";
+
+// The generated instance of that name, from any category's train or test split.
+dualpick::objects::ObjectInstance findInstance(const std::string& name) {
+  for (const auto& c : dualpick::objects::categories())
+    for (const auto split : {dualpick::objects::Split::kTrain, dualpick::objects::Split::kTest})
+      for (auto& o : dualpick::objects::generateSplit(c, dualpick::objects::GenerateOptions{}, split))
+        if (o.name == name) return o;
+  throw std::runtime_error("--object: no generated instance is named '" + name + "'");
+}
+
+// The measured positions of `names` in the simulation (body joints and both hands' actuated ones).
+void readSimulated(const dualpick::sim::MujocoRobot& sim, const std::vector<std::string>& names, Eigen::VectorXd& q) {
+  const auto state = sim.jointState();
+  const auto left = sim.handState(dualpick::robot::Arm::kLeft), right = sim.handState(dualpick::robot::Arm::kRight);
+  auto take = [&](const std::vector<std::string>& from, const Eigen::VectorXd& values) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      const auto it = std::find(from.begin(), from.end(), names[i]);
+      if (it != from.end()) q[static_cast<Eigen::Index>(i)] = values[it - from.begin()];
+    }
+  };
+  take(state.names, state.position);
+  take(left.names, left.position);
+  take(right.names, right.position);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,6 +145,14 @@ int main(int argc, char** argv) {
   std::string config, fault = "none";
   double fault_after = -1.0, rate = 200.0, camera_rate = 5.0, lag = 0.01, stale_by = 1.0;
   bool camera = true;
+  std::string object, sim_options_file, object_report;
+  double object_x = 0.9, object_y = 0.0, object_yaw = 0.0;
+  app.add_option("--object", object, "a generated instance on the table; runs the physics");
+  app.add_option("--x", object_x, "m, world x of the object's origin");
+  app.add_option("--y", object_y, "m, world y of the object's origin");
+  app.add_option("--yaw", object_yaw, "rad, the object's yaw");
+  app.add_option("--sim-options", sim_options_file, "SimOptions YAML of the world (table, physics)");
+  app.add_option("--object-report", object_report, "write the object's rest and highest z (JSON) on exit");
   app.add_option("--config", config, "RosRobotOptions YAML (defaults when absent)");
   app.add_option("--fault", fault, "none|silent|stale|wrong_count|nan|die|frame_size (depth one pixel narrower)")
       ->check(CLI::IsMember({"none", "silent", "stale", "wrong_count", "nan", "die", "frame_size"}));
@@ -120,9 +166,26 @@ int main(int argc, char** argv) {
 
   const dualpick::hardware::RosRobotOptions options =
       config.empty() ? dualpick::hardware::RosRobotOptions{} : dualpick::hardware::loadRosRobotOptions(config);
-  dualpick::sim::SimOptions sim_options;
+  dualpick::sim::SimOptions sim_options =
+      sim_options_file.empty() ? dualpick::sim::SimOptions{} : dualpick::sim::loadSimOptions(sim_options_file);
   sim_options.urdf = options.urdf;
-  dualpick::sim::MujocoRobot sim(sim_options);
+  const bool physics = !object.empty();
+  std::unique_ptr<dualpick::sim::MujocoRobot> sim_owner;
+  if (physics) {
+    const dualpick::objects::ObjectInstance o = findInstance(object);
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(object_yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T.translation() = Eigen::Vector3d(object_x, object_y, sim_options.table.height - dualpick::sim::lowestCollisionPoint(o));
+    const dualpick::sim::ObjectMjcf mjcf = dualpick::sim::objectMjcf(o, kObjectBody, T);
+    sim_owner = std::make_unique<dualpick::sim::MujocoRobot>(sim_options, mjcf.body, mjcf.assets);
+    sim_owner->step(static_cast<int>(std::lround(0.3 / sim_owner->model()->opt.timestep)));  // settle
+  } else {
+    sim_owner = std::make_unique<dualpick::sim::MujocoRobot>(sim_options);
+  }
+  dualpick::sim::MujocoRobot& sim = *sim_owner;
+  std::mutex sim_mutex;  // physics: the stepping and the renderer share the simulation
+  const double rest_z = physics ? dualpick::sim::bodyPose(sim, kObjectBody).translation().z() : 0.0;
+  double highest_z = rest_z;
 
   ros::init(argc, argv, "fake_robot", ros::init_options::NoSigintHandler | ros::init_options::NoRosout);
   std::signal(SIGTERM, onSignal);
@@ -133,22 +196,9 @@ int main(int argc, char** argv) {
   s.names = options.bodyJoints();
   for (const auto* h : {&options.left_hand, &options.right_hand})
     s.names.insert(s.names.end(), h->controller.joints.begin(), h->controller.joints.end());
-  s.q.resize(static_cast<Eigen::Index>(s.names.size()));
-  {
-    const auto state = sim.jointState();
-    const auto left = sim.handState(dualpick::robot::Arm::kLeft), right = sim.handState(dualpick::robot::Arm::kRight);
-    for (size_t i = 0; i < s.names.size(); ++i) {
-      s.index_of[s.names[i]] = i;
-      double value = 0.0;
-      for (const auto* st : {&state.names, &left.names, &right.names}) {
-        const auto it = std::find(st->begin(), st->end(), s.names[i]);
-        if (it == st->end()) continue;
-        const auto k = it - st->begin();
-        value = st == &state.names ? state.position[k] : st == &left.names ? left.position[k] : right.position[k];
-      }
-      s.q[static_cast<Eigen::Index>(i)] = value;
-    }
-  }
+  s.q = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(s.names.size()));
+  for (size_t i = 0; i < s.names.size(); ++i) s.index_of[s.names[i]] = i;
+  readSimulated(sim, s.names, s.q);
   s.target = s.q;
 
   std::vector<ros::Subscriber> subs;
@@ -188,13 +238,19 @@ int main(int argc, char** argv) {
           r.sleep();
           continue;
         }
-        Eigen::VectorXd q;
-        {
-          std::lock_guard<std::mutex> lock(s.mutex);
-          q = s.q;
+        dualpick::robot::FrameResult result;
+        if (physics) {
+          std::lock_guard<std::mutex> lock(sim_mutex);
+          result = sim.captureRgbd();
+        } else {
+          Eigen::VectorXd q;
+          {
+            std::lock_guard<std::mutex> lock(s.mutex);
+            q = s.q;
+          }
+          sim.teleport(names, q);
+          result = sim.captureRgbd();
         }
-        sim.teleport(names, q);
-        const auto result = sim.captureRgbd();
         if (!result.ok) {
           std::cerr << "fake_robot: render failed: " << result.reason << "\n";
           break;
@@ -254,6 +310,8 @@ int main(int argc, char** argv) {
   std::cout << "fake_robot: ready, " << s.names.size() << " joints, fault " << fault << std::endl;
   ros::WallRate r(rate);
   const double dt = 1.0 / rate;
+  const auto physics_start = std::chrono::steady_clock::now();
+  long long steps_done = 0;
   while (!g_stop && ros::ok()) {
     const double now = ros::Time::now().toSec();
     const bool fault_now = faulty(now);
@@ -270,8 +328,20 @@ int main(int argc, char** argv) {
         }
         it = t > m.trajectory.duration() ? s.motions.erase(it) : std::next(it);
       }
-      const double alpha = lag > 0 ? std::min(1.0, dt / lag) : 1.0;
-      s.q += alpha * (s.target - s.q);
+      if (physics) {
+        // The references go to the servos; the simulation catches up with the wall clock.
+        std::lock_guard<std::mutex> sim_lock(sim_mutex);
+        sim.setTargets(s.names, s.target);
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - physics_start).count();
+        const auto due = static_cast<long long>(elapsed / sim.model()->opt.timestep);
+        if (due > steps_done) sim.step(static_cast<int>(due - steps_done));
+        steps_done = std::max(steps_done, due);
+        readSimulated(sim, s.names, s.q);
+        highest_z = std::max(highest_z, dualpick::sim::bodyPose(sim, kObjectBody).translation().z());
+      } else {
+        const double alpha = lag > 0 ? std::min(1.0, dt / lag) : 1.0;
+        s.q += alpha * (s.target - s.q);
+      }
       msg.name = s.names;
       msg.position.assign(s.q.data(), s.q.data() + s.q.size());
     }
@@ -288,6 +358,11 @@ int main(int argc, char** argv) {
   }
   g_stop = true;
   if (renderer.joinable()) renderer.join();
+  if (physics && !object_report.empty()) {
+    std::ofstream report(object_report);
+    report << "{\"instance\": \"" << object << "\", \"rest_z\": " << rest_z << ", \"highest_z\": " << highest_z
+           << ", \"final_z\": " << dualpick::sim::bodyPose(sim, kObjectBody).translation().z() << "}\n";
+  }
   spinner.stop();
   ros::shutdown();
   return 0;
