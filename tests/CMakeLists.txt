@@ -79,7 +79,9 @@ if(DUALPICK_WITH_ROS)
   add_test(NAME ros_robot COMMAND ${with_master} $<TARGET_FILE:ros_robot_test>)
   add_test(NAME cli_demo_ros COMMAND ${with_master} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_ros_test.sh
                                      $<TARGET_FILE:dualpick> $<TARGET_FILE:fake_robot>)
-  set_tests_properties(ros_robot cli_demo_ros PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 180)
+  add_test(NAME cli_run_ros COMMAND ${with_master} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_ros_test.sh
+                                    $<TARGET_FILE:dualpick> $<TARGET_FILE:fake_robot>)
+  set_tests_properties(ros_robot cli_demo_ros cli_run_ros PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 300)
 endif()
 
 # eval/run: the batch's result files (no robot, no simulation)

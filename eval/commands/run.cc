@@ -1,5 +1,6 @@
 // dualpick run SCENARIO: the pick trials of a scenario in the simulation (or on the real robot
-// with --backend ros: then nobody knows the object's pose, and success is not judged here).
+// with --backend ros: then nobody knows the object's pose, and success is the robot's own
+// account, runRobotTrial).
 // Each trial builds the world with the object at its pose, lets it settle, runs the pick loop
 // (core/pipeline) and judges the result (sim/pick_check.h); one JSON line per trial is appended
 // to DIR/trials.jsonl as it finishes.
@@ -13,6 +14,7 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/robot_backends.h"
 #include "commands/scenario.h"
 #include "commands/trial_world.h"
 #include "run/batch.h"
@@ -45,6 +47,57 @@ struct TrialOutput {
   nlohmann::json record;
   bool success = false;
 };
+
+nlohmann::json stagesJson(const pipeline::PickResult& r) {
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& st : r.stages)
+    stages[pipeline::toString(st.stage)] = {{"ok", st.ok}, {"time_s", st.time_s}, {"reason", st.reason}};
+  return stages;
+}
+
+// A trial on a robot that knows nothing of the object (--backend ros): an operator (or the fake
+// robot of the tests) has put the cell's instance at its pose; registration starts from the
+// detector's pose. Success is the robot's own account, the loop completed (both hands stopped on
+// the object when closing and stayed closed through the lift and the hold); no lift height or
+// functional contact is measured.
+TrialOutput runRobotTrial(const Scenario& s, robot::RobotInterface& robot, const sim::SimOptions& world,
+                          const Eigen::Isometry3d& T_world_base, const kinematics::RobotModel& model,
+                          const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double start = robot.now();
+  const unsigned seed = trialSeed(s.seed, trial);
+  const objects::ObjectInstance& o = *cell.instance;
+  const double yaw = s.yaws[static_cast<std::size_t>(cell.orientation)];
+  spdlog::info("trial {}: {} at ({:.2f}, {:.2f}) yaw {:+.2f} (+{:.4f}) rad on the table", trial, o.name, s.x, s.y, yaw,
+               s.yaw_offset);
+  pipeline::PickRequest request;
+  request.category = s.category;
+  pipeline::PickModels models;
+  models.robot = &model;
+  models.shape_spaces[s.category] = &space;
+  const pipeline::PickResult r = pipeline::runPick(robot, models, request, pickOptionsFor(s, world, T_world_base, seed));
+  TrialOutput out;
+  out.success = r.completed;
+  out.record = {{"trial", trial},
+                {"seed", seed},
+                {"scenario", s.name},
+                {"instance", o.name},
+                {"category", s.category},
+                {"yaw", yaw},
+                {"orientation", cell.orientation},
+                {"attempt", attempt},
+                {"success", out.success},
+                {"functional_success", false},
+                {"failed_stage", r.failed_stage ? pipeline::toString(*r.failed_stage) : ""},
+                {"reason", r.reason},
+                {"stages", stagesJson(r)},
+                {"times_s", r.times_s},
+                {"lift_height_m", 0.0},
+                {"judged_by", "robot"},
+                {"sim_time_s", robot.now() - start},
+                {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
+  return out;
+}
 
 TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
                      const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt,
@@ -87,9 +140,6 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   const bool registered = r.registration.ok();
   TrialOutput out;
   out.success = r.completed && check.success;
-  nlohmann::json stages = nlohmann::json::object();
-  for (const auto& st : r.stages)
-    stages[pipeline::toString(st.stage)] = {{"ok", st.ok}, {"time_s", st.time_s}, {"reason", st.reason}};
   std::string failed = r.failed_stage ? pipeline::toString(*r.failed_stage) : "";
   std::string reason = r.reason;
   if (r.completed && !check.success) {
@@ -108,12 +158,13 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"functional_success", r.completed && check.functional_success},
                 {"failed_stage", failed},
                 {"reason", reason},
-                {"stages", stages},
+                {"stages", stagesJson(r)},
                 {"times_s", r.times_s},
                 {"lift_height_m", check.lift_height},
                 {"object_pose_error_m", registered ? (r.registration.T_base_object.translation() - T_base_object.translation()).norm() : -1.0},
                 {"object_yaw_error_rad", registered ? Eigen::AngleAxisd(r.registration.T_base_object.linear().transpose() * T_base_object.linear()).angle() : -1.0},
                 {"regions_touched", check.regions_touched},
+                {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
   return out;
@@ -123,7 +174,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
 
 Runner setupRun(CLI::App& app) {
   struct Args {
-    std::string scenario, out, shard = "0/1";
+    std::string scenario, out, shard = "0/1", backend = "sim", ros_config;
     int trials = 0;
     long long seed = -1;
     bool resume = false, video = false;
@@ -137,8 +188,21 @@ Runner setupRun(CLI::App& app) {
   app.add_option("--shard", a->shard, "I/N: run the I-th of N interleaved parts (0-based; merge with dualpick merge)");
   app.add_flag("--resume", a->resume, "Continue DIR/trials.jsonl: skip the trials it holds");
   app.add_flag("--video", a->video, "An mp4 per trial (DIR/videos/trial_K.mp4, scene camera, 30 fps)");
+  app.add_option("--backend", a->backend, "Robot backend: sim builds each trial's world; ros runs on the robot there")
+      ->check(CLI::IsMember(robotBackendNames()));
+  app.add_option("--ros-config", a->ros_config, "ROS backend options YAML (hardware/config/centauro_ros.yaml)")
+      ->check(CLI::ExistingFile);
   return [a]() {
     Scenario s = loadScenario(a->scenario);
+    const bool on_robot = a->backend != "sim";
+    if (on_robot) {  // nothing may come from a ground truth the robot does not have
+      if (s.yaw_noise >= 0.0)
+        throw std::runtime_error("scenario '" + a->scenario + "': 'yaw_noise' perturbs the true pose, which --backend " +
+                                 a->backend + " does not know; set yaw_noise: -1 (registration from the detector's pose)");
+      if (s.oracle_grasps)
+        throw std::runtime_error("scenario '" + a->scenario + "': 'oracle_grasps' needs the true pose; not with --backend " + a->backend);
+      if (a->video) throw std::runtime_error("--video: the '" + a->backend + "' backend renders no scene views");
+    }
     if (a->seed >= 0) s.seed = static_cast<unsigned>(a->seed);
     const Shard shard = parseShard(a->shard);
     const std::string out = a->out.empty() ? "results/runs/" + s.name : a->out;
@@ -147,6 +211,20 @@ Runner setupRun(CLI::App& app) {
     const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(sim_options.urdf));
     const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));
     const std::vector<objects::ObjectInstance> instances = scenarioInstances(s, a->scenario);
+    // --backend ros: one robot for the whole batch; the scenario's sim options describe its world.
+    std::unique_ptr<robot::RobotInterface> real;
+    Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
+    if (on_robot) {
+      T_world_base = sim::MujocoRobot(sim_options).T_world_base();
+      RobotBackendOptions backend;
+      backend.backend = a->backend;
+      backend.ros_config = a->ros_config;
+      real = makeRobot(backend);
+    }
+    auto trialOf = [&](const Cell& cell, int trial, int attempt, const std::string& video) {
+      return real ? runRobotTrial(s, *real, sim_options, T_world_base, model, space, cell, trial, attempt)
+                  : runTrial(s, sim_options, model, space, cell, trial, attempt, video);
+    };
     std::vector<Cell> cells;
     for (const auto& o : instances)
       for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
@@ -179,7 +257,7 @@ Runner setupRun(CLI::App& app) {
               if (r.trial == trial) succeeded = r.success;
             continue;
           }
-          const TrialOutput t = runTrial(s, sim_options, model, space, cells[c], trial, attempt, videoOf(trial));
+          const TrialOutput t = trialOf(cells[c], trial, attempt, videoOf(trial));
           emit(t);
           succeeded = t.success;
         }
@@ -188,8 +266,7 @@ Runner setupRun(CLI::App& app) {
       const int n = a->trials > 0 ? std::min(a->trials, s.trials) : s.trials;
       for (int trial = 0; trial < n; ++trial) {
         if (!inShard(trial, shard) || done.count(trial)) continue;
-        emit(runTrial(s, sim_options, model, space, cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1,
-                      videoOf(trial)));
+        emit(trialOf(cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1, videoOf(trial)));
       }
     }
     log.close();

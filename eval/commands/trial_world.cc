@@ -26,6 +26,24 @@ std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const 
   return out;
 }
 
+pipeline::PickOptions pickOptionsFor(const Scenario& s, const sim::SimOptions& so, const Eigen::Isometry3d& T_world_base,
+                                     unsigned seed) {
+  pipeline::PickOptions pick = s.pick;
+  if (pick.detector == "network" && pick.detection.weights.empty())
+    pick.detection.weights = sim::resolveModelPath("segmentation/refinenet_small.pt");
+  pick.planning.seed = seed;
+  pick.ik.seed = seed;
+  // The table in the base frame (the base is upright in the world).
+  const Eigen::Vector3d b = T_world_base.translation();
+  auto& table = pick.detection.table;
+  table.top_z = so.table.height - b.z();
+  table.min_x = so.table.front_x - b.x();
+  table.max_x = so.table.front_x + so.table.depth - b.x();
+  table.min_y = -0.5 * so.table.width - b.y();
+  table.max_y = 0.5 * so.table.width - b.y();
+  return pick;
+}
+
 TrialWorld makeTrialWorld(const Scenario& s, const sim::SimOptions& sim_options, const objects::ObjectInstance& o,
                           double yaw, unsigned seed) {
   sim::SimOptions so = sim_options;
@@ -41,19 +59,7 @@ TrialWorld makeTrialWorld(const Scenario& s, const sim::SimOptions& sim_options,
   w.T_base_object = T_world_base.inverse() * sim::bodyPose(*w.robot, kTargetBody);
   w.rest_z = sim::bodyPose(*w.robot, kTargetBody).translation().z();
 
-  w.pick = s.pick;
-  if (w.pick.detector == "network" && w.pick.detection.weights.empty())
-    w.pick.detection.weights = sim::resolveModelPath("segmentation/refinenet_small.pt");
-  w.pick.planning.seed = seed;
-  w.pick.ik.seed = seed;
-  // The table in the base frame (the base is upright in the world).
-  const Eigen::Vector3d b = T_world_base.translation();
-  auto& table = w.pick.detection.table;
-  table.top_z = so.table.height - b.z();
-  table.min_x = so.table.front_x - b.x();
-  table.max_x = so.table.front_x + so.table.depth - b.x();
-  table.min_y = -0.5 * so.table.width - b.y();
-  table.max_y = 0.5 * so.table.width - b.y();
+  w.pick = pickOptionsFor(s, so, T_world_base, seed);
   return w;
 }
 

@@ -32,6 +32,13 @@ std::string shapeSpacePath(const Scenario& scenario);
 // `scenario_path` when none is left.
 std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& scenario, const std::string& scenario_path);
 
+// The scenario's pick options for a robot whose base stands at T_world_base in the world the
+// sim options describe: the table in the base frame, the planner's and IK's seeds, the
+// network's weights file. The same for the simulation and for the real robot (whose world the
+// scenario's sim options must then describe).
+pipeline::PickOptions pickOptionsFor(const Scenario& scenario, const sim::SimOptions& sim_options,
+                                     const Eigen::Isometry3d& T_world_base, unsigned seed);
+
 // The world of `instance` at the scenario's (x, y) and yaw_offset + yaw, after settle_time.
 TrialWorld makeTrialWorld(const Scenario& scenario, const sim::SimOptions& sim_options,
                           const objects::ObjectInstance& instance, double yaw, unsigned seed);

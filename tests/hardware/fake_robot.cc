@@ -32,6 +32,8 @@
 #include <memory>
 #include <thread>
 
+#include <mujoco/mujoco.h>
+
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/hardware/ros_robot_options.h"
 #include "dualpick/robot/joint_trajectory.h"
@@ -170,7 +172,7 @@ int main(int argc, char** argv) {
       sim_options_file.empty() ? dualpick::sim::SimOptions{} : dualpick::sim::loadSimOptions(sim_options_file);
   sim_options.urdf = options.urdf;
   const bool physics = !object.empty();
-  std::unique_ptr<dualpick::sim::MujocoRobot> sim_owner;
+  std::unique_ptr<dualpick::sim::MujocoRobot> sim_owner, view_owner;
   if (physics) {
     const dualpick::objects::ObjectInstance o = findInstance(object);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -178,11 +180,15 @@ int main(int argc, char** argv) {
     T.translation() = Eigen::Vector3d(object_x, object_y, sim_options.table.height - dualpick::sim::lowestCollisionPoint(o));
     const dualpick::sim::ObjectMjcf mjcf = dualpick::sim::objectMjcf(o, kObjectBody, T);
     sim_owner = std::make_unique<dualpick::sim::MujocoRobot>(sim_options, mjcf.body, mjcf.assets);
+    // The renderer draws a copy of the simulated state, so the stepping (and the joint states)
+    // never wait for a frame.
+    view_owner = std::make_unique<dualpick::sim::MujocoRobot>(sim_options, mjcf.body, mjcf.assets);
     sim_owner->step(static_cast<int>(std::lround(0.3 / sim_owner->model()->opt.timestep)));  // settle
   } else {
     sim_owner = std::make_unique<dualpick::sim::MujocoRobot>(sim_options);
   }
   dualpick::sim::MujocoRobot& sim = *sim_owner;
+
   std::mutex sim_mutex;  // physics: the stepping and the renderer share the simulation
   const double rest_z = physics ? dualpick::sim::bodyPose(sim, kObjectBody).translation().z() : 0.0;
   double highest_z = rest_z;
@@ -240,8 +246,13 @@ int main(int argc, char** argv) {
         }
         dualpick::robot::FrameResult result;
         if (physics) {
-          std::lock_guard<std::mutex> lock(sim_mutex);
-          result = sim.captureRgbd();
+          dualpick::sim::MujocoRobot& view = *view_owner;
+          {
+            std::lock_guard<std::mutex> lock(sim_mutex);
+            mju_copy(view.mutableData()->qpos, sim.data()->qpos, sim.model()->nq);
+          }
+          mj_kinematics(view.model(), view.mutableData());
+          result = view.captureRgbd();
         } else {
           Eigen::VectorXd q;
           {
