@@ -9,6 +9,12 @@ namespace dualpick::objects {
 namespace {
 
 constexpr double kBlend = 0.008;  // m: fillet between parts
+// rad: the HERI's palm normal on the top handle, from straight down towards the robot. The HERI
+// holds a bar between its finger row and its thumb, 6-9 cm under the bar centre with the palm
+// down: more than the handle's 4.5-7.5 cm above the can, so sliding in, the thumb swept the
+// can's top and tipped it (0/18 ground-truth grasps held). Pitched down this much the thumb
+// sits behind the bar and clears the top (4/18; 0.75 rad: 0/18, 1.1 rad: out of reach).
+constexpr double kTopHandleTilt = 0.9;
 
 }  // namespace
 
@@ -79,12 +85,14 @@ ObjectInstance generateWateringCan(const GenerateOptions& options, Split split, 
   detail::finishInstance(o, parts, p.at("density"), p.at("wall"), options.mesh_cell);
 
   // Placed with the spout to the robot's left (object x = world +y), the left hand (HERI) takes
-  // the top handle between its fingers (above) and thumb (below), fingers away from the robot;
+  // the top handle between its fingers (above) and thumb (below), fingers away from the robot
+  // and pitched down by kTopHandleTilt;
   // the right hand (SVH) the rear
   // handle from outside the loop (palm towards the body), fingers away from the robot and
   // through the loop, the forearm coming from behind: the natural reach of the right arm.
   const Eigen::Vector3d top_centre = 0.5 * (top[1] + top[2]);
-  o.left = detail::barGrasp("top_handle", false, top_centre, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ(), rt);
+  o.left = detail::barGrasp("top_handle", false, top_centre, Eigen::Vector3d::UnitX(),
+                            Eigen::Vector3d(0.0, std::sin(kTopHandleTilt), -std::cos(kTopHandleTilt)), rt);
   const Eigen::Vector3d rear_centre = 0.5 * (rear[1] + rear[2]);
   o.right = detail::barGrasp("rear_handle", true, rear_centre, (rear[1] - rear[2]).normalized(),
                              Eigen::Vector3d::UnitX(), rr);

@@ -52,8 +52,10 @@ Eigen::VectorXd armVelocityLimits(const kinematics::RobotModel& model) {
   return v;
 }
 
-Eigen::Isometry3d raised(Eigen::Isometry3d T, double dz) {
+// Moved by dz up and dx forward (the root frame: x forward, z up).
+Eigen::Isometry3d raised(Eigen::Isometry3d T, double dz, double dx = 0.0) {
   T.translation().z() += dz;
+  T.translation().x() += dx;
   return T;
 }
 
@@ -100,6 +102,20 @@ class FreeIk {
       q = out.q;
     }
     return "";
+  }
+
+  // Both hands raised by `height` from left/right: straight up, else also drawn back towards the
+  // body (a lift far out at the edge of the reach, as the watering cans' top handle at x 0.95,
+  // often has no configuration straight above). Same translation for both: the closure holds.
+  std::string lift(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, double height,
+                   const Eigen::VectorXd& seed_q, kinematics::IkResult& out) {
+    std::string first;
+    for (const double back : {0.0, 0.05, 0.10}) {
+      const std::string failure = (*this)(raised(left, height, -back), raised(right, height, -back), seed_q, "lift", out);
+      if (failure.empty()) return "";
+      if (first.empty()) first = failure;
+    }
+    return first;
   }
 
  private:
@@ -274,14 +290,14 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
   up.model = &model;
   up.joints = armJoints();
   // From where the hands are now (they stopped on the object, not at the planned grasp): both
-  // raised by lift_height, so the closure holds exactly between start and goal.
+  // raised by lift_height (FreeIk::lift), so the closure holds exactly between start and goal.
   const Eigen::VectorXd q_held = fullConfiguration(model, robot.jointState());
   const auto held_poses = kinematics::linkPoses(model, q_held);
   kinematics::IkResult lift_held;
   const std::string lift_failure =
-      solveFree(raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))], o.lift_height),
-                raised(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height),
-                q_held, "lift", lift_held);
+      solveFree.lift(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))],
+                     held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height,
+                     q_held, lift_held);
   if (!trial.record(Stage::kLift, t, lift_failure.empty(), "ik: " + lift_failure)) return;
   r.stages.pop_back();
   r.q_lift = armsOf(model, lift_held.q);
@@ -442,7 +458,7 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const shap
   out.failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
   if (out.failure.empty()) out.failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
   if (out.failure.empty())
-    out.failure = solveFree(raised(g.left_grasp, o.lift_height), raised(g.right_grasp, o.lift_height), grasp.q, "lift", lift);
+    out.failure = solveFree.lift(g.left_grasp, g.right_grasp, o.lift_height, grasp.q, lift);
   if (!out.failure.empty()) return out;
   out.q_pregrasp = armsOf(model, pre.q);
   out.q_grasp = armsOf(model, grasp.q);

@@ -31,7 +31,8 @@ struct CellOutcome {
 
 CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kinematics::RobotModel& model,
                         const shape::ShapeSpaceModel* space, const objects::ObjectInstance& o, double yaw,
-                        unsigned seed, const std::string& video_path, bool from_grasp) {
+                        unsigned seed, const std::string& video_path, bool from_grasp,
+                        const std::string& close_up) {
   const auto wall = std::chrono::steady_clock::now();
   TrialWorld w = makeTrialWorld(s, so, o, yaw, seed);
   sim::MujocoRobot& robot = *w.robot;
@@ -86,8 +87,15 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
   std::unique_ptr<TrialVideo> video;
   std::function<void(pipeline::Stage)> on_stage;
   if (!video_path.empty()) {
-    video = std::make_unique<TrialVideo>(robot, video_path, (robot.T_world_base() * w.T_base_object).translation() +
-                                                                Eigen::Vector3d(0, 0, 0.1));
+    if (close_up.empty()) {
+      video = std::make_unique<TrialVideo>(robot, video_path, (robot.T_world_base() * w.T_base_object).translation() +
+                                                                  Eigen::Vector3d(0, 0, 0.1));
+    } else {  // 0.45 m from that hand's grasp, from its own side
+      const bool right = close_up == "right";
+      const Eigen::Isometry3d& g = right ? grasps.right_grasp : grasps.left_grasp;
+      video = std::make_unique<TrialVideo>(robot, video_path, robot.T_world_base() * g.translation(), 0.45,
+                                           right ? 90.0 : -90.0);
+    }
     on_stage = [&video](pipeline::Stage stage) { video->setLabel(pipeline::toString(stage)); };
   }
   pipeline::executeGrasp(robot, model, w.pick, r, on_stage);
@@ -108,6 +116,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
     int cells = 0;
     std::string videos;
     bool from_grasp = false;
+    std::string close_up;
   };
   auto a = std::make_shared<Args>();
   app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
@@ -116,6 +125,8 @@ Runner setupBenchGraspExecution(CLI::App& app) {
   app.add_option("--cells", a->cells, "Only the first N cells (instance x yaw)")->check(CLI::PositiveNumber);
   app.add_option("--videos", a->videos, "Write DIR/<instance>_<cell>_<grasps>.mp4 per cell (and the Kinect frame of transferred cells as _kinect.png)");
   app.add_flag("--from-grasp", a->from_grasp, "Start with the hands at the grasps (no approach; diagnostics)");
+  app.add_option("--close-up", a->close_up, "left | right: the videos look at that hand from 0.45 m")
+      ->check(CLI::IsMember({"left", "right"}));
   return [a]() {
     const Scenario s = loadScenario(a->scenario);
     const sim::SimOptions so = simOptionsFrom(s.sim_options);
@@ -137,7 +148,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
             video = a->videos + "/" + o.name + "_" + std::to_string(cell) + "_" + kind + ".mp4";
           }
           const CellOutcome c =
-              executeCell(s, so, model, std::string(kind) == "true" ? nullptr : &space, o, yaw, seed, video, a->from_grasp);
+              executeCell(s, so, model, std::string(kind) == "true" ? nullptr : &space, o, yaw, seed, video, a->from_grasp, a->close_up);
           successes[kind] += c.success ? 1 : 0;
           spdlog::info("{} yaw {:+.2f} {:>11} grasps: {} lift {:.3f} m, {:.1f} s simulated in {:.1f} s{}{}", o.name, yaw,
                        kind, c.success ? "success" : "failed at " + c.stage, c.lift, c.sim_s, c.wall_s,

@@ -48,6 +48,18 @@ struct TrialOutput {
   bool success = false;
 };
 
+// What identifies a trial: the first fields of its record.
+nlohmann::json trialHeader(const Scenario& s, const Cell& cell, int trial, int attempt, unsigned seed) {
+  return {{"trial", trial},
+          {"seed", seed},
+          {"scenario", s.name},
+          {"instance", cell.instance->name},
+          {"category", s.category},
+          {"yaw", s.yaws[static_cast<std::size_t>(cell.orientation)]},
+          {"orientation", cell.orientation},
+          {"attempt", attempt}};
+}
+
 nlohmann::json stagesJson(const pipeline::PickResult& r) {
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& st : r.stages)
@@ -78,14 +90,8 @@ TrialOutput runRobotTrial(const Scenario& s, robot::RobotInterface& robot, const
   const pipeline::PickResult r = pipeline::runPick(robot, models, request, pickOptionsFor(s, world, T_world_base, seed));
   TrialOutput out;
   out.success = r.completed;
-  out.record = {{"trial", trial},
-                {"seed", seed},
-                {"scenario", s.name},
-                {"instance", o.name},
-                {"category", s.category},
-                {"yaw", yaw},
-                {"orientation", cell.orientation},
-                {"attempt", attempt},
+  out.record = trialHeader(s, cell, trial, attempt, seed);
+  out.record.update(nlohmann::json{
                 {"success", out.success},
                 {"functional_success", false},
                 {"failed_stage", r.failed_stage ? pipeline::toString(*r.failed_stage) : ""},
@@ -95,7 +101,7 @@ TrialOutput runRobotTrial(const Scenario& s, robot::RobotInterface& robot, const
                 {"lift_height_m", 0.0},
                 {"judged_by", "robot"},
                 {"sim_time_s", robot.now() - start},
-                {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
+                {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
   return out;
 }
 
@@ -146,14 +152,8 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
     failed = "hold";
     reason = "hold: " + check.reason;
   }
-  out.record = {{"trial", trial},
-                {"seed", seed},
-                {"scenario", s.name},
-                {"instance", o.name},
-                {"category", s.category},
-                {"yaw", yaw},
-                {"orientation", cell.orientation},
-                {"attempt", attempt},
+  out.record = trialHeader(s, cell, trial, attempt, seed);
+  out.record.update(nlohmann::json{
                 {"success", out.success},
                 {"functional_success", r.completed && check.functional_success},
                 {"failed_stage", failed},
@@ -166,7 +166,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"regions_touched", check.regions_touched},
                 {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
-                {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
+                {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
   return out;
 }
 

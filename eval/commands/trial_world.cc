@@ -68,11 +68,12 @@ constexpr int kVideoWidth = 640, kVideoHeight = 480;
 constexpr double kVideoFps = 30.0;
 }  // namespace
 
-TrialVideo::TrialVideo(sim::MujocoRobot& robot, const std::string& path, const Eigen::Vector3d& lookat)
+TrialVideo::TrialVideo(sim::MujocoRobot& robot, const std::string& path, const Eigen::Vector3d& lookat, double distance,
+                       double azimuth)
     : robot_(robot), recorder_(std::make_unique<sim::VideoRecorder>(path, kVideoWidth, kVideoHeight, kVideoFps)) {
   view_.lookat = lookat;
-  view_.distance = 1.6;
-  view_.azimuth = 150.0;
+  view_.distance = distance;
+  view_.azimuth = azimuth;
   view_.elevation = -25.0;
   robot_.setObserver(1.0 / kVideoFps, [this](const mjModel*, const mjData*) {
     recorder_->addFrame(robot_.renderView(kVideoWidth, kVideoHeight, view_));

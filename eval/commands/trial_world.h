@@ -45,9 +45,11 @@ TrialWorld makeTrialWorld(const Scenario& scenario, const sim::SimOptions& sim_o
 
 // An mp4 of a trial from a scene camera beside the table, 30 fps of simulated time, each frame
 // labelled (the running stage). Detaches from the robot when destroyed; finish() writes it.
+// The camera looks at lookat_world from `distance` (m) at `azimuth` (deg, MuJoCo's free camera).
 class TrialVideo {
  public:
-  TrialVideo(sim::MujocoRobot& robot, const std::string& path, const Eigen::Vector3d& lookat_world);
+  TrialVideo(sim::MujocoRobot& robot, const std::string& path, const Eigen::Vector3d& lookat_world,
+             double distance = 1.6, double azimuth = 150.0);
   ~TrialVideo();
   TrialVideo(const TrialVideo&) = delete;
   TrialVideo& operator=(const TrialVideo&) = delete;
