@@ -96,6 +96,9 @@ add_test(NAME cli_merge_regress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/mer
 set_tests_properties(cli_merge_regress PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 add_test(NAME cli_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_run PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 300)
+add_test(NAME cli_regress_baseline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_baseline_test.sh
+                                           $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_regress_baseline PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 600)
 # perception
 dualpick_test(labels_test core/perception/labels_test.cc dualpick::perception)
 dualpick_test(dominant_object_test core/perception/dominant_object_test.cc dualpick::perception)

@@ -6,11 +6,16 @@
 // to DIR/trials.jsonl as it finishes.
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <set>
+#include <thread>
 
 #include "commands/commands.h"
 #include "commands/common.h"
@@ -41,6 +46,34 @@ unsigned trialSeed(unsigned seed, int trial) {
   unsigned out = 0;
   seq.generate(&out, &out + 1);
   return out;
+}
+
+// Runs work(item) for every item on `jobs` threads (jobs = 1: in this thread, in order). The
+// first exception a worker throws stops the others from taking new items and is rethrown here.
+void runParallel(const std::vector<int>& items, int jobs, const std::function<void(int)>& work) {
+  if (jobs <= 1) {
+    for (const int item : items) work(item);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  std::vector<std::thread> workers;
+  for (int j = 0; j < jobs; ++j)
+    workers.emplace_back([&] {
+      for (std::size_t k = next++; k < items.size() && !failed; k = next++) {
+        try {
+          work(items[k]);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          failed = true;
+        }
+      }
+    });
+  for (auto& w : workers) w.join();
+  if (error) std::rethrow_exception(error);
 }
 
 struct TrialOutput {
@@ -178,6 +211,7 @@ Runner setupRun(CLI::App& app) {
     int trials = 0;
     long long seed = -1;
     bool resume = false, video = false;
+    int jobs = 1;
   };
   auto a = std::make_shared<Args>();
   app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
@@ -188,6 +222,7 @@ Runner setupRun(CLI::App& app) {
   app.add_option("--shard", a->shard, "I/N: run the I-th of N interleaved parts (0-based; merge with dualpick merge)");
   app.add_flag("--resume", a->resume, "Continue DIR/trials.jsonl: skip the trials it holds");
   app.add_flag("--video", a->video, "An mp4 per trial (DIR/videos/trial_K.mp4, scene camera, 30 fps)");
+  app.add_option("--jobs", a->jobs, "Trials run at once (threads; the sim backend only)")->check(CLI::PositiveNumber);
   app.add_option("--backend", a->backend, "Robot backend: sim builds each trial's world; ros runs on the robot there")
       ->check(CLI::IsMember(robotBackendNames()));
   app.add_option("--ros-config", a->ros_config, "ROS backend options YAML (hardware/config/centauro_ros.yaml)")
@@ -202,6 +237,7 @@ Runner setupRun(CLI::App& app) {
       if (s.oracle_grasps)
         throw std::runtime_error("scenario '" + a->scenario + "': 'oracle_grasps' needs the true pose; not with --backend " + a->backend);
       if (a->video) throw std::runtime_error("--video: the '" + a->backend + "' backend renders no scene views");
+      if (a->jobs > 1) throw std::runtime_error("--jobs " + std::to_string(a->jobs) + ": the '" + a->backend + "' backend is one robot");
     }
     if (a->seed >= 0) s.seed = static_cast<unsigned>(a->seed);
     const Shard shard = parseShard(a->shard);
@@ -235,7 +271,9 @@ Runner setupRun(CLI::App& app) {
     log.open(out + "/trials.jsonl", a->resume);
     const std::set<int> done = log.done();
     int ran = 0, successes = 0;
+    std::mutex emit_mutex;  // the log and the counters, from the --jobs workers
     auto emit = [&](const TrialOutput& t) {
+      const std::lock_guard<std::mutex> lock(emit_mutex);
       log.append(trialFromJson(t.record, "trial " + std::to_string(t.record["trial"].get<int>())));
       ++ran;
       successes += t.success ? 1 : 0;
@@ -244,31 +282,37 @@ Runner setupRun(CLI::App& app) {
                    t.record["attempt"].get<int>(), t.success ? "success" : "failed at ",
                    t.success ? "" : t.record["reason"].get<std::string>());
     };
-    // Shards split the cells (attempts: a cell's attempts depend on each other) or the trials.
+    // The work items: cells under the attempts protocol (a cell's attempts depend on each other,
+    // so they stay in one item and one shard), trials under the trials protocol.
+    std::vector<int> items;
+    std::function<void(int)> runItem;
     if (s.protocol == "attempts") {
       const std::size_t n = a->trials > 0 ? std::min<std::size_t>(static_cast<std::size_t>(a->trials), cells.size()) : cells.size();
-      for (std::size_t c = 0; c < n; ++c) {
-        if (!inShard(static_cast<int>(c), shard)) continue;
+      for (std::size_t c = 0; c < n; ++c)
+        if (inShard(static_cast<int>(c), shard)) items.push_back(static_cast<int>(c));
+      runItem = [&](int c) {
         bool succeeded = false;
         for (int attempt = 1; attempt <= s.max_attempts && !succeeded; ++attempt) {
-          const int trial = static_cast<int>(c) * s.max_attempts + attempt - 1;
+          const int trial = c * s.max_attempts + attempt - 1;
           if (done.count(trial)) {
             for (const auto& r : log.existing())
               if (r.trial == trial) succeeded = r.success;
             continue;
           }
-          const TrialOutput t = trialOf(cells[c], trial, attempt, videoOf(trial));
+          const TrialOutput t = trialOf(cells[static_cast<std::size_t>(c)], trial, attempt, videoOf(trial));
           emit(t);
           succeeded = t.success;
         }
-      }
+      };
     } else {
       const int n = a->trials > 0 ? std::min(a->trials, s.trials) : s.trials;
-      for (int trial = 0; trial < n; ++trial) {
-        if (!inShard(trial, shard) || done.count(trial)) continue;
-        emit(trialOf(cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1, videoOf(trial)));
-      }
+      for (int trial = 0; trial < n; ++trial)
+        if (inShard(trial, shard) && !done.count(trial)) items.push_back(trial);
+      runItem = [&](int trial) { emit(trialOf(cells[static_cast<std::size_t>(trial) % cells.size()], trial, 1, videoOf(trial))); };
     }
+    // Each trial builds its own world (its own mjData and GL context) and takes its seeds from
+    // the trial index, so the workers' order changes nothing but the lines' order in the log.
+    runParallel(items, a->jobs, runItem);
     log.close();
     writeBatchResults(out, readBatch(out), false);
     spdlog::info("{}: {} trials run, {} succeeded; wrote {}/trials.jsonl, summary.json, report.md", s.name, ran,

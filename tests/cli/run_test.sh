@@ -32,6 +32,12 @@ lines=$(wc -l <"$tmp/a/trials.jsonl")
 strip() { sed -E 's/"(time_s|wall_s|pipeline|segmentation|pose|grasp|trajectory)":[-0-9.e+]+/"\1":0/g' "$1"; }
 [ "$(strip "$tmp/a/trials.jsonl")" = "$(strip "$tmp/b/trials.jsonl")" ] || fail "two runs with the same seed differ"
 grep -q '"failed_stage"' "$tmp/a/trials.jsonl" || fail "no failed_stage field"
+# --jobs 2: the same trials as one job (only the lines' order may differ).
+sed 's/^yaws: \[0.0\]/yaws: [0.0, 0.25]/; s/^max_attempts: 2/max_attempts: 1/' "$tmp/one.yaml" >"$tmp/two.yaml"
+"$bin" run "$tmp/two.yaml" --out "$tmp/j1" >"$tmp/j1.log" 2>&1 || fail "run (1 job) exited non-zero: $(tail -3 "$tmp/j1.log")"
+"$bin" run "$tmp/two.yaml" --jobs 2 --out "$tmp/j2" >"$tmp/j2.log" 2>&1 || fail "run --jobs 2 exited non-zero: $(tail -3 "$tmp/j2.log")"
+[ "$(wc -l <"$tmp/j2/trials.jsonl")" -eq 2 ] || fail "--jobs 2 did not run both cells"
+[ "$(strip "$tmp/j1/trials.jsonl" | sort)" = "$(strip "$tmp/j2/trials.jsonl" | sort)" ] || fail "--jobs 2 ran different trials"
 # --resume: nothing left to run, the file is unchanged.
 cp "$tmp/a/trials.jsonl" "$tmp/before.jsonl"
 "$bin" run "$tmp/one.yaml" --out "$tmp/a" --resume >/dev/null 2>&1 || fail "resume exited non-zero"
