@@ -76,6 +76,12 @@ void runParallel(const std::vector<int>& items, int jobs, const std::function<vo
   if (error) std::rethrow_exception(error);
 }
 
+// m:ss
+std::string clock(double seconds) {
+  const auto s = static_cast<long long>(std::lround(std::max(0.0, seconds)));
+  return std::to_string(s / 60) + ":" + (s % 60 < 10 ? "0" : "") + std::to_string(s % 60);
+}
+
 struct TrialOutput {
   nlohmann::json record;
   bool success = false;
@@ -312,7 +318,24 @@ Runner setupRun(CLI::App& app) {
     }
     // Each trial builds its own world (its own mjData and GL context) and takes its seeds from
     // the trial index, so the workers' order changes nothing but the lines' order in the log.
-    runParallel(items, a->jobs, runItem);
+    // Progress after each item: a bar, the items done, the elapsed time and the ETA from the mean
+    // time per item so far.
+    const auto batch_start = std::chrono::steady_clock::now();
+    std::size_t items_done = 0;
+    const char* unit = s.protocol == "attempts" ? "cells" : "trials";
+    auto runAndReport = [&](int item) {
+      runItem(item);
+      const std::lock_guard<std::mutex> lock(emit_mutex);
+      ++items_done;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - batch_start).count();
+      const double eta = elapsed / static_cast<double>(items_done) * static_cast<double>(items.size() - items_done);
+      constexpr int kWidth = 20;
+      const auto filled = static_cast<int>(kWidth * items_done / items.size());
+      spdlog::info("[{}{}] {}/{} {}, {} elapsed, ETA {}", std::string(static_cast<std::size_t>(filled), '#'),
+                   std::string(static_cast<std::size_t>(kWidth - filled), '.'), items_done, items.size(), unit,
+                   clock(elapsed), clock(eta));
+    };
+    runParallel(items, a->jobs, runAndReport);
     log.close();
     writeBatchResults(out, readBatch(out), false);
     spdlog::info("{}: {} trials run, {} succeeded; wrote {}/trials.jsonl, summary.json, report.md", s.name, ran,
