@@ -78,6 +78,8 @@ struct Args {
   double yaw_noise = 0.2;
   unsigned seed = 1;
   int folds = 0;  // 0: all leave-two-out folds
+  int train_count = objects::GenerateOptions{}.train_count;
+  double variance_fraction = shape::ShapeSpaceOptions{}.variance_fraction;
   bool test_only = false;
   bool baseline = true;
 };
@@ -191,10 +193,15 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--seed", a->seed, "Seed of the yaw noise and the Kinect noise");
   app.add_option("--folds", a->folds, "Cross-validation folds to run (0: all)")->check(CLI::NonNegativeNumber);
   app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
+  app.add_option("--train-count", a->train_count, "Training instances of the family (as train shape-space)")
+      ->check(CLI::Range(3, 1000));
+  app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")
+      ->check(CLI::Range(0.5, 1.0));
   app.add_flag("--test-only", a->test_only, "Only the test split (no cross-validation)");
   return [a]() {
     const auto& category = objects::category(a->category);
-    const objects::GenerateOptions gen;
+    objects::GenerateOptions gen;
+    gen.train_count = a->train_count;
     const auto train = objects::generateSplit(category, gen, objects::Split::kTrain);
     const auto test = objects::generateSplit(category, gen, objects::Split::kTest);
     auto fullClouds = [](const std::vector<objects::ObjectInstance>& list) {
@@ -213,7 +220,9 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
     auto run = [&](const std::vector<size_t>& train_idx, const std::vector<objects::ObjectInstance>& held,
                    const std::vector<Eigen::MatrixXd>& held_clouds, const std::vector<size_t>& held_idx,
                    const std::string& prefix) {
-      const shape::TrainResult tr = shape::trainShapeSpace(a->category, trainingSet(train, train_clouds, train_idx));
+      shape::ShapeSpaceOptions options;
+      options.variance_fraction = a->variance_fraction;
+      const shape::TrainResult tr = shape::trainShapeSpace(a->category, trainingSet(train, train_clouds, train_idx), options);
       if (!tr.ok()) throw std::runtime_error("bench grasp-transfer: training failed: " + tr.reason);
       training.push_back({{"held_out", nlohmann::json::array()}, {"seconds", tr.seconds},
                           {"latent_dimension", tr.model.latentDimension()}});

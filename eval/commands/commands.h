@@ -24,6 +24,7 @@ Runner setupModel(CLI::App& app);
 Runner setupObjects(CLI::App& app);
 Runner setupTrain(CLI::App& app);
 Runner setupRun(CLI::App& app);
+Runner setupVideo(CLI::App& app);
 Runner setupMerge(CLI::App& app);
 Runner setupRegress(CLI::App& app);
 Runner setupPerception(CLI::App& app);
@@ -32,6 +33,7 @@ Runner setupPerception(CLI::App& app);
 inline const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"run", "Run a scenario's pick trials (scenarios/*.yaml); write DIR/trials.jsonl", &setupRun},
+      {"video", "Film one trial of a scenario (the trial of dualpick run's numbering) to an mp4", &setupVideo},
       {"demo", "Load the robot, render a Kinect frame, run a dual-arm motion; write PNGs, an mp4 and JSON",
        &setupDemo},
       {"bench", "Benchmarks (sim)", &setupBench},

@@ -209,6 +209,42 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   return out;
 }
 
+// What every trial of a scenario shares: the scenario, its world, the robot and shape-space
+// models, the instances and the cells (instance x yaw) in trial order.
+struct LoadedScenario {
+  Scenario s;
+  sim::SimOptions sim_options;
+  kinematics::RobotModel model;
+  shape::ShapeSpaceModel space;
+  std::vector<objects::ObjectInstance> instances;
+  std::vector<Cell> cells;  // points into instances: the struct is not copied
+
+  LoadedScenario(const std::string& path, long long seed_override)
+      : s(loadScenario(path)),
+        sim_options(simOptionsFrom(s.sim_options)),
+        model(kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(sim_options.urdf))),
+        space(shape::loadShapeSpace(shapeSpacePath(s))),
+        instances(scenarioInstances(s, path)) {
+    if (seed_override >= 0) s.seed = static_cast<unsigned>(seed_override);
+    for (const auto& o : instances)
+      for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
+  }
+  LoadedScenario(const LoadedScenario&) = delete;
+  LoadedScenario& operator=(const LoadedScenario&) = delete;
+
+  // Trial k's cell and attempt (the numbering of dualpick run: under the attempts protocol cell
+  // c's attempts are trials c * max_attempts ...).
+  std::pair<const Cell*, int> trial(int k, const std::string& path) const {
+    const int count = s.protocol == "attempts" ? static_cast<int>(cells.size()) * s.max_attempts : s.trials;
+    if (k < 0 || k >= count)
+      throw std::runtime_error("--trial " + std::to_string(k) + ": scenario '" + path + "' has trials 0.." +
+                               std::to_string(count - 1));
+    if (s.protocol == "attempts")
+      return {&cells[static_cast<std::size_t>(k / s.max_attempts)], k % s.max_attempts + 1};
+    return {&cells[static_cast<std::size_t>(k) % cells.size()], 1};
+  }
+};
+
 }  // namespace
 
 Runner setupRun(CLI::App& app) {
@@ -234,7 +270,8 @@ Runner setupRun(CLI::App& app) {
   app.add_option("--ros-config", a->ros_config, "ROS backend options YAML (hardware/config/centauro_ros.yaml)")
       ->check(CLI::ExistingFile);
   return [a]() {
-    Scenario s = loadScenario(a->scenario);
+    const LoadedScenario loaded(a->scenario, a->seed);
+    const Scenario& s = loaded.s;
     const bool on_robot = a->backend != "sim";
     if (on_robot) {  // nothing may come from a ground truth the robot does not have
       if (s.yaw_noise >= 0.0)
@@ -245,14 +282,12 @@ Runner setupRun(CLI::App& app) {
       if (a->video) throw std::runtime_error("--video: the '" + a->backend + "' backend renders no scene views");
       if (a->jobs > 1) throw std::runtime_error("--jobs " + std::to_string(a->jobs) + ": the '" + a->backend + "' backend is one robot");
     }
-    if (a->seed >= 0) s.seed = static_cast<unsigned>(a->seed);
     const Shard shard = parseShard(a->shard);
     const std::string out = a->out.empty() ? "results/runs/" + s.name : a->out;
     makeDirectories(out);
-    const sim::SimOptions sim_options = simOptionsFrom(s.sim_options);
-    const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(sim_options.urdf));
-    const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));
-    const std::vector<objects::ObjectInstance> instances = scenarioInstances(s, a->scenario);
+    const sim::SimOptions& sim_options = loaded.sim_options;
+    const kinematics::RobotModel& model = loaded.model;
+    const shape::ShapeSpaceModel& space = loaded.space;
     // --backend ros: one robot for the whole batch; the scenario's sim options describe its world.
     std::unique_ptr<robot::RobotInterface> real;
     Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
@@ -267,9 +302,7 @@ Runner setupRun(CLI::App& app) {
       return real ? runRobotTrial(s, *real, sim_options, T_world_base, model, space, cell, trial, attempt)
                   : runTrial(s, sim_options, model, space, cell, trial, attempt, video);
     };
-    std::vector<Cell> cells;
-    for (const auto& o : instances)
-      for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
+    const std::vector<Cell>& cells = loaded.cells;
 
     if (a->video) makeDirectories(out + "/videos");
     auto videoOf = [&](int trial) { return a->video ? out + "/videos/trial_" + std::to_string(trial) + ".mp4" : std::string(); };
@@ -340,6 +373,33 @@ Runner setupRun(CLI::App& app) {
     writeBatchResults(out, readBatch(out), false);
     spdlog::info("{}: {} trials run, {} succeeded; wrote {}/trials.jsonl, summary.json, report.md", s.name, ran,
                  successes, out);
+    return 0;
+  };
+}
+
+}  // namespace dualpick::eval
+
+namespace dualpick::eval {
+
+Runner setupVideo(CLI::App& app) {
+  struct Args {
+    std::string scenario, out;
+    int trial = 0;
+    long long seed = -1;
+  };
+  auto a = std::make_shared<Args>();
+  app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
+  app.add_option("--trial", a->trial, "The trial to film, numbered as in dualpick run's trials.jsonl")->required();
+  app.add_option("-o,--out", a->out, "mp4 to write")->required();
+  app.add_option("--seed", a->seed, "Override the scenario's seed (as dualpick run --seed)");
+  return [a]() {
+    const LoadedScenario loaded(a->scenario, a->seed);
+    const auto [cell, attempt] = loaded.trial(a->trial, a->scenario);
+    const TrialOutput t = runTrial(loaded.s, loaded.sim_options, loaded.model, loaded.space, *cell, a->trial, attempt, a->out);
+    // The line dualpick run writes to trials.jsonl for this trial.
+    std::printf("%s\n", toJson(trialFromJson(t.record, "trial " + std::to_string(a->trial))).dump().c_str());
+    spdlog::info("trial {} {}: {}; wrote {}", a->trial, cell->instance->name,
+                 t.success ? "success" : "failed at " + t.record["reason"].get<std::string>(), a->out);
     return 0;
   };
 }

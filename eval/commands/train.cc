@@ -36,6 +36,10 @@ Runner setupShapeSpace(CLI::App& app) {
   app.add_option("--seed", a->generate.seed, "The family's seed of the training instances (as objects generate)");
   app.add_option("--canonical-points", a->options.canonical_points, "Points of the down-sampled canonical cloud")
       ->check(CLI::Range(4, 100000));
+  app.add_option("--variance-fraction", a->options.variance_fraction, "Share of the variance the latent space keeps")
+      ->check(CLI::Range(0.5, 1.0));
+  app.add_option("--train-count", a->generate.train_count, "Training instances of the family to train on")
+      ->check(CLI::Range(3, 1000));
 
   return [a]() {
     const Clock::time_point start = Clock::now();

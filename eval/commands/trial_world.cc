@@ -75,6 +75,9 @@ TrialVideo::TrialVideo(sim::MujocoRobot& robot, const std::string& path, const E
   view_.distance = distance;
   view_.azimuth = azimuth;
   view_.elevation = -25.0;
+  // The scene as the trial starts: a trial that ends before the simulation moves (e.g. at IK)
+  // still gets a video.
+  recorder_->addFrame(robot_.renderView(kVideoWidth, kVideoHeight, view_));
   robot_.setObserver(1.0 / kVideoFps, [this](const mjModel*, const mjData*) {
     recorder_->addFrame(robot_.renderView(kVideoWidth, kVideoHeight, view_));
   });
@@ -84,6 +87,9 @@ TrialVideo::~TrialVideo() { robot_.setObserver(0.0, nullptr); }
 
 void TrialVideo::finish() {
   robot_.setObserver(0.0, nullptr);
+  // The end held for a second, so that the last state can be seen.
+  const std::vector<std::uint8_t> last = robot_.renderView(kVideoWidth, kVideoHeight, view_);
+  for (int k = 0; k < kVideoFps; ++k) recorder_->addFrame(last);
   recorder_->finish();
 }
 
