@@ -13,122 +13,11 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
-#include "commands/reference_problems.h"
-#include "dualpick/core/collision/collision_checker.h"
-#include "dualpick/core/kinematics/forward_kinematics.h"
-#include "dualpick/core/kinematics/inverse_kinematics.h"
-#include "dualpick/core/planning/checker_distance.h"
+#include "commands/trajopt_protocols.h"
 #include "dualpick/core/planning/planners.h"
 
 namespace dualpick::eval {
 namespace {
-
-// The problems of a protocol; they point at `obstacles` (kept alive by the caller).
-struct ProtocolSetup {
-  std::vector<planning::DualArmProblem> problems;
-  std::shared_ptr<planning::ObstacleDistance> obstacles;
-};
-
-struct Protocol {
-  const char* name;
-  const char* description;
-  ProtocolSetup (*setup)(const kinematics::RobotModel& model);
-};
-
-planning::DualArmProblem baseProblem(const kinematics::RobotModel& model, const Eigen::VectorXd& start,
-                                     const Eigen::VectorXd& goal, bool closure, planning::ObstacleDistance* obstacles) {
-  planning::DualArmProblem p;
-  p.model = &model;
-  p.joints = armJoints();
-  p.start = start;
-  p.goal = goal;
-  p.fixed_q = model.zeroConfiguration();
-  p.closure = closure;
-  p.obstacles = obstacles;
-  return p;
-}
-
-// Self-collision, plus the environment. Distances beyond the obstacle cost's safety margin do
-// not matter: a short cap lets the checker skip far pairs by their bounding spheres.
-std::shared_ptr<planning::ObstacleDistance> checker(const kinematics::RobotModel& model, const collision::Environment& env) {
-  collision::CollisionOptions co;
-  co.max_distance = 2.0 * planning::CostOptions{}.d_safe;
-  return std::make_shared<planning::CheckerDistance>(collision::CollisionChecker(model, env, co));
-}
-
-ProtocolSetup table1Setup(const kinematics::RobotModel& model) {
-  ProtocolSetup s;
-  s.obstacles = checker(model, collision::Environment{});
-  for (const bool closure : {false, true})
-    s.problems.push_back(baseProblem(model, table1Start(), table1Goal(), closure, s.obstacles.get()));
-  return s;
-}
-
-ProtocolSetup reachSetup(const kinematics::RobotModel& model) {
-  // The table of sim::SimOptions (top 0.80 m above the floor, x 0.55-1.35 m, y +-0.7 m) in the
-  // root (world) frame; the arms start below its surface.
-  collision::Environment env;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(0.95, 0.0, 0.78);
-  env.addBox("table_top", T, Eigen::Vector3d(0.80, 1.40, 0.04));
-  ProtocolSetup s;
-  s.obstacles = checker(model, env);
-  s.problems.push_back(baseProblem(model, simHome(), table1Start(), false, s.obstacles.get()));
-  return s;
-}
-
-// Both arms' joints of a full configuration, in armJoints() order.
-Eigen::VectorXd armsOf(const kinematics::RobotModel& model, const Eigen::VectorXd& q) {
-  Eigen::VectorXd a(14);
-  for (size_t i = 0; i < armJoints().size(); ++i)
-    a[static_cast<Eigen::Index>(i)] = q[model.joints()[model.jointIndex(armJoints()[i])].q_index];
-  return a;
-}
-
-ProtocolSetup barSetup(const kinematics::RobotModel& model) {
-  // A bar lies across both wrists: the hands where table1 starts them, palms turned down and
-  // fingers forward, then lifted 0.25 m keeping the relative pose and both orientations.
-  const Eigen::VectorXd q0 = model.zeroConfiguration();
-  Eigen::VectorXd q_table1 = q0;
-  for (size_t i = 0; i < armJoints().size(); ++i)
-    q_table1[model.joints()[model.jointIndex(armJoints()[i])].q_index] = table1Start()[static_cast<Eigen::Index>(i)];
-  const auto poses = kinematics::linkPoses(model, q_table1);
-  Eigen::Matrix3d palms_down;
-  palms_down.col(0) = -Eigen::Vector3d::UnitZ();  // palm normal
-  palms_down.col(2) = Eigen::Vector3d::UnitX();   // fingers
-  palms_down.col(1) = palms_down.col(2).cross(palms_down.col(0));
-  auto target = [&](const char* link, double lift) {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = palms_down;
-    T.translation() = poses[model.linkIndex(link)].translation() + Eigen::Vector3d(0, 0, lift);
-    return T;
-  };
-  constexpr double kLift = 0.25;
-  kinematics::IkOptions ik;
-  ik.limit_margin = 0.15;  // start and goal away from the limits (the joint-limit term's margin)
-  const auto start = kinematics::solveBothArms(model, target(kinematics::kLeftHandLink, 0.0),
-                                               target(kinematics::kRightHandLink, 0.0), q_table1, ik);
-  if (!start.ok()) throw std::runtime_error("bench trajopt bar: no IK for the start: " + start.reason);
-  const auto goal = kinematics::solveBothArms(model, target(kinematics::kLeftHandLink, kLift),
-                                              target(kinematics::kRightHandLink, kLift), start.q, ik);
-  if (!goal.ok()) throw std::runtime_error("bench trajopt bar: no IK for the goal: " + goal.reason);
-  ProtocolSetup s;
-  s.obstacles = checker(model, collision::Environment{});
-  auto p = baseProblem(model, armsOf(model, start.q), armsOf(model, goal.q), true, s.obstacles.get());
-  for (const char* link : {kinematics::kLeftHandLink, kinematics::kRightHandLink})
-    p.orientation.push_back({link, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ(), 0.1});
-  s.problems.push_back(p);
-  return s;
-}
-
-const std::vector<Protocol>& protocols() {
-  static const std::vector<Protocol> list = {
-      {"table1", "lift of both hands by 0.30 m in free space, with and without closure (the seed's Fig. 5)", &table1Setup},
-      {"reach", "from below the table to both hands above it (the seed's Fig. 7)", &reachSetup},
-      {"bar", "a bar on both wrists lifted 0.25 m: closure and palms kept down (the seed's Fig. 6)", &barSetup},
-  };
-  return list;
-}
 
 struct Row {
   std::string planner;
@@ -190,7 +79,7 @@ Runner setupBenchTrajopt(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   std::vector<std::string> names;
-  for (const auto& p : protocols()) names.push_back(p.name);
+  for (const auto& p : trajoptProtocols()) names.push_back(p.name);
   std::string planner_names;
   for (const auto& e : planning::planners()) planner_names += (planner_names.empty() ? "" : ",") + std::string(e.name);
   app.add_option("--protocol", a->protocol, "Protocol")->check(CLI::IsMember(names));
@@ -205,9 +94,7 @@ Runner setupBenchTrajopt(CLI::App& app) {
     if (selected.empty())
       for (const auto& e : planning::planners()) selected.push_back(&e);
     const auto model = kinematics::RobotModel::fromUrdfFile(a->urdf);
-    const Protocol* protocol = nullptr;
-    for (const auto& p : protocols())
-      if (a->protocol == p.name) protocol = &p;
+    const TrajoptProtocol* protocol = &trajoptProtocol(a->protocol);
     const ProtocolSetup setup = protocol->setup(model);
     spdlog::info("bench trajopt {}: {}; {} runs per planner, {} s limit", protocol->name, protocol->description,
                  a->runs, a->time_limit);
@@ -217,7 +104,7 @@ Runner setupBenchTrajopt(CLI::App& app) {
     // the densely measured closure deviation and the median's ratio to stomp_new's.
     std::printf("%-16s %-8s %8s %19s %10s %10s %11s %11s %9s\n", "planner", "closure", "success", "runtime s (mean±std)",
                 "median s", "p95 s", "max t_dev m", "max o_dev", "/stomp_new");
-    for (const auto& problem : setup.problems) {
+    for (const auto& [problem_name, problem] : setup.problems) {
       double reference = std::nan("");
       for (const auto* entry : selected) {
         if (!entry->handles(problem)) continue;

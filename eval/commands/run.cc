@@ -18,14 +18,17 @@
 #include <thread>
 
 #include "commands/commands.h"
+#include "commands/bar_lift.h"
 #include "commands/common.h"
 #include "commands/robot_backends.h"
 #include "commands/scenario.h"
+#include "commands/trajopt_protocols.h"
 #include "commands/trial_world.h"
 #include "run/batch.h"
 #include "run/shard.h"
 #include "run/trial_record.h"
 #include "dualpick/core/objects/categories.h"
+#include "dualpick/core/planning/planners.h"
 #include "dualpick/core/shape/shape_space.h"
 #include "dualpick/sim/mujoco_robot.h"
 #include "dualpick/sim/object_mjcf.h"
@@ -35,9 +38,12 @@
 namespace dualpick::eval {
 namespace {
 
+// What a trial works on: an instance at one of the scenario's yaws (task pick), or one problem
+// of the plan protocol (task plan; instance null, orientation -1).
 struct Cell {
   const objects::ObjectInstance* instance;
   int orientation;  // index into Scenario::yaws
+  int problem = -1;  // index into ProtocolSetup::problems
 };
 
 // The seed of trial k: a fixed mix of the scenario seed and k (same scenario and seed -> same trials).
@@ -88,13 +94,15 @@ struct TrialOutput {
 };
 
 // What identifies a trial: the first fields of its record.
-nlohmann::json trialHeader(const Scenario& s, const Cell& cell, int trial, int attempt, unsigned seed) {
+nlohmann::json trialHeader(const Scenario& s, const Cell& cell, int trial, int attempt, unsigned seed,
+                           const std::string& problem_name = "") {
+  const bool pick = cell.instance != nullptr;
   return {{"trial", trial},
           {"seed", seed},
           {"scenario", s.name},
-          {"instance", cell.instance->name},
-          {"category", s.category},
-          {"yaw", s.yaws[static_cast<std::size_t>(cell.orientation)]},
+          {"instance", pick ? cell.instance->name : problem_name},
+          {"category", pick ? s.category : "plan:" + s.plan.protocol},
+          {"yaw", pick ? s.yaws[static_cast<std::size_t>(cell.orientation)] : 0.0},
           {"orientation", cell.orientation},
           {"attempt", attempt}};
 }
@@ -141,6 +149,61 @@ TrialOutput runRobotTrial(const Scenario& s, robot::RobotInterface& robot, const
                 {"judged_by", "robot"},
                 {"sim_time_s", robot.now() - start},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
+  return out;
+}
+
+// A trial of task plan: the cell's problem solved once by the scenario's planner, seeded by the
+// trial. Success: a valid trajectory within the time limit (the seed's Table I). The planner's
+// iteration cap stays as configured, so the outcome does not depend on the machine's speed
+// unless a run reaches the time limit.
+TrialOutput runPlanTrial(const Scenario& s, const sim::SimOptions& sim_options, const ProtocolSetup& setup,
+                         const Cell& cell, int trial, int attempt, const std::string& video_path) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const unsigned seed = trialSeed(s.seed, trial);
+  const NamedProblem& np = setup.problems[static_cast<std::size_t>(cell.problem)];
+  planning::PlanningOptions common;
+  common.seed = seed;
+  planning::Termination termination;
+  termination.time_limit_s = s.plan.time_limit_s;
+  const planning::PlanResult r =
+      planning::planner(s.plan.planner).solve(np.problem, common, planning::PlannerConfig{}, termination);
+  TrialOutput out;
+  out.success = r.valid();
+  std::string failed = out.success ? "" : "trajectory";
+  std::string reason = out.success ? "" : "trajectory: " + std::string(planning::toString(r.status)) + ": " + r.reason;
+  nlohmann::json stages = {{"trajectory", {{"ok", out.success}, {"time_s", r.planning_time_s}, {"reason", reason}}}};
+  BarLiftResult bar;
+  if (s.plan.execute && r.valid()) {
+    bar = executeBarLift(sim_options, np.problem, r.trajectory, video_path);
+    out.success = bar.success;
+    failed = bar.failed_stage;
+    reason = bar.reason;
+    const bool rested = bar.failed_stage != "approach";
+    stages["approach"] = {{"ok", rested}, {"time_s", 0.0}, {"reason", rested ? "" : bar.reason}};
+    if (rested) {
+      const bool lifted = bar.failed_stage != "lift";
+      stages["lift"] = {{"ok", lifted}, {"time_s", 0.0}, {"reason", lifted ? "" : bar.reason}};
+      if (lifted) stages["hold"] = {{"ok", bar.success}, {"time_s", 0.0}, {"reason", bar.reason}};
+    }
+  }
+  out.record = trialHeader(s, cell, trial, attempt, seed, np.name);
+  out.record.update(nlohmann::json{
+      {"success", out.success},
+      {"functional_success", out.success},
+      {"failed_stage", failed},
+      {"reason", reason},
+      {"stages", stages},
+      {"times_s", {{"trajectory", r.planning_time_s}, {"pipeline", r.planning_time_s}}},
+      {"planner", s.plan.planner},
+      {"iterations", r.iterations},
+      {"max_closure_translation_m", r.max_closure_translation},
+      {"max_closure_rotation_rad", r.max_closure_rotation},
+      {"trajectory_duration_s", r.trajectory.duration()},
+      {"lift_height_m", bar.bar_lift_m},
+      {"bar_tilt_rad", bar.tilt_rad},
+      {"sim_time_s", bar.sim_time_s},
+      {"judged_by", s.plan.execute ? "simulation" : "planner"},
+      {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
   return out;
 }
 
@@ -216,19 +279,30 @@ struct LoadedScenario {
   sim::SimOptions sim_options;
   kinematics::RobotModel model;
   shape::ShapeSpaceModel space;
-  std::vector<objects::ObjectInstance> instances;
+  std::vector<objects::ObjectInstance> instances;  // task pick
+  ProtocolSetup plan;                              // task plan
   std::vector<Cell> cells;  // points into instances: the struct is not copied
 
   LoadedScenario(const std::string& path, long long seed_override)
       : s(loadScenario(path)),
         sim_options(simOptionsFrom(s.sim_options)),
         model(kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(sim_options.urdf))),
-        space(shape::loadShapeSpace(shapeSpacePath(s))),
-        instances(scenarioInstances(s, path)) {
+        space(pick() ? shape::loadShapeSpace(shapeSpacePath(s)) : shape::ShapeSpaceModel{}),
+        instances(pick() ? scenarioInstances(s, path) : std::vector<objects::ObjectInstance>{}) {
     if (seed_override >= 0) s.seed = static_cast<unsigned>(seed_override);
     for (const auto& o : instances)
       for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
+    if (!pick()) {
+      plan = trajoptProtocol(s.plan.protocol).setup(model);
+      for (std::size_t k = 0; k < plan.problems.size(); ++k) {
+        if (!planning::planner(s.plan.planner).handles(plan.problems[k].problem))
+          throw std::runtime_error("scenario '" + path + "': plan.planner '" + s.plan.planner + "' does not handle " +
+                                   s.plan.protocol + "'s problem '" + plan.problems[k].name + "'");
+        cells.push_back({nullptr, -1, static_cast<int>(k)});
+      }
+    }
   }
+  bool pick() const { return s.task == "pick"; }
   LoadedScenario(const LoadedScenario&) = delete;
   LoadedScenario& operator=(const LoadedScenario&) = delete;
 
@@ -298,7 +372,12 @@ Runner setupRun(CLI::App& app) {
       backend.ros_config = a->ros_config;
       real = makeRobot(backend);
     }
+    if (!loaded.pick() && on_robot)
+      throw std::runtime_error("scenario '" + a->scenario + "': task plan runs on no robot: not with --backend " + a->backend);
+    if (!loaded.pick() && !s.plan.execute && a->video)
+      throw std::runtime_error("scenario '" + a->scenario + "': --video: task plan without plan.execute has no scene to film");
     auto trialOf = [&](const Cell& cell, int trial, int attempt, const std::string& video) {
+      if (!loaded.pick()) return runPlanTrial(s, sim_options, loaded.plan, cell, trial, attempt, video);
       return real ? runRobotTrial(s, *real, sim_options, T_world_base, model, space, cell, trial, attempt)
                   : runTrial(s, sim_options, model, space, cell, trial, attempt, video);
     };
@@ -394,8 +473,12 @@ Runner setupVideo(CLI::App& app) {
   app.add_option("--seed", a->seed, "Override the scenario's seed (as dualpick run --seed)");
   return [a]() {
     const LoadedScenario loaded(a->scenario, a->seed);
+    if (!loaded.pick() && !loaded.s.plan.execute)
+      throw std::runtime_error("scenario '" + a->scenario + "': task plan without plan.execute has no scene to film");
     const auto [cell, attempt] = loaded.trial(a->trial, a->scenario);
-    const TrialOutput t = runTrial(loaded.s, loaded.sim_options, loaded.model, loaded.space, *cell, a->trial, attempt, a->out);
+    const TrialOutput t =
+        loaded.pick() ? runTrial(loaded.s, loaded.sim_options, loaded.model, loaded.space, *cell, a->trial, attempt, a->out)
+                      : runPlanTrial(loaded.s, loaded.sim_options, loaded.plan, *cell, a->trial, attempt, a->out);
     // The line dualpick run writes to trials.jsonl for this trial.
     std::printf("%s\n", toJson(trialFromJson(t.record, "trial " + std::to_string(a->trial))).dump().c_str());
     spdlog::info("trial {} {}: {}; wrote {}", a->trial, cell->instance->name,

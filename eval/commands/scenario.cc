@@ -7,6 +7,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "commands/trajopt_protocols.h"
+#include "dualpick/core/planning/planners.h"
+
 namespace dualpick::eval {
 namespace {
 
@@ -50,7 +53,8 @@ Scenario loadScenario(const std::string& path) {
   Scenario s;
   s.name = std::filesystem::path(path).stem().string();
   r.checkKeys(root, "", {"name", "category", "split", "instances", "shape_space", "sim_options", "x", "y", "yaw_offset",
-                         "yaws", "yaw_noise", "settle_time", "oracle_grasps", "protocol", "max_attempts", "trials", "seed", "pick"});
+                         "yaws", "yaw_noise", "settle_time", "oracle_grasps", "protocol", "max_attempts", "trials", "seed", "pick",
+                         "task", "plan"});
   r.get(root, "name", "", s.name);
   r.get(root, "category", "", s.category);
   r.get(root, "split", "", s.split);
@@ -72,6 +76,32 @@ Scenario loadScenario(const std::string& path) {
   r.get(root, "max_attempts", "", s.max_attempts);
   r.get(root, "trials", "", s.trials);
   r.get(root, "seed", "", s.seed);
+  r.get(root, "task", "", s.task);
+  if (s.task != "pick" && s.task != "plan") r.fail("task", "must be 'pick' or 'plan', is '" + s.task + "'");
+  if (const YAML::Node p = root["plan"]) {
+    if (s.task != "plan") r.fail("plan", "needs task: plan");
+    r.checkKeys(p, "plan", {"protocol", "planner", "time_limit_s", "execute"});
+    r.get(p, "protocol", "plan", s.plan.protocol);
+    r.get(p, "planner", "plan", s.plan.planner);
+    r.get(p, "time_limit_s", "plan", s.plan.time_limit_s);
+    r.get(p, "execute", "plan", s.plan.execute);
+  }
+  if (s.task == "plan") {
+    try {
+      (void)trajoptProtocol(s.plan.protocol);
+    } catch (const std::invalid_argument& e) {
+      r.fail("plan.protocol", e.what());
+    }
+    try {
+      (void)planning::planner(s.plan.planner);
+    } catch (const std::invalid_argument& e) {
+      r.fail("plan.planner", e.what());
+    }
+    if (!(s.plan.time_limit_s > 0.0)) r.fail("plan.time_limit_s", "must be positive");
+    if (s.plan.execute && s.plan.protocol != "bar")
+      r.fail("plan.execute", "only the protocol 'bar' has something to execute (the bar on the wrists), not '" +
+                                 s.plan.protocol + "'");
+  }
   if (const YAML::Node p = root["pick"]) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",

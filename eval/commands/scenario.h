@@ -10,8 +10,23 @@
 
 namespace dualpick::eval {
 
+// Task "plan": one problem of a trajopt protocol per trial, solved by a registered planner.
+struct PlanTaskOptions {
+  std::string protocol = "table1";   // commands/trajopt_protocols.h
+  std::string planner = "stomp_new"; // core/planning/planners.h
+  double time_limit_s = 10.0;        // the seed's limit per run
+  // Protocol bar only: the planned lift executed in the simulation with a bar on the wrists
+  // (commands/bar_lift.h); success then also needs the bar carried.
+  bool execute = false;
+};
+
 struct Scenario {
   std::string name;                  // default: the file's stem
+  // What a trial does: "pick" the pick loop on an object in the simulation; "plan" one problem
+  // of `plan.protocol` (cells: its problems, e.g. table1's "free" and "closure") without a
+  // simulation: the seed's Table I as a batch (scenarios/closure_table1.yaml).
+  std::string task = "pick";
+  PlanTaskOptions plan;
   std::string category = "watering_can";
   std::string split = "test";        // instances: the category's generated split ...
   std::vector<std::string> instances;  // ... or these names of it (empty: all of the split)

@@ -1,10 +1,12 @@
 #include "run/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -47,17 +49,43 @@ void writeText(const std::string& path, const std::string& text) {
   if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
 }
 
-}  // namespace
+// The seed's Table I for planning batches (task plan): per problem the success rate and the
+// planner's time, mean ± std as the seed prints it.
+void writeTableI(std::ostringstream& md, const std::vector<TrialRecord>& records) {
+  std::map<std::string, std::vector<const TrialRecord*>> problems;
+  for (const auto& r : records) problems[r.instance].push_back(&r);
+  md << "## Success and runtime per problem (Table I)\n\n"
+     << "Runtime: the planner's time per run (all runs, failed ones at the time they stopped); closure deviation: "
+        "the largest over the valid runs, measured densely.\n\n"
+     << "| problem | success | runtime (s), mean ± std | median (s) | max closure deviation (m / rad) |\n"
+     << "|---|---|---|---|---|\n";
+  for (const auto& [name, list] : problems) {
+    std::vector<double> t;
+    int ok = 0;
+    double dev_t = 0.0, dev_r = 0.0;
+    for (const TrialRecord* r : list) {
+      const auto it = r->times_s.find("trajectory");
+      t.push_back(it == r->times_s.end() ? 0.0 : it->second);
+      if (!r->success) continue;
+      ++ok;
+      dev_t = std::max(dev_t, r->extra.value("max_closure_translation_m", 0.0));
+      dev_r = std::max(dev_r, r->extra.value("max_closure_rotation_rad", 0.0));
+    }
+    const double mean = std::accumulate(t.begin(), t.end(), 0.0) / static_cast<double>(t.size());
+    double var = 0.0;
+    for (const double x : t) var += (x - mean) * (x - mean);
+    std::vector<double> sorted = t;
+    std::sort(sorted.begin(), sorted.end());
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %d/%zu (%.0f %%) | %.3f ± %.3f | %.3f | %.1e / %.1e |\n", name.c_str(), ok,
+                  list.size(), 100.0 * ok / static_cast<double>(list.size()), mean,
+                  std::sqrt(var / static_cast<double>(t.size())), sorted[sorted.size() / 2], dev_t, dev_r);
+    md << line;
+  }
+}
 
-std::string reportMarkdown(const std::string& scenario_name, const std::vector<TrialRecord>& records,
-                           const json& s) {
-  std::ostringstream md;
-  md << "# " << scenario_name << "\n\n"
-     << s["trials"].get<int>() << " trials: success " << percent(s["success_rate"]) << " (" << s["successes"]
-     << "), functional " << percent(s["functional_success_rate"]) << " (" << s["functional_successes"]
-     << "), first attempt " << percent(s["first_attempt_success_rate"]) << ".\n\n";
-
-  // Table 2: the orientations' columns, in the scenario's order (orientation index).
+// The seed's Table 2: per instance the attempt that first succeeded at each yaw. Its columns are the orientations, in the scenario's order (orientation index).
+void writeTable2(std::ostringstream& md, const json& s) {
   std::map<int, std::string> columns;
   for (const auto& [name, inst] : s["per_instance"].items())
     for (const auto& [key, o] : inst["orientations"].items()) columns.emplace(o["orientation"].get<int>(), key);
@@ -89,6 +117,26 @@ std::string reportMarkdown(const std::string& scenario_name, const std::vector<T
        << (first_n ? std::to_string(first_ok) + "/" + std::to_string(first_n) : std::string("n/a")) << " | "
        << percent(inst["functional_success_rate"]) << " (" << count(inst, "functional_successes") << ") |\n";
   }
+}
+
+}  // namespace
+
+std::string reportMarkdown(const std::string& scenario_name, const std::vector<TrialRecord>& records,
+                           const json& s) {
+  std::ostringstream md;
+  md << "# " << scenario_name << "\n\n"
+     << s["trials"].get<int>() << " trials: success " << percent(s["success_rate"]) << " (" << s["successes"]
+     << "), functional " << percent(s["functional_success_rate"]) << " (" << s["functional_successes"]
+     << "), first attempt " << percent(s["first_attempt_success_rate"]) << ".\n\n";
+
+  // Planning batches (task plan: category "plan:PROTOCOL") have problems, not yaws and attempts.
+  const bool plan = !records.empty() && std::all_of(records.begin(), records.end(), [](const TrialRecord& r) {
+    return r.category.rfind("plan:", 0) == 0;
+  });
+  if (plan)
+    writeTableI(md, records);
+  else
+    writeTable2(md, s);
 
   md << "\n## Runtime and success per component (Table 3)\n\n"
      << "Success rate: the fraction of all trials that reached the component and passed it.\n\n"

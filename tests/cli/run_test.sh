@@ -61,6 +61,16 @@ grep -q -- "--trial 2" "$tmp/err.log" || fail "video --trial 2 (of 2): no error 
 grep -qE 'true grasps: [01]/1 succeeded' "$tmp/gx.log" || fail "bench grasp-execution printed no summary: $(tail -3 "$tmp/gx.log")"
 [ -s "$tmp/gx/drill_test_00_0_true.mp4" ] || fail "bench grasp-execution wrote no video"
 
+# Task plan: the seed's Table I as a batch (both problems, planning only) and the bar lift
+# executed in the simulation (the bar must be carried 0.25 m).
+"$bin" run "$src/scenarios/closure_table1.yaml" --trials 4 --out "$tmp/t1" >"$tmp/t1.log" 2>&1 ||
+  fail "run closure_table1 exited non-zero: $(tail -3 "$tmp/t1.log")"
+grep -q '## Success and runtime per problem (Table I)' "$tmp/t1/report.md" || fail "closure_table1: report has no Table I"
+for p in free closure; do grep -q "^| $p | " "$tmp/t1/report.md" || fail "closure_table1: Table I has no row '$p'"; done
+"$bin" run "$src/scenarios/bar_lift.yaml" --trials 1 --out "$tmp/bar" >"$tmp/bar.log" 2>&1 ||
+  fail "run bar_lift exited non-zero: $(tail -3 "$tmp/bar.log")"
+grep -q '"success":true' "$tmp/bar/trials.jsonl" || fail "bar_lift: the bar was not carried: $(grep -o '"reason":"[^"]*"' "$tmp/bar/trials.jsonl" | head -1)"
+
 expect_error() {
   local name="$1" needle="$2"; shift 2
   local msg
@@ -74,6 +84,12 @@ expect_error "bad value" "pick.force_limit" run "$tmp/bad2.yaml" --out "$tmp/y"
 printf 'category: drill\npick:\n  planner: nope\n' >"$tmp/bad3.yaml"
 expect_error "unknown planner" "nope" run "$tmp/bad3.yaml" --out "$tmp/z"
 expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
+printf 'task: plan\nplan:\n  protocol: table1\n  execute: true\n' >"$tmp/bad5.yaml"
+expect_error "execute without a bar" "plan.execute" run "$tmp/bad5.yaml" --out "$tmp/u"
+printf 'plan:\n  protocol: table1\n' >"$tmp/bad6.yaml"
+expect_error "plan under task pick" "needs task: plan" run "$tmp/bad6.yaml" --out "$tmp/u"
+printf 'task: plan\nplan:\n  protocol: nope\n' >"$tmp/bad7.yaml"
+expect_error "unknown protocol" "plan.protocol" run "$tmp/bad7.yaml" --out "$tmp/u"
 # A world file is looked for next to the scenario, not in the working directory.
 printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"
 expect_error "missing world file" "$tmp/no_such_world.yaml" run "$tmp/bad4.yaml" --out "$tmp/v"
