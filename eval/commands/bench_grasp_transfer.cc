@@ -78,7 +78,7 @@ struct Args {
   double yaw_noise = 0.2;
   unsigned seed = 1;
   int folds = 0;  // 0: all leave-two-out folds
-  int train_count = objects::GenerateOptions{}.train_count;
+  int train_count = 0;  // 0: the category's shape_space_instances
   double variance_fraction = shape::ShapeSpaceOptions{}.variance_fraction;
   bool test_only = false;
   bool baseline = true;
@@ -193,7 +193,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--seed", a->seed, "Seed of the yaw noise and the Kinect noise");
   app.add_option("--folds", a->folds, "Cross-validation folds to run (0: all)")->check(CLI::NonNegativeNumber);
   app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
-  app.add_option("--train-count", a->train_count, "Training instances of the family (as train shape-space)")
+  app.add_option("--train-count", a->train_count, "Training instances of the family (default: the category's, as train shape-space)")
       ->check(CLI::Range(3, 1000));
   app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")
       ->check(CLI::Range(0.5, 1.0));
@@ -201,7 +201,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   return [a]() {
     const auto& category = objects::category(a->category);
     objects::GenerateOptions gen;
-    gen.train_count = a->train_count;
+    gen.train_count = a->train_count > 0 ? a->train_count : category.shape_space_instances;
     const auto train = objects::generateSplit(category, gen, objects::Split::kTrain);
     const auto test = objects::generateSplit(category, gen, objects::Split::kTest);
     auto fullClouds = [](const std::vector<objects::ObjectInstance>& list) {

@@ -29,6 +29,7 @@ Runner setupShapeSpace(CLI::App& app) {
     shape::ShapeSpaceOptions options;
   };
   auto a = std::make_shared<Args>();
+  a->generate.train_count = 0;  // 0: the category's shape_space_instances
   std::string names;
   for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
   app.add_option("--category", a->category, names)->required();
@@ -38,12 +39,13 @@ Runner setupShapeSpace(CLI::App& app) {
       ->check(CLI::Range(4, 100000));
   app.add_option("--variance-fraction", a->options.variance_fraction, "Share of the variance the latent space keeps")
       ->check(CLI::Range(0.5, 1.0));
-  app.add_option("--train-count", a->generate.train_count, "Training instances of the family to train on")
+  app.add_option("--train-count", a->generate.train_count, "Training instances of the family to train on (default: the category's)")
       ->check(CLI::Range(3, 1000));
 
   return [a]() {
     const Clock::time_point start = Clock::now();
     const objects::Category& category = objects::category(a->category);  // throws listing the names
+    if (a->generate.train_count == 0) a->generate.train_count = category.shape_space_instances;
     const std::vector<objects::ObjectInstance> split =
         objects::generateSplit(category, a->generate, objects::Split::kTrain);
     std::vector<shape::TrainingInstance> data;

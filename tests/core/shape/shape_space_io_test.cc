@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 
+#include "dualpick/core/objects/categories.h"
 #include "dualpick/core/shape/shape_space.h"
 #include "dualpick_test_paths.h"
 
@@ -295,7 +296,7 @@ TEST(CommittedShapeSpaces, LoadAndEvaluate) {
     const std::string path = std::string(dualpick::test::kModelsDir) + "/shape_spaces/" + name + ".json";
     const ShapeSpaceModel m = loadShapeSpace(path);
     EXPECT_EQ(m.category, name);
-    EXPECT_EQ(m.training_instances.size(), 12u);
+    EXPECT_EQ(static_cast<int>(m.training_instances.size()), objects::category(name).shape_space_instances);
     EXPECT_GE(m.latentDimension(), 1);
     EXPECT_GE(m.explained_ratio.sum(), 0.95);
     const Eigen::VectorXd x = m.training_latents.row(0).transpose();

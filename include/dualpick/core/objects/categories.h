@@ -21,6 +21,11 @@ struct Category {
   const char* description;
   // Instance `index` of `split`; test instances come from a wider parameter range than train.
   ObjectInstance (*generate)(const GenerateOptions& options, Split split, int index);
+  // Training instances of the category's shape space (the first N of the training split; the
+  // other stages use GenerateOptions::train_count). Drills: 24, as their per-variant regressions
+  // (5-7 instances of each variant for 9 latent dimensions with 12) halved their partial-view
+  // transfer error with 24; watering cans: 12, where 24 did not help (models/shape_spaces/README.md).
+  int shape_space_instances = 12;
 };
 
 const std::vector<Category>& categories();
