@@ -8,79 +8,12 @@
 #include <set>
 #include <stdexcept>
 
+#include "dualpick/util/yaml_fields.h"
+
 namespace dualpick::hardware {
 namespace {
 
-// Reads the fields of one YAML map, remembering which keys were consumed so that any other
-// key is reported as unknown with its full path (the same rules as the simulation's options).
-class Fields {
- public:
-  Fields(const YAML::Node& node, std::string path, std::string file)
-      : node_(node), path_(std::move(path)), file_(std::move(file)) {
-    if (present() && !node_.IsMap()) fail(path_.empty() ? "(top level)" : path_.substr(0, path_.size() - 1), "must be a map");
-  }
-
-  template <typename T>
-  void read(const std::string& key, T& value) {
-    known_.insert(key);
-    const YAML::Node field = child(key);
-    if (!field.IsDefined() || field.IsNull()) return;
-    try {
-      value = field.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(path_ + key, "has the wrong type");
-    }
-  }
-
-  void section(const std::string& key, const std::function<void(Fields&)>& body) {
-    known_.insert(key);
-    Fields sub(child(key), path_ + key + ".", file_);
-    body(sub);
-    sub.finish();
-  }
-
-  // A list of maps, each read by `body` (which sees the element's path, e.g. "groups[1].").
-  void list(const std::string& key, const std::function<void(Fields&)>& body) {
-    known_.insert(key);
-    const YAML::Node field = child(key);
-    if (!field.IsDefined() || field.IsNull()) return;
-    if (!field.IsSequence()) fail(path_ + key, "must be a list");
-    for (size_t i = 0; i < field.size(); ++i) {
-      Fields sub(field[i], path_ + key + "[" + std::to_string(i) + "].", file_);
-      body(sub);
-      sub.finish();
-    }
-  }
-
-  bool has(const std::string& key) const {
-    const YAML::Node field = child(key);
-    return field.IsDefined() && !field.IsNull();
-  }
-
-  void finish() const {
-    if (!present()) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!known_.count(key)) fail(path_ + key, "is not a known option");
-    }
-  }
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error("ROS options '" + file_ + "': '" + key + "' " + what);
-  }
-
- private:
-  bool present() const { return node_.IsDefined() && !node_.IsNull(); }
-  YAML::Node child(const std::string& key) const {
-    if (!present() || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& node = node_;
-    return node[key];
-  }
-
-  YAML::Node node_;
-  std::string path_, file_;
-  std::set<std::string> known_;
-};
+using Fields = util::YamlFields;
 
 void readGroup(Fields& f, ControllerGroup& g) {
   f.read("name", g.name);
@@ -176,7 +109,7 @@ RosRobotOptions loadRosRobotOptions(const std::string& path) {
     throw std::runtime_error("ROS options '" + path + "': not valid YAML: " + e.what());
   }
   RosRobotOptions o;
-  Fields f(root, "", path);
+  Fields f(root, "", path, "ROS options");
   f.read("urdf", o.urdf);
   f.read("node_name", o.node_name);
   f.read("joint_states_topic", o.joint_states_topic);

@@ -8,62 +8,12 @@
 #include <set>
 #include <stdexcept>
 
+#include "dualpick/util/yaml_fields.h"
+
 namespace dualpick::sim {
 namespace {
 
-// Reads the fields of one YAML map, remembering which keys were consumed so that any
-// other key is reported as unknown with its full path.
-class Fields {
- public:
-  Fields(const YAML::Node& node, std::string path, std::string file)
-      : node_(node), path_(std::move(path)), file_(std::move(file)) {
-    if (present() && !node_.IsMap()) fail(path_.empty() ? "(top level)" : path_, "must be a map");
-  }
-
-  template <typename T>
-  void read(const std::string& key, T& value) {
-    known_.insert(key);
-    const YAML::Node field = child(key);
-    if (!field.IsDefined() || field.IsNull()) return;
-    try {
-      value = field.as<T>();
-    } catch (const YAML::Exception&) {
-      fail(path_ + key, "has the wrong type");
-    }
-  }
-
-  void section(const std::string& key, const std::function<void(Fields&)>& body) {
-    known_.insert(key);
-    Fields sub(child(key), path_ + key + ".", file_);
-    body(sub);
-    sub.finish();
-  }
-
-  void finish() const {
-    if (!present()) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!known_.count(key)) fail(path_ + key, "is not a known option");
-    }
-  }
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error("options '" + file_ + "': '" + key + "' " + what);
-  }
-
- private:
-  bool present() const { return node_.IsDefined() && !node_.IsNull(); }
-  // Const lookup: a missing key yields an undefined node instead of inserting one.
-  YAML::Node child(const std::string& key) const {
-    if (!present() || !node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-    const YAML::Node& node = node_;
-    return node[key];
-  }
-
-  YAML::Node node_;
-  std::string path_, file_;
-  std::set<std::string> known_;
-};
+using Fields = util::YamlFields;
 
 void readServo(Fields& f, ServoOptions& s) {
   f.read("kp", s.kp);
@@ -85,7 +35,7 @@ SimOptions loadSimOptions(const std::string& path) {
     throw std::runtime_error("options '" + path + "': not valid YAML: " + e.what());
   }
   SimOptions o;
-  Fields f(root, "", path);
+  Fields f(root, "", path, "options");
   f.read("urdf", o.urdf);
   f.section("physics", [&](Fields& p) {
     p.read("timestep", o.physics.timestep);
