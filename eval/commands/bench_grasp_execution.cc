@@ -129,6 +129,9 @@ Runner setupBenchGraspExecution(CLI::App& app) {
       ->check(CLI::IsMember({"left", "right"}));
   return [a]() {
     const Scenario s = loadScenario(a->scenario);
+    if (!s.meshes.empty() && a->grasps != "transferred")
+      throw std::runtime_error("--grasps " + a->grasps + ": scenario '" + a->scenario +
+                               "' picks real meshes, which have no true grasps; use --grasps transferred");
     const sim::SimOptions so = simOptionsFrom(s.sim_options);
     const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(so.urdf));
     const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));

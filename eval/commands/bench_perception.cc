@@ -220,7 +220,8 @@ struct RealMesh {
   const char* forward;
 };
 
-// The import settings of models/objects/README.md.
+// The import settings of models/objects/README.md; the density only matters to the scene's physics.
+constexpr double kRealMeshDensity = 1000.0;  // kg/m^3
 const RealMesh kRealMeshes[] = {
     {"drill/costar_drill.stl", "drill", 1.0, "z", "x"},
     {"drill/gazebo_cordless_drill.stl", "drill", 1.0, "z", "y"},
@@ -286,20 +287,12 @@ Runner setupBenchPerception(CLI::App& app) {
       for (const RealMesh& m : kRealMeshes) {
         const std::filesystem::path file = dir / m.file;
         if (!std::filesystem::exists(file)) continue;
-        objects::ObjectInstance o;
-        o.name = file.stem().string();
-        o.category = m.category;
         objects::MeshImportOptions io;
         io.scale = m.scale;
         io.up_axis = m.up;
         io.forward_axis = m.forward;
-        o.surface = objects::importMesh(file.string(), io);
-        o.collision = objects::decomposeConvex(o.surface, {});
-        const objects::MassProperties mp = objects::massFromParts(o.collision);
-        o.density = 1000.0;
-        o.mass = o.density * mp.volume;
-        o.com = mp.centroid;
-        o.inertia = o.density * mp.inertia_unit;
+        const objects::ObjectInstance o =
+            importedInstance(file.string(), file.stem().string(), m.category, io, {}, kRealMeshDensity, 0.0);
         const sim::SceneGenerator real_generator({o}, options);
         Row r;
         r.name = o.name;

@@ -56,4 +56,24 @@ shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen
   return t;
 }
 
+objects::ObjectInstance importedInstance(const std::string& file, const std::string& name, const std::string& category,
+                                         const objects::MeshImportOptions& import,
+                                         const objects::ConvexDecompositionOptions& decomposition, double density,
+                                         double mass) {
+  if ((density > 0.0) == (mass > 0.0))
+    throw std::invalid_argument("mesh '" + file + "': give exactly one of a density and a mass");
+  objects::ObjectInstance o;
+  o.name = name;
+  o.category = category;
+  o.surface = objects::importMesh(file, import);
+  o.collision = objects::decomposeConvex(o.surface, decomposition);
+  const objects::MassProperties m = objects::massFromParts(o.collision);
+  o.density = density > 0.0 ? density : mass / m.volume;
+  o.mass = o.density * m.volume;
+  o.com = m.centroid;
+  o.inertia = o.density * m.inertia_unit;
+  o.left.region = o.right.region = "";  // unknown: transferred by the shape space
+  return o;
+}
+
 }  // namespace dualpick::eval

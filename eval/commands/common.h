@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "dualpick/core/objects/convex_decomposition.h"
+#include "dualpick/core/objects/mesh_import.h"
 #include "dualpick/core/objects/object_instance.h"
 #include "dualpick/core/shape/shape_space.h"
 #include "dualpick/sim/sim_options.h"
@@ -25,5 +27,14 @@ Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points);
 // The shape-space training record of an instance: its name, `cloud` (object frame), its
 // HandGrasp control poses and their anchors (objects::graspAnchor).
 shape::TrainingInstance trainingInstance(const objects::ObjectInstance& instance, Eigen::MatrixXd cloud);
+
+// A real mesh as an object instance of `category`: imported (axes, scale, origin on its
+// bottom), decomposed into convex parts, its mass properties from the parts (real meshes are
+// often open or self-intersecting) at `density` kg/m^3 or scaled to `mass` kg (exactly one > 0;
+// else std::invalid_argument). It carries no grasps and no functional regions.
+objects::ObjectInstance importedInstance(const std::string& file, const std::string& name, const std::string& category,
+                                         const objects::MeshImportOptions& import,
+                                         const objects::ConvexDecompositionOptions& decomposition, double density,
+                                         double mass);
 
 }  // namespace dualpick::eval

@@ -146,18 +146,9 @@ Runner setupObjects(CLI::App& app) {
       io.scale = a->scale;
       io.up_axis = a->up;
       io.forward_axis = a->forward;
-      objects::ObjectInstance o;
-      o.name = a->name.empty() ? std::filesystem::path(a->file).stem().string() : a->name;
-      o.category = category.name;
-      o.surface = objects::importMesh(a->file, io);
-      o.collision = objects::decomposeConvex(o.surface, a->decomposition);
-      // Real meshes are often open or self-intersecting: mass from the convex parts.
-      const objects::MassProperties m = objects::massFromParts(o.collision);
-      o.density = a->density > 0 ? a->density : a->mass / m.volume;
-      o.mass = o.density * m.volume;
-      o.com = m.centroid;
-      o.inertia = o.density * m.inertia_unit;
-      o.left.region = o.right.region = "";  // unknown: transferred by the shape space later
+      const objects::ObjectInstance o =
+          importedInstance(a->file, a->name.empty() ? std::filesystem::path(a->file).stem().string() : a->name,
+                           category.name, io, a->decomposition, a->density, a->mass);
       writeAll(a->out, o);
       const double coverage = objects::coverageDistance(o.surface, o.collision, 4000, 1);
       nlohmann::json s = summary(o);

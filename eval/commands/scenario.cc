@@ -54,7 +54,7 @@ Scenario loadScenario(const std::string& path) {
   s.name = std::filesystem::path(path).stem().string();
   r.checkKeys(root, "", {"name", "category", "split", "instances", "shape_space", "sim_options", "x", "y", "yaw_offset",
                          "yaws", "yaw_noise", "settle_time", "oracle_grasps", "protocol", "max_attempts", "trials", "seed", "pick",
-                         "task", "plan"});
+                         "task", "plan", "meshes"});
   r.get(root, "name", "", s.name);
   r.get(root, "category", "", s.category);
   r.get(root, "split", "", s.split);
@@ -65,6 +65,27 @@ Scenario loadScenario(const std::string& path) {
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   for (std::string* file : {&s.sim_options, &s.shape_space})
     if (!file->empty() && std::filesystem::path(*file).is_relative()) *file = (folder / *file).lexically_normal().string();
+  if (const YAML::Node list = root["meshes"]) {
+    if (!list.IsSequence()) r.fail("meshes", "must be a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string where = "meshes[" + std::to_string(i) + "]";
+      r.checkKeys(list[i], where, {"file", "name", "scale", "up", "forward", "mass"});
+      ScenarioMesh m;
+      r.get(list[i], "file", where, m.file);
+      r.get(list[i], "name", where, m.name);
+      r.get(list[i], "scale", where, m.scale);
+      r.get(list[i], "up", where, m.up);
+      r.get(list[i], "forward", where, m.forward);
+      r.get(list[i], "mass", where, m.mass);
+      if (m.file.empty()) r.fail(where + ".file", "is missing");
+      if (std::filesystem::path(m.file).is_relative()) m.file = (folder / m.file).lexically_normal().string();
+      if (m.name.empty()) m.name = std::filesystem::path(m.file).stem().string();
+      if (!(m.scale > 0.0)) r.fail(where + ".scale", "must be positive");
+      if (!(m.mass > 0.0)) r.fail(where + ".mass", "must be positive (kg)");
+      s.meshes.push_back(m);
+    }
+    if (!s.instances.empty()) r.fail("meshes", "names real meshes: 'instances' (of the generated split) cannot be given too");
+  }
   r.get(root, "x", "", s.x);
   r.get(root, "y", "", s.y);
   r.get(root, "yaw_offset", "", s.yaw_offset);
@@ -134,6 +155,7 @@ Scenario loadScenario(const std::string& path) {
   if (s.protocol == "attempts" && s.max_attempts < 1) r.fail("max_attempts", "must be >= 1");
   if (s.protocol == "trials" && s.trials < 1) r.fail("trials", "must be >= 1 with protocol 'trials'");
   if (s.yaws.empty()) r.fail("yaws", "is empty");
+  if (!s.meshes.empty() && s.oracle_grasps) r.fail("oracle_grasps", "real meshes have no ground-truth grasps");
   if (s.split != "train" && s.split != "test") r.fail("split", "must be 'train' or 'test', is '" + s.split + "'");
   if (!(s.settle_time >= 0.0)) r.fail("settle_time", "must be >= 0");
   return s;

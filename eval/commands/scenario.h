@@ -20,6 +20,16 @@ struct PlanTaskOptions {
   bool execute = false;
 };
 
+// A real mesh to pick (objects import's settings): its up and forward axes become +z and +x
+// of the category's canonical frame (z up, x to the spout or chuck).
+struct ScenarioMesh {
+  std::string file;         // relative to the scenario's folder (loadScenario resolves it)
+  std::string name;         // default: the file's stem
+  double scale = 1.0;       // file units -> metres
+  std::string up = "z", forward = "x";
+  double mass = 0.0;        // kg, > 0 (meshes say nothing about their material)
+};
+
 struct Scenario {
   std::string name;                  // default: the file's stem
   // What a trial does: "pick" the pick loop on an object in the simulation; "plan" one problem
@@ -30,6 +40,9 @@ struct Scenario {
   std::string category = "watering_can";
   std::string split = "test";        // instances: the category's generated split ...
   std::vector<std::string> instances;  // ... or these names of it (empty: all of the split)
+  // ... or real meshes instead of the generated split (no ground-truth grasps: the loop's
+  // transferred grasps only; no functional regions, so functional success equals success).
+  std::vector<ScenarioMesh> meshes;
   // Files, relative to the scenario file's folder (loadScenario resolves them).
   std::string shape_space;           // model file; default models/shape_spaces/<category>.json
   std::string sim_options;           // SimOptions YAML (defaults when empty)

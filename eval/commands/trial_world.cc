@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
+#include "commands/common.h"
 #include "dualpick/core/objects/categories.h"
-
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/pick_check.h"
 
@@ -19,6 +20,22 @@ std::string shapeSpacePath(const Scenario& s) {
 std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const std::string& path) {
   const auto& category = objects::category(s.category);
   std::vector<objects::ObjectInstance> out;
+  for (std::size_t i = 0; i < s.meshes.size(); ++i) {
+    const ScenarioMesh& m = s.meshes[i];
+    if (!std::filesystem::exists(m.file))
+      throw std::runtime_error("scenario '" + path + "': 'meshes[" + std::to_string(i) + "].file': '" + m.file +
+                               "' does not exist");
+    objects::MeshImportOptions io;
+    io.scale = m.scale;
+    io.up_axis = m.up;
+    io.forward_axis = m.forward;
+    try {
+      out.push_back(importedInstance(m.file, m.name, category.name, io, {}, 0.0, m.mass));
+    } catch (const std::exception& e) {
+      throw std::runtime_error("scenario '" + path + "': 'meshes[" + std::to_string(i) + "]': " + e.what());
+    }
+  }
+  if (!s.meshes.empty()) return out;
   for (auto& o : objects::generateSplit(category, objects::GenerateOptions{}, objects::splitFromString(s.split)))
     if (s.instances.empty() || std::find(s.instances.begin(), s.instances.end(), o.name) != s.instances.end())
       out.push_back(std::move(o));

@@ -71,6 +71,15 @@ for p in free closure; do grep -q "^| $p | " "$tmp/t1/report.md" || fail "closur
   fail "run bar_lift exited non-zero: $(tail -3 "$tmp/bar.log")"
 grep -q '"success":true' "$tmp/bar/trials.jsonl" || fail "bar_lift: the bar was not carried: $(grep -o '"reason":"[^"]*"' "$tmp/bar/trials.jsonl" | head -1)"
 
+# Real meshes (../shared/assets/objects, skipped when absent): one trial of the real drills.
+if [ -d "$src/../shared/assets/objects/drill" ]; then
+  "$bin" run "$src/scenarios/real_drills.yaml" --trials 1 --out "$tmp/real" >"$tmp/real.log" 2>&1 ||
+    fail "run real_drills exited non-zero: $(tail -3 "$tmp/real.log")"
+  grep -q '"instance":"costar_drill"' "$tmp/real/trials.jsonl" || fail "real_drills: no trial of costar_drill"
+else
+  echo "skip: no real meshes under $src/../shared/assets/objects"
+fi
+
 expect_error() {
   local name="$1" needle="$2"; shift 2
   local msg
@@ -90,6 +99,10 @@ printf 'plan:\n  protocol: table1\n' >"$tmp/bad6.yaml"
 expect_error "plan under task pick" "needs task: plan" run "$tmp/bad6.yaml" --out "$tmp/u"
 printf 'task: plan\nplan:\n  protocol: nope\n' >"$tmp/bad7.yaml"
 expect_error "unknown protocol" "plan.protocol" run "$tmp/bad7.yaml" --out "$tmp/u"
+printf 'category: drill\nmeshes:\n  - {file: no_such_mesh.stl, mass: 1.5}\n' >"$tmp/bad8.yaml"
+expect_error "missing mesh" "meshes\[0\].file" run "$tmp/bad8.yaml" --out "$tmp/u"
+printf 'category: drill\nmeshes:\n  - {file: x.stl}\n' >"$tmp/bad9.yaml"
+expect_error "mesh without a mass" "meshes\[0\].mass" run "$tmp/bad9.yaml" --out "$tmp/u"
 # A world file is looked for next to the scenario, not in the working directory.
 printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"
 expect_error "missing world file" "$tmp/no_such_world.yaml" run "$tmp/bad4.yaml" --out "$tmp/v"

@@ -1,0 +1,19 @@
+# The drill protocol of drill_sim.yaml on the three real drill meshes of ../shared/assets/objects
+# (imported with the settings of models/objects/README.md; they are never copied into the
+# project, and the scenario fails naming the file when they are absent). All three are pistol
+# drills: the registration chooses the grasp variant from the shape. Real meshes carry no
+# ground-truth grasps or functional regions, so the grasps are the transferred ones only and
+# functional success equals success.
+category: drill
+sim_options: worlds/desk_table.yaml
+meshes:
+  - {file: ../../shared/assets/objects/drill/costar_drill.stl, up: z, forward: x, mass: 1.6}
+  - {file: ../../shared/assets/objects/drill/gazebo_cordless_drill.stl, up: z, forward: y, mass: 1.6}
+  - {file: ../../shared/assets/objects/drill/ycb_035_power_drill.obj, up: -y, forward: -x, mass: 1.6}
+x: 0.90
+y: 0.0
+yaws: [0.25, 0.0, -0.25]
+yaw_noise: 0.2
+protocol: attempts
+max_attempts: 4
+seed: 1
