@@ -79,7 +79,8 @@ void writeTableI(std::ostringstream& md, const std::vector<TrialRecord>& records
     char line[256];
     std::snprintf(line, sizeof line, "| %s | %d/%zu (%.0f %%) | %.3f ± %.3f | %.3f | %.1e / %.1e |\n", name.c_str(), ok,
                   list.size(), 100.0 * ok / static_cast<double>(list.size()), mean,
-                  std::sqrt(var / static_cast<double>(t.size())), sorted[sorted.size() / 2], dev_t, dev_r);
+                  std::sqrt(var / static_cast<double>(t.size())),
+                  0.5 * (sorted[(sorted.size() - 1) / 2] + sorted[sorted.size() / 2]), dev_t, dev_r);
     md << line;
   }
 }

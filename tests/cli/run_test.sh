@@ -86,23 +86,21 @@ expect_error() {
   if msg="$("$bin" "$@" 2>&1)"; then fail "$name: exited 0"; return; fi
   grep -q -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $msg"
 }
-printf 'category: drill\nbogus_key: 1\n' >"$tmp/bad1.yaml"
-expect_error "unknown key" "bogus_key" run "$tmp/bad1.yaml" --out "$tmp/x"
-printf 'category: drill\npick:\n  force_limit: 3\n' >"$tmp/bad2.yaml"
-expect_error "bad value" "pick.force_limit" run "$tmp/bad2.yaml" --out "$tmp/y"
-printf 'category: drill\npick:\n  planner: nope\n' >"$tmp/bad3.yaml"
-expect_error "unknown planner" "nope" run "$tmp/bad3.yaml" --out "$tmp/z"
+# A bad scenario (YAML text) is refused with a message naming the key.
+bad_scenario() {
+  local name="$1" needle="$2" yaml="$3"
+  printf '%b' "$yaml" >"$tmp/bad.yaml"
+  expect_error "$name" "$needle" run "$tmp/bad.yaml" --out "$tmp/bad_out"
+}
+bad_scenario "unknown key" "bogus_key" 'category: drill\nbogus_key: 1\n'
+bad_scenario "bad value" "pick.force_limit" 'category: drill\npick:\n  force_limit: 3\n'
+bad_scenario "unknown planner" "nope" 'category: drill\npick:\n  planner: nope\n'
+bad_scenario "execute without a bar" "plan.execute" 'task: plan\nplan:\n  protocol: table1\n  execute: true\n'
+bad_scenario "plan under task pick" "needs task: plan" 'plan:\n  protocol: table1\n'
+bad_scenario "unknown protocol" "plan.protocol" 'task: plan\nplan:\n  protocol: nope\n'
+bad_scenario "missing mesh" "meshes\[0\].file" 'category: drill\nmeshes:\n  - {file: no_such_mesh.stl, mass: 1.5}\n'
+bad_scenario "mesh without a mass" "meshes\[0\].mass" 'category: drill\nmeshes:\n  - {file: x.stl}\n'
 expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
-printf 'task: plan\nplan:\n  protocol: table1\n  execute: true\n' >"$tmp/bad5.yaml"
-expect_error "execute without a bar" "plan.execute" run "$tmp/bad5.yaml" --out "$tmp/u"
-printf 'plan:\n  protocol: table1\n' >"$tmp/bad6.yaml"
-expect_error "plan under task pick" "needs task: plan" run "$tmp/bad6.yaml" --out "$tmp/u"
-printf 'task: plan\nplan:\n  protocol: nope\n' >"$tmp/bad7.yaml"
-expect_error "unknown protocol" "plan.protocol" run "$tmp/bad7.yaml" --out "$tmp/u"
-printf 'category: drill\nmeshes:\n  - {file: no_such_mesh.stl, mass: 1.5}\n' >"$tmp/bad8.yaml"
-expect_error "missing mesh" "meshes\[0\].file" run "$tmp/bad8.yaml" --out "$tmp/u"
-printf 'category: drill\nmeshes:\n  - {file: x.stl}\n' >"$tmp/bad9.yaml"
-expect_error "mesh without a mass" "meshes\[0\].mass" run "$tmp/bad9.yaml" --out "$tmp/u"
 # A world file is looked for next to the scenario, not in the working directory.
 printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"
 expect_error "missing world file" "$tmp/no_such_world.yaml" run "$tmp/bad4.yaml" --out "$tmp/v"

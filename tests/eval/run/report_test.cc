@@ -29,6 +29,32 @@ TEST(ReportTest, MarkdownHasBothTablesAndFailures) {
   EXPECT_NE(md.find("](runtime_per_component.png)"), std::string::npos);
 }
 
+// Planning batches (task plan) get the seed's Table I per problem instead of Table 2.
+TEST(ReportTest, PlanningBatchHasTableI) {
+  std::vector<TrialRecord> records;
+  const double times[] = {1.0, 3.0, 2.0, 2.0};
+  for (int k = 0; k < 4; ++k) {
+    TrialRecord r;
+    r.trial = k;
+    r.scenario = "closure_table1";
+    r.category = "plan:table1";
+    r.instance = k % 2 == 0 ? "closure" : "free";
+    r.success = k != 2;  // one closure run fails
+    r.failed_stage = r.success ? "" : "trajectory";
+    r.reason = r.success ? "" : "trajectory: timeout";
+    r.stages["trajectory"] = StageResult{r.success, times[k]};
+    r.times_s = {{"trajectory", times[k]}, {"pipeline", times[k]}};
+    r.extra["max_closure_translation_m"] = 0.001 * (k + 1);
+    records.push_back(r);
+  }
+  const std::string md = reportMarkdown("closure_table1", records, summarise("closure_table1", records));
+  EXPECT_NE(md.find("(Table I)"), std::string::npos) << md;
+  EXPECT_EQ(md.find("(Table 2)"), std::string::npos) << md;
+  // closure: trials 0 (1 s, ok) and 2 (2 s, failed); free: trials 1 and 3 (3 s and 2 s, both ok).
+  EXPECT_NE(md.find("| closure | 1/2 (50 %) | 1.500 ± 0.500 | 1.500 | 1.0e-03 / 0.0e+00 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| free | 2/2 (100 %) | 2.500 ± 0.500 | 2.500 | 4.0e-03 / 0.0e+00 |"), std::string::npos) << md;
+}
+
 TEST(ReportTest, WritesTheMarkdownAndBothPlots) {
   const fs::path dir = fs::temp_directory_path() / ("dualpick_report_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
