@@ -6,14 +6,8 @@
 set -u
 bin="$1"
 fake="$2"
-tmp="$(mktemp -d)"
-fake_pid=""
-cleanup() {
-  [ -n "$fake_pid" ] && kill "$fake_pid" 2>/dev/null && wait "$fake_pid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-root="$(cd "$(dirname "$0")/../.." && pwd)"
+# shellcheck source=fake_robot_env.sh
+source "$(dirname "$0")/fake_robot_env.sh"
 
 # Bad input first: clear errors, no hang.
 printf 'safety:\n  max_state_aeg: 1\n' > "$tmp/typo.yaml"

@@ -8,14 +8,8 @@
 set -u
 bin="$1"
 fake="$2"
-root="$(cd "$(dirname "$0")/../.." && pwd)"
-tmp="$(mktemp -d)"
-fake_pid=""
-cleanup() {
-  [ -n "$fake_pid" ] && kill "$fake_pid" 2>/dev/null && wait "$fake_pid" 2>/dev/null
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
+# shellcheck source=fake_robot_env.sh
+source "$(dirname "$0")/fake_robot_env.sh"
 fail=0
 
 cat > "$tmp/drill.yaml" <<YAML
