@@ -185,7 +185,8 @@ void finishInstance(ObjectInstance& instance, const PartBuilder& parts, double d
 }
 
 HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vector3d& centre,
-                   const Eigen::Vector3d& axis, const Eigen::Vector3d& approach, double bar_radius, double retreat) {
+                   const Eigen::Vector3d& axis, const Eigen::Vector3d& approach, double bar_radius, BarSeat seat,
+                   double retreat) {
   Eigen::Matrix3d R;
   R.col(0) = approach.normalized();                                          // palm normal
   R.col(1) = (axis - axis.dot(R.col(0)) * R.col(0)).normalized();           // along the bar
@@ -193,7 +194,8 @@ HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vect
   HandGrasp g;
   g.region = region;
   g.T_object_grasp.linear() = R;
-  g.T_object_grasp.translation() = centre - R * barCentreInPalm(right_hand, bar_radius);
+  g.T_object_grasp.translation() = centre - R * barCentreInPalm(right_hand, bar_radius, seat);
+  g.palm_contact = barCentreInPalm(right_hand, 0.0, seat);
   // The SVH wraps the bar from its palm: it comes along the palm normal. The HERI holds it
   // between its finger row and its thumb, which lie on either side of the palm normal: it
   // slides on along its fingers, the bar entering between them from the tips.
@@ -207,14 +209,14 @@ HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vect
 
 namespace dualpick::objects {
 
-Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius) {
-  // SVH: the bar lies over the palm plate (x ~ 0.012 m) below the finger knuckles; HERI: at
-  // the base of its fingers, in front of the palm block.
-  return right_hand ? Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.095) : Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
+Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius, BarSeat seat) {
+  // SVH: over the palm plate (x ~ 0.012 m) below the finger knuckles, or pressed onto the palm
+  // frame's plane (the guarded approach stops on the contact) 1.5 cm nearer the wrist; HERI:
+  // at the base of its fingers, in front of the palm block.
+  if (!right_hand) return Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
+  return seat == BarSeat::kPalm ? Eigen::Vector3d(bar_radius, 0.0, 0.08) : Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.095);
 }
 
-Eigen::Vector3d graspAnchor(const HandGrasp& grasp, bool right_hand) {
-  return grasp.T_object_grasp * barCentreInPalm(right_hand, 0.0);
-}
+Eigen::Vector3d graspAnchor(const HandGrasp& grasp) { return grasp.T_object_grasp * grasp.palm_contact; }
 
 }  // namespace dualpick::objects

@@ -76,6 +76,6 @@ void finishInstance(ObjectInstance& instance, const PartBuilder& parts, double d
 // right hand) or along the fingers (HERI, left hand: the bar goes between fingers and thumb).
 HandGrasp barGrasp(const std::string& region, bool right_hand, const Eigen::Vector3d& centre,
                    const Eigen::Vector3d& axis, const Eigen::Vector3d& approach, double bar_radius,
-                   double retreat = 0.10);
+                   BarSeat seat = BarSeat::kFingers, double retreat = 0.10);
 
 }  // namespace dualpick::objects::detail

@@ -23,7 +23,8 @@ json grasp(const HandGrasp& g) {
   return {{"region", g.region},
           {"posture", g.posture},
           {"T_object_pregrasp", pose(g.T_object_pregrasp)},
-          {"T_object_grasp", pose(g.T_object_grasp)}};
+          {"T_object_grasp", pose(g.T_object_grasp)},
+          {"palm_contact", vec(g.palm_contact)}};
 }
 
 class Reader {
@@ -67,6 +68,7 @@ class Reader {
     g.posture = text(j, "posture", path + ".");
     g.T_object_pregrasp = isometry(at(j, "T_object_pregrasp", path + "."), path + ".T_object_pregrasp");
     g.T_object_grasp = isometry(at(j, "T_object_grasp", path + "."), path + ".T_object_grasp");
+    g.palm_contact = vector(at(j, "palm_contact", path + "."), path + ".palm_contact");
     return g;
   }
 

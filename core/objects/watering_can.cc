@@ -95,7 +95,7 @@ ObjectInstance generateWateringCan(const GenerateOptions& options, Split split, 
                             Eigen::Vector3d(0.0, std::sin(kTopHandleTilt), -std::cos(kTopHandleTilt)), rt);
   const Eigen::Vector3d rear_centre = 0.5 * (rear[1] + rear[2]);
   o.right = detail::barGrasp("rear_handle", true, rear_centre, (rear[1] - rear[2]).normalized(),
-                             Eigen::Vector3d::UnitX(), rr);
+                             Eigen::Vector3d::UnitX(), rr, BarSeat::kPalm);
   o.functional = {{"top_handle", top_centre, 0.5 * (top[1] - top[2]).norm()},
                   {"rear_handle", rear_centre, 0.5 * (rear[1] - rear[2]).norm()}};
   return o;

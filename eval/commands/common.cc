@@ -50,8 +50,8 @@ shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen
   t.name = o.name;
   t.cloud = std::move(cloud);
   t.grasp = {o.left.T_object_pregrasp, o.left.T_object_grasp, o.right.T_object_pregrasp, o.right.T_object_grasp};
-  t.left_anchor = objects::graspAnchor(o.left, false);
-  t.right_anchor = objects::graspAnchor(o.right, true);
+  t.left_anchor = objects::graspAnchor(o.left);
+  t.right_anchor = objects::graspAnchor(o.right);
   t.grasp_variant = o.left.region + "+" + o.right.region;
   return t;
 }

@@ -76,8 +76,7 @@ TEST_P(CategoryTest, GraspsFaceTheirHandleFromOutside) {
       const Eigen::Vector3d palm = g->T_object_grasp.translation();
       for (const auto& part : o.collision) EXPECT_GT(partHull(part).distance(palm), 0.0) << part.name;
       const double d_grasp = distanceToSurface(o.surface, palm);
-      const bool right = g == &o.right;
-      EXPECT_LT(distanceToSurface(o.surface, g->T_object_grasp * barCentreInPalm(right, 0.0)), kContactTol);
+      EXPECT_LT(distanceToSurface(o.surface, graspAnchor(*g)), kContactTol);
       EXPECT_LT(d_grasp, kSurfaceReach);
       EXPECT_GT(distanceToSurface(o.surface, g->T_object_pregrasp.translation()), d_grasp + kPregraspBackoff);
       if (region) {
@@ -147,6 +146,8 @@ TEST_P(CategoryTest, SameSeedGivesByteIdenticalFilesAndOtherSeedsDiffer) {
   EXPECT_EQ(back.surface.triangles.size(), first.surface.triangles.size());
   EXPECT_NEAR(back.mass, first.mass, 1e-12);
   EXPECT_LT((back.right.T_object_grasp.matrix() - first.right.T_object_grasp.matrix()).norm(), 1e-9);
+  EXPECT_LT((back.right.palm_contact - first.right.palm_contact).norm(), 1e-12);
+  EXPECT_LT((back.left.palm_contact - first.left.palm_contact).norm(), 1e-12);
   std::filesystem::remove_all(dir);
 }
 

@@ -29,15 +29,25 @@ struct HandGrasp {
   Eigen::Isometry3d T_object_pregrasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_object_grasp = Eigen::Isometry3d::Identity();
   std::string posture = "power";  // a posture of that hand (sim::HandOptions)
+  // The point of the palm (its frame) on the grasped part at T_object_grasp: where the hand
+  // holds the object (barCentreInPalm(right_hand, 0, seat) for bar grasps).
+  Eigen::Vector3d palm_contact = Eigen::Vector3d::Zero();
 };
 
+// Where a bar sits in a power grasp. kFingers: over the palm plate, the fingers closing round
+// it (thick grips: the drills'). kPalm: pressed into the SVH's palm below the knuckles, where its
+// closed fist wraps a thin bar (the cans' 1-1.4 cm rear handles: 17/18 of them held with the
+// true grasps, against 5/18 in the fingers). The HERI holds every bar at the base of its fingers.
+enum class BarSeat { kFingers, kPalm };
+
 // Where each robot hand holds a bar of `bar_radius` in a power grasp: the bar's centre in the
-// palm frame, measured on the simulated hands (tests/sim/mujoco_robot_test.cc, HandGraspTest).
-// With bar_radius = 0 it is the point of the palm that touches the bar.
-Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius);
-// The point of the object the hand holds in `grasp` (object frame): the palm's contact point with
-// the bar, barCentreInPalm(right_hand, 0) at T_object_grasp; on the grasped part's surface.
-Eigen::Vector3d graspAnchor(const HandGrasp& grasp, bool right_hand);
+// palm frame, measured on the simulated hands (tests/sim/mujoco_robot_test.cc, HandGraspTest;
+// the seats with bench grasp-execution). With bar_radius = 0 it is the point of the palm that
+// touches the bar.
+Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius, BarSeat seat = BarSeat::kFingers);
+// The point of the object the hand holds in `grasp` (object frame): grasp.palm_contact at
+// T_object_grasp; on the grasped part's surface.
+Eigen::Vector3d graspAnchor(const HandGrasp& grasp);
 
 // A region that a functional grasp must touch (the drill's trigger, a can's handle).
 struct FunctionalRegion {
