@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "dualpick/core/shape/gaussian_kernel.h"
 
@@ -251,6 +252,14 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   const ControlPoses g = model.transferGrasp(best.x, options.axis_length, variant);
   const Eigen::Isometry3d& T = result.T_base_object;
   result.grasp_base = {T * g.left_pregrasp, T * g.left_grasp, T * g.right_pregrasp, T * g.right_grasp};
+  const AnchoredGrasp anchored = model.canonicalGrasp(best.x, variant);  // its anchor_in_hand: the palm contacts
+  for (auto [bar, pre, grasp, contact] :
+       {std::make_tuple(&result.left_bar, &result.grasp_base.left_pregrasp, &result.grasp_base.left_grasp, anchored.anchor_in_hand[1]),
+        std::make_tuple(&result.right_bar, &result.grasp_base.right_pregrasp, &result.grasp_base.right_grasp, anchored.anchor_in_hand[3])}) {
+    *bar = refineBarGrasp(observed_base, *grasp, contact, options.bars);
+    pre->translation() += bar->shift;
+    grasp->translation() += bar->shift;
+  }
   result.energy = best.energy;
   result.sigma2 = best.sigma2;
   result.iterations = best.iterations;

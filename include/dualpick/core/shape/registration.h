@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "dualpick/core/shape/bar_refinement.h"
 #include "dualpick/core/shape/shape_space.h"
 
 namespace dualpick::shape {
@@ -48,6 +49,9 @@ struct RegistrationOptions {
   int max_observed_points = 400;  // evenly subsampled (deterministic) when the view has more
   double selection_sigma = 0.01;  // m, the common sigma of the energy that picks the best start
   double axis_length = 0.01;      // m, of DeformationField::warpPose
+  // After the transfer, each hand's grasp and pre-grasp moved across its bar onto the bar the
+  // view shows there (bar_refinement.h; every observed point, not the subsample).
+  BarRefinementOptions bars;
 };
 
 enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
@@ -60,7 +64,8 @@ struct RegistrationResult {
   Eigen::VectorXd latent;                                      // x
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // the initial pose refined by theta
   Eigen::MatrixXd shape_base;  // M x 3, the reconstructed full shape in the base frame
-  ControlPoses grasp_base;     // per arm pre-grasp and grasp, base frame
+  ControlPoses grasp_base;     // per arm pre-grasp and grasp, base frame (refined on the bars)
+  BarRefinement left_bar, right_bar;  // what the refinement did per hand
   std::string grasp_variant;   // the variant whose regression gave grasp_base (ShapeSpaceModel::graspVariant)
   double energy = 0.0;         // at selection_sigma, the winning start's
   double sigma2 = 0.0;         // final, m^2

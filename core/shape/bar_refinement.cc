@@ -1,0 +1,172 @@
+// refineBarGrasp (bar_refinement.h): RANSAC circle in the plane across the bar, Gauss-Newton
+// on its inliers, the hand moved so its palm touches the fitted circle.
+#include "dualpick/core/shape/bar_refinement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+namespace dualpick::shape {
+namespace {
+
+struct Circle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+
+// The circle through three points; false when they are (nearly) collinear.
+bool circleThrough(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, Circle& out) {
+  const double d = 2.0 * (a.x() * (b.y() - c.y()) + b.x() * (c.y() - a.y()) + c.x() * (a.y() - b.y()));
+  if (std::abs(d) < 1e-12) return false;
+  const double a2 = a.squaredNorm(), b2 = b.squaredNorm(), c2 = c.squaredNorm();
+  out.centre = Eigen::Vector2d(a2 * (b.y() - c.y()) + b2 * (c.y() - a.y()) + c2 * (a.y() - b.y()),
+                               a2 * (c.x() - b.x()) + b2 * (a.x() - c.x()) + c2 * (b.x() - a.x())) /
+               d;
+  out.radius = (a - out.centre).norm();
+  return true;
+}
+
+std::vector<int> inliersOf(const std::vector<Eigen::Vector2d>& pts, const Circle& c, double tolerance) {
+  std::vector<int> in;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (std::abs((pts[i] - c.centre).norm() - c.radius) <= tolerance) in.push_back(static_cast<int>(i));
+  return in;
+}
+
+// Geometric least squares: residual |p - c| - r over the inliers.
+Circle refine(const std::vector<Eigen::Vector2d>& pts, const std::vector<int>& in, Circle c) {
+  for (int it = 0; it < 8; ++it) {
+    Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
+    for (const int i : in) {
+      const Eigen::Vector2d d = pts[static_cast<std::size_t>(i)] - c.centre;
+      const double len = d.norm();
+      if (len < 1e-9) continue;
+      const Eigen::Vector3d J(-d.x() / len, -d.y() / len, -1.0);
+      JtJ += J * J.transpose();
+      Jtr += J * (len - c.radius);
+    }
+    const Eigen::Vector3d step = -JtJ.ldlt().solve(Jtr);
+    if (!step.allFinite()) break;
+    c.centre += step.head<2>();
+    c.radius += step.z();
+    if (step.norm() < 1e-7) break;
+  }
+  return c;
+}
+
+// 2 pi minus the largest angular gap between the inliers about the centre.
+double arcCovered(const std::vector<Eigen::Vector2d>& pts, const std::vector<int>& in, const Circle& c) {
+  std::vector<double> angles;
+  for (const int i : in) {
+    const Eigen::Vector2d d = pts[static_cast<std::size_t>(i)] - c.centre;
+    angles.push_back(std::atan2(d.y(), d.x()));
+  }
+  if (angles.size() < 2) return 0.0;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2.0 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+  return 2.0 * M_PI - gap;
+}
+
+void check(bool ok, const char* field, const std::string& what) {
+  if (!ok) throw std::invalid_argument(std::string("refineBarGrasp: options.") + field + " " + what);
+}
+
+}  // namespace
+
+const char* toString(BarRefinementStatus status) {
+  switch (status) {
+    case BarRefinementStatus::kRefined: return "refined";
+    case BarRefinementStatus::kDisabled: return "disabled";
+    case BarRefinementStatus::kTooFewPoints: return "too few points";
+    case BarRefinementStatus::kNoBar: return "no bar";
+  }
+  return "?";
+}
+
+BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::Isometry3d& grasp_base,
+                             const Eigen::Vector3d& palm_contact, const BarRefinementOptions& o) {
+  BarRefinement out;
+  if (!o.enabled) {
+    out.reason = "disabled";
+    return out;
+  }
+  check(o.half_length > 0.0 && o.search_radius > 0.0, "half_length and search_radius", "must be > 0");
+  check(o.min_radius > 0.0 && o.max_radius > o.min_radius, "min_radius / max_radius", "must be 0 < min < max");
+  check(o.inlier_distance > 0.0 && o.max_shift > 0.0, "inlier_distance and max_shift", "must be > 0");
+  check(o.min_inliers >= 3 && o.ransac_iterations >= 1, "min_inliers / ransac_iterations", "must be >= 3 / >= 1");
+  check(o.clearance >= 0.0 && o.max_clutter >= 0.0, "clearance and max_clutter", "must be >= 0");
+  if (observed_base.cols() != 3) throw std::invalid_argument("refineBarGrasp: observed cloud must have 3 columns");
+
+  // The slab about the predicted contact point, in (palm normal, fingers) coordinates.
+  const Eigen::Vector3d p = grasp_base * palm_contact;
+  const Eigen::Vector3d n = grasp_base.linear().col(0), axis = grasp_base.linear().col(1),
+                        fingers = grasp_base.linear().col(2);
+  std::vector<Eigen::Vector2d> pts;
+  for (Eigen::Index i = 0; i < observed_base.rows(); ++i) {
+    const Eigen::Vector3d d = observed_base.row(i).transpose() - p;
+    if (std::abs(d.dot(axis)) > o.half_length) continue;
+    const Eigen::Vector2d q(d.dot(n), d.dot(fingers));
+    if (q.squaredNorm() <= o.search_radius * o.search_radius) pts.push_back(q);
+  }
+  out.points = static_cast<int>(pts.size());
+  if (out.points < o.min_inliers) {
+    out.status = BarRefinementStatus::kTooFewPoints;
+    out.reason = std::to_string(out.points) + " observed points about the bar (needs " + std::to_string(o.min_inliers) + ")";
+    return out;
+  }
+  // The palm touched the predicted bar at the origin, its centre along +n: a circle of radius r
+  // about c means the contact moves to c - (r, 0).
+  auto shiftOf = [](const Circle& c) { return Eigen::Vector2d(c.centre.x() - c.radius, c.centre.y()); };
+  auto acceptable = [&](const Circle& c) {
+    return c.radius >= o.min_radius && c.radius <= o.max_radius && shiftOf(c).norm() <= o.max_shift;
+  };
+  std::mt19937 rng(o.seed);
+  std::uniform_int_distribution<std::size_t> pick(0, pts.size() - 1);
+  Circle best;
+  std::size_t best_count = 0;
+  for (int it = 0; it < o.ransac_iterations; ++it) {
+    const std::size_t i = pick(rng), j = pick(rng), k = pick(rng);
+    Circle c;
+    if (i == j || j == k || i == k || !circleThrough(pts[i], pts[j], pts[k], c) || !acceptable(c)) continue;
+    const std::size_t count = inliersOf(pts, c, o.inlier_distance).size();
+    if (count > best_count) {
+      best_count = count;
+      best = c;
+    }
+  }
+  if (best_count < static_cast<std::size_t>(o.min_inliers)) {
+    out.status = BarRefinementStatus::kNoBar;
+    out.reason = "no circle of radius " + std::to_string(o.min_radius) + "-" + std::to_string(o.max_radius) +
+                 " m within " + std::to_string(o.max_shift) + " m holds " + std::to_string(o.min_inliers) + " of the " +
+                 std::to_string(out.points) + " points";
+    return out;
+  }
+  const Circle fitted = refine(pts, inliersOf(pts, best, o.inlier_distance), best);
+  const std::vector<int> in = inliersOf(pts, fitted, o.inlier_distance);
+  out.inliers = static_cast<int>(in.size());
+  out.radius = fitted.radius;
+  const double arc = arcCovered(pts, in, fitted);
+  int clutter = 0;
+  for (const Eigen::Vector2d& q : pts) {
+    const double gap = (q - fitted.centre).norm() - fitted.radius;
+    clutter += gap > o.inlier_distance && gap <= o.clearance ? 1 : 0;
+  }
+  if (!acceptable(fitted) || out.inliers < o.min_inliers || arc < o.min_arc ||
+      clutter > o.max_clutter * out.inliers) {
+    out.status = BarRefinementStatus::kNoBar;
+    out.reason = "the fitted circle (radius " + std::to_string(fitted.radius) + " m, " + std::to_string(out.inliers) +
+                 " inliers over " + std::to_string(arc) + " rad, " + std::to_string(clutter) +
+                 " points just outside) is not a free bar near the prediction";
+    return out;
+  }
+  const Eigen::Vector2d s = shiftOf(fitted);
+  out.shift = s.x() * n + s.y() * fingers;
+  out.status = BarRefinementStatus::kRefined;
+  return out;
+}
+
+}  // namespace dualpick::shape

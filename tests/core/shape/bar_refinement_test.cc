@@ -1,0 +1,110 @@
+#include "dualpick/core/shape/bar_refinement.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+namespace dualpick::shape {
+namespace {
+
+constexpr double kBarRadius = 0.012;     // m, a can's rear handle
+constexpr double kNoise = 0.001;         // m, per point and axis
+constexpr double kContactTol = 0.003;    // m, refined palm contact from the true one
+constexpr double kMinSuccessRate = 0.9;  // of the seeds
+constexpr int kSeeds = 20;
+
+// The true grasp: the bar along y through (kBarRadius, 0, 0), the palm touching it at the origin.
+const Eigen::Vector3d kPalmContact = Eigen::Vector3d::Zero();
+
+// Points of the seen side of the bar (the camera along -x sees the arc facing it, `arc` rad
+// about -x), `n` of them over 6 cm of its length, plus a wall (a can body) 5 cm behind it.
+Eigen::MatrixXd barView(unsigned seed, double arc = 2.4, int n = 300, bool wall = true) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> along(-0.03, 0.03), angle(-0.5 * arc, 0.5 * arc);
+  std::normal_distribution<double> noise(0.0, kNoise);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = M_PI + angle(rng);  // about the bar's centre, from +x
+    pts.emplace_back(kBarRadius + kBarRadius * std::cos(a) + noise(rng), along(rng), kBarRadius * std::sin(a) + noise(rng));
+  }
+  if (wall)
+    for (int i = 0; i < n; ++i) pts.emplace_back(0.06 + 2 * kBarRadius + noise(rng), along(rng), 2.0 * along(rng));
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(pts.size()), 3);
+  for (std::size_t i = 0; i < pts.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = pts[i].transpose();
+  return m;
+}
+
+// The true grasp moved by `error` (palm frame).
+Eigen::Isometry3d predicted(const Eigen::Vector3d& error) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = error;
+  return T;
+}
+
+TEST(BarRefinement, MovesThePalmOntoTheSeenBarAcrossItOnly) {
+  int good = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(100 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> off(-0.015, 0.015);
+    const Eigen::Vector3d error(off(rng), off(rng), off(rng));
+    const Eigen::Isometry3d G = predicted(error);
+    const BarRefinement r = refineBarGrasp(barView(static_cast<unsigned>(seed)), G, kPalmContact);
+    if (!r.refined()) continue;
+    EXPECT_NEAR(r.shift.y(), 0.0, 1e-12) << "moved along the bar";
+    const Eigen::Vector3d contact = G * kPalmContact + r.shift;
+    good += std::hypot(contact.x(), contact.z()) < kContactTol && std::abs(r.radius - kBarRadius) < kContactTol ? 1 : 0;
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+}
+
+TEST(BarRefinement, LeavesABodySurfaceAlone) {
+  // A can body of radius 8 cm where the bar was predicted: no bar with room for the fingers.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> along(-0.03, 0.03), angle(-0.6, 0.6);
+  std::normal_distribution<double> noise(0.0, kNoise);
+  Eigen::MatrixXd pts(400, 3);
+  for (Eigen::Index i = 0; i < pts.rows(); ++i) {
+    const double a = M_PI + angle(rng);
+    pts.row(i) << 0.08 + 0.08 * std::cos(a) + noise(rng), along(rng), 0.08 * std::sin(a) + noise(rng);
+  }
+  const BarRefinement r = refineBarGrasp(pts, predicted(Eigen::Vector3d::Zero()), kPalmContact);
+  EXPECT_EQ(r.status, BarRefinementStatus::kNoBar) << r.reason;
+  EXPECT_EQ(r.shift, Eigen::Vector3d::Zero());
+}
+
+TEST(BarRefinement, ABarOutOfViewOrTooFarIsNotRefined) {
+  // No points near the prediction (the bar nearer the Kinect than its 0.5 m).
+  const BarRefinement none = refineBarGrasp(barView(1).rowwise() + Eigen::RowVector3d(0.0, 0.0, 0.2),
+                                            predicted(Eigen::Vector3d::Zero()), kPalmContact);
+  EXPECT_EQ(none.status, BarRefinementStatus::kTooFewPoints);
+  EXPECT_FALSE(none.reason.empty());
+  // The bar 4 cm across from the prediction: beyond max_shift, another part.
+  const BarRefinement far = refineBarGrasp(barView(1, 2.4, 300, false), predicted(Eigen::Vector3d(0.0, 0.0, 0.04)),
+                                           kPalmContact);
+  EXPECT_FALSE(far.refined()) << far.shift.transpose();
+  EXPECT_EQ(far.shift, Eigen::Vector3d::Zero());
+}
+
+TEST(BarRefinement, DisabledChangesNothing) {
+  BarRefinementOptions o;
+  o.enabled = false;
+  const BarRefinement r = refineBarGrasp(barView(1), predicted(Eigen::Vector3d(0.01, 0, 0)), kPalmContact, o);
+  EXPECT_EQ(r.status, BarRefinementStatus::kDisabled);
+  EXPECT_EQ(r.shift, Eigen::Vector3d::Zero());
+}
+
+TEST(BarRefinement, BadOptionsNameTheField) {
+  BarRefinementOptions o;
+  o.max_radius = o.min_radius;
+  try {
+    refineBarGrasp(barView(1), predicted(Eigen::Vector3d::Zero()), kPalmContact, o);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("max_radius"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace dualpick::shape
