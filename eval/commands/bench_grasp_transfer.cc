@@ -80,6 +80,7 @@ struct Args {
   int folds = 0;  // 0: all leave-two-out folds
   int train_count = 0;  // 0: the category's shape_space_instances
   double variance_fraction = shape::ShapeSpaceOptions{}.variance_fraction;
+  double regression_ridge = shape::ShapeSpaceOptions{}.regression_ridge;
   bool test_only = false;
   bool baseline = true;
 };
@@ -197,6 +198,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
       ->check(CLI::Range(3, 1000));
   app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")
       ->check(CLI::Range(0.5, 1.0));
+  app.add_option("--regression-ridge", a->regression_ridge, "Ridge on the grasp regression's slopes (as train shape-space)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--test-only", a->test_only, "Only the test split (no cross-validation)");
   return [a]() {
     const auto& category = objects::category(a->category);
@@ -222,6 +225,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                    const std::string& prefix) {
       shape::ShapeSpaceOptions options;
       options.variance_fraction = a->variance_fraction;
+      options.regression_ridge = a->regression_ridge;
       const shape::TrainResult tr = shape::trainShapeSpace(a->category, trainingSet(train, train_clouds, train_idx), options);
       if (!tr.ok()) throw std::runtime_error("bench grasp-transfer: training failed: " + tr.reason);
       training.push_back({{"held_out", nlohmann::json::array()}, {"seconds", tr.seconds},

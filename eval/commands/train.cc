@@ -39,6 +39,9 @@ Runner setupShapeSpace(CLI::App& app) {
       ->check(CLI::Range(4, 100000));
   app.add_option("--variance-fraction", a->options.variance_fraction, "Share of the variance the latent space keeps")
       ->check(CLI::Range(0.5, 1.0));
+  app.add_option("--regression-ridge", a->options.regression_ridge,
+                 "Ridge on the grasp regression's slopes, as a fraction of trace(X^T X) / q")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--train-count", a->generate.train_count, "Training instances of the family to train on (default: the category's)")
       ->check(CLI::Range(3, 1000));
 
