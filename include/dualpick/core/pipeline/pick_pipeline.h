@@ -45,7 +45,10 @@ struct PickOptions {
   std::string detector = "tabletop";   // registry name (object_detector.h)
   DetectorOptions detection;
   shape::RegistrationOptions registration;
-  kinematics::IkOptions ik;
+  // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
+  // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight
+  // default refused reachable cans at 0.2-0.3 mm (watering_can_sim, 2 of 18 cells).
+  kinematics::IkOptions ik{1e-3, 5e-3};
   int ik_collision_retries = 20;       // IK solves from random configurations when one collides
   std::string planner = "stomp_new";   // registry name (planners.h)
   planning::PlanningOptions planning;
