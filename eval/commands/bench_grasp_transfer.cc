@@ -15,6 +15,7 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/scenario.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/shape/gaussian_kernel.h"
@@ -83,11 +84,37 @@ struct Args {
   double regression_ridge = shape::ShapeSpaceOptions{}.regression_ridge;
   bool test_only = false;
   bool baseline = true;
+  std::string scenario;  // views placed as this pick scenario places its objects
 };
 
-Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& full_object, double yaw, unsigned seed) {
+// Where the views are taken: the object's origin in the world, its yaws (cycled) and the world.
+struct ViewPlacement {
+  Eigen::Vector3d position_world = sim::PartialCloudOptions{}.position_world;
+  double yaw_offset = 0.0;
+  std::vector<double> yaws = {0.25, 0.0, -0.25};
+  sim::SimOptions sim;
+};
+
+ViewPlacement placementOf(const Args& a) {
+  ViewPlacement p;
+  if (a.scenario.empty()) return p;
+  const Scenario s = loadScenario(a.scenario);
+  if (s.task != "pick" || s.category != a.category)
+    throw std::runtime_error("--scenario '" + a.scenario + "': a pick scenario of category '" + s.category +
+                             "' (task '" + s.task + "'), not of --category '" + a.category + "'");
+  p.sim = simOptionsFrom(s.sim_options);
+  p.position_world = Eigen::Vector3d(s.x, s.y, p.sim.table.height);
+  p.yaw_offset = s.yaw_offset;
+  p.yaws = s.yaws;
+  return p;
+}
+
+Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& full_object, const ViewPlacement& place,
+                    double yaw, unsigned seed) {
   sim::PartialCloudOptions po;
-  po.yaw = yaw;
+  po.position_world = place.position_world;
+  po.sim = place.sim;
+  po.yaw = place.yaw_offset + yaw;
   po.sim.kinect_noise.seed = seed;
   const sim::PartialCloud view = sim::partialCloud(o, po);
   if (view.status != sim::PartialCloudStatus::kOk)
@@ -201,6 +228,10 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--regression-ridge", a->regression_ridge, "Ridge on the grasp regression's slopes (as train shape-space)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--test-only", a->test_only, "Only the test split (no cross-validation)");
+  app.add_option("--scenario", a->scenario,
+                 "Take the views where this pick scenario puts its objects (x, y, yaws, table, Kinect); "
+                 "default: x 0.9 on the 0.80 m table, yaws +0.25, 0, -0.25")
+      ->check(CLI::ExistingFile);
   return [a]() {
     const auto& category = objects::category(a->category);
     objects::GenerateOptions gen;
@@ -215,7 +246,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
     const auto train_clouds = fullClouds(train), test_clouds = fullClouds(test);
     std::mt19937 rng(a->seed);
     std::uniform_real_distribution<double> yaw_error(-a->yaw_noise, a->yaw_noise);
-    const double yaws[] = {0.25, 0.0, -0.25};  // the object's yaw on the table, cycled
+    const ViewPlacement place = placementOf(*a);
     int view_index = 0;
     std::vector<Case> cases;
     nlohmann::json training = nlohmann::json::array();
@@ -232,8 +263,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                           {"latent_dimension", tr.model.latentDimension()}});
       for (const size_t i : held_idx) {
         training.back()["held_out"].push_back(held[i].name);
-        const double yaw = yaws[view_index % 3];
-        const Observation obs = observe(held[i], held_clouds[i], yaw, a->seed + static_cast<unsigned>(view_index));
+        const double yaw = place.yaws[static_cast<std::size_t>(view_index) % place.yaws.size()];
+        const Observation obs = observe(held[i], held_clouds[i], place, yaw, a->seed + static_cast<unsigned>(view_index));
         ++view_index;
         evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, cases);
         const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
@@ -277,7 +308,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                         {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
                         {"grasp_only_error_rad", c.grasp_error_rad}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
-      writeJson(a->json, {{"category", a->category}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
+      writeJson(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
                           {"training", training}, {"summary", summary}, {"cases", list}});
     }
     return 0;
