@@ -145,7 +145,9 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
                  std::to_string(out.points) + " points";
     return out;
   }
-  const Circle fitted = refine(pts, inliersOf(pts, best, o.inlier_distance), best);
+  // The least squares may run off along a nearly straight arc; then the sample's circle stands.
+  Circle fitted = refine(pts, inliersOf(pts, best, o.inlier_distance), best);
+  if (!acceptable(fitted) || inliersOf(pts, fitted, o.inlier_distance).size() < best_count) fitted = best;
   const std::vector<int> in = inliersOf(pts, fitted, o.inlier_distance);
   out.inliers = static_cast<int>(in.size());
   out.radius = fitted.radius;

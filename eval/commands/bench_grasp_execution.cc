@@ -67,6 +67,10 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
     if (!reg.ok()) return finish("grasp", reg.reason);
     spdlog::debug("{}: registered as grasp variant '{}', latent [{}]", o.name, reg.grasp_variant,
                   fmt::join(reg.latent.data(), reg.latent.data() + reg.latent.size(), ", "));
+    for (const auto& [side, bar] : {std::make_pair("left", &reg.left_bar), std::make_pair("right", &reg.right_bar)})
+      spdlog::debug("{}: {} bar {}: shifted {:.1f} mm, radius {:.1f} mm, {} of {} points; {}", o.name, side,
+                    shape::toString(bar->status), 1e3 * bar->shift.norm(), 1e3 * bar->radius, bar->inliers, bar->points,
+                    bar->reason);
     grasps = reg.grasp_base;
   }
   spdlog::debug("{}: left grasp at ({:.3f}, {:.3f}, {:.3f}) fingers ({:.2f}, {:.2f}, {:.2f}), right grasp at ({:.3f}, {:.3f}, {:.3f}) fingers ({:.2f}, {:.2f}, {:.2f}) (base frame)",

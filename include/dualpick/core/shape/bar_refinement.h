@@ -19,7 +19,7 @@ struct BarRefinementOptions {
   double half_length = 0.025;    // m: the slab of points along the bar about the contact point
   double search_radius = 0.05;   // m: points this far from the predicted bar axis count
   double min_radius = 0.006;     // m: the fitted bar's radius range (the categories' bars are
-  double max_radius = 0.025;     //    1-2 cm; a can body's 7-10 cm is not a bar)
+  double max_radius = 0.021;     //    1-2 cm; a can body's 7-10 cm is not a bar)
   double inlier_distance = 0.003;  // m from the circle (the Kinect noise at 1 m is ~2 mm)
   int min_inliers = 15;
   double min_arc = 1.2;          // rad: the inliers must cover this much of the circle
