@@ -83,6 +83,7 @@ add_library(dualpick_perception
   perception/dominant_object.cc
   perception/object_cloud.cc
   perception/pose_estimation.cc
+  perception/template_yaw.cc
 )
 add_library(dualpick::perception ALIAS dualpick_perception)
 target_include_directories(dualpick_perception PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -94,7 +94,9 @@ ObjectMask findDominantObject(const LabelImage& labels, const robot::RgbdFrame& 
     cv::dilate(edges, edges, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   }
   out.mask.assign(n, 0);
+  out.region.assign(n, 0);
   for (size_t i = 0; i < n; ++i) {
+    out.region[i] = region.data[i] ? 1 : 0;
     if (region.data[i] && !edges.data[i]) {
       out.mask[i] = 1;
       ++out.pixels;

@@ -5,9 +5,16 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 namespace dualpick::perception {
+
+double supportHeight(const robot::RgbdFrame& frame, const ObjectMask& mask, const ObjectCloudOptions& o);
 
 const char* toString(ObjectCloudStatus status) {
   switch (status) {
@@ -70,12 +77,48 @@ ObjectCloudResult objectCloud(const robot::RgbdFrame& frame, const ObjectMask& m
   r.points_base.resize(static_cast<Eigen::Index>(filtered.size()), 3);
   for (size_t i = 0; i < filtered.size(); ++i)
     r.points_base.row(static_cast<Eigen::Index>(i)) << filtered[i].x, filtered[i].y, filtered[i].z;
+  r.support_height = supportHeight(frame, mask, o);
   if (static_cast<int>(filtered.size()) < o.min_points) {
     r.status = ObjectCloudStatus::kTooFewPoints;
     r.reason = std::to_string(filtered.size()) + " points after filtering (" + std::to_string(r.raw_points) +
                " raw), fewer than " + std::to_string(o.min_points);
   }
   return r;
+}
+
+double supportHeight(const robot::RgbdFrame& frame, const ObjectMask& mask, const ObjectCloudOptions& o) {
+  const double none = std::numeric_limits<double>::quiet_NaN();
+  if (o.support_ring_px <= 0 || mask.region.size() != mask.mask.size() || !(o.up_base.norm() > 0.0)) return none;
+  const int W = mask.width, H = mask.height;
+  cv::Mat region(H, W, CV_8UC1);
+  for (size_t i = 0; i < mask.region.size(); ++i) region.data[i] = mask.region[i] ? 255 : 0;
+  cv::Mat grown;
+  const int k = 2 * o.support_ring_px + 1;
+  cv::dilate(region, grown, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  const Eigen::Vector3d up = o.up_base.normalized();
+  std::vector<double> heights;
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const size_t i = static_cast<size_t>(v) * static_cast<size_t>(W) + static_cast<size_t>(u);
+      const float z = frame.depth[i];
+      if (!grown.data[i] || region.data[i] || !(z > 0.0f) || !std::isfinite(z)) continue;
+      heights.push_back(up.dot(frame.T_base_camera * frame.intrinsics.backProject(u, v, z)));
+    }
+  }
+  std::map<long, int> bins;
+  for (double h : heights) ++bins[static_cast<long>(std::floor(h / o.support_bin))];
+  long best = 0;
+  int best_count = 0;
+  for (const auto& [b, c] : bins) {
+    const int around = c + (bins.count(b - 1) ? bins.at(b - 1) : 0) + (bins.count(b + 1) ? bins.at(b + 1) : 0);
+    if (around > best_count) best = b, best_count = around;
+  }
+  if (best_count < o.support_min_points) return none;
+  std::vector<double> near;
+  for (double h : heights)
+    if (std::abs(h - (best + 0.5) * o.support_bin) <= 1.5 * o.support_bin) near.push_back(h);
+  std::nth_element(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(near.size() / 2), near.end());
+  return near[near.size() / 2];
 }
 
 }  // namespace dualpick::perception

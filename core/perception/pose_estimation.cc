@@ -136,7 +136,13 @@ PoseEstimate estimatePose(const Eigen::MatrixXd& points, const std::string& cate
   r.T_base_object.linear().col(0) = x;
   r.T_base_object.linear().col(1) = up.cross(x);
   r.T_base_object.linear().col(2) = up;
-  r.T_base_object.translation() = centre.x() * e1 + centre.y() * e2 + bottom * up;
+  double height = bottom;
+  if (std::isfinite(o.support_height) && o.support_height >= bottom - o.support_below &&
+      o.support_height <= bottom + o.support_above) {
+    height = o.support_height;
+    r.on_support = true;
+  }
+  r.T_base_object.translation() = centre.x() * e1 + centre.y() * e2 + height * up;
   return r;
 }
 

@@ -1,7 +1,7 @@
 // The learned detector (issue 6): the RefineNet-style segmenter labels the frame, the dominant
 // object of the category is kept (contours, eroded at depth edges), its cloud filtered (voxel
-// grid, statistical outliers) and its pose estimated (translation from the points, yaw from
-// their principal axis and the category's asymmetry).
+// grid, statistical outliers) and its pose estimated (translation from the points and the table
+// round them, yaw from their principal axis and the category's asymmetry).
 #include <chrono>
 #include <stdexcept>
 
@@ -49,6 +49,7 @@ class NetworkDetector final : public ObjectDetector {
     const Clock::time_point t2 = Clock::now();
     perception::PoseEstimationOptions po;
     po.camera_base = frame.T_base_camera.translation();
+    po.support_height = cloud.support_height;
     const perception::PoseEstimate pose = perception::estimatePose(d.points_base, category, po);
     d.pose_s = since(t2);
     if (!pose.ok()) {
@@ -57,7 +58,6 @@ class NetworkDetector final : public ObjectDetector {
       return d;
     }
     d.T_base_object = pose.T_base_object;
-    d.yaw_resolved = true;
     d.status = DetectionStatus::kDetected;
     return d;
   }

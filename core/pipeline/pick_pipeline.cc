@@ -346,12 +346,6 @@ const char* toString(Stage stage) {
   return "?";
 }
 
-double resolveYaw(const Eigen::MatrixXd& points_base, double axis_yaw, const shape::ShapeSpaceModel& model) {
-  const double reference = skewnessAlong(model.canonical, 0.0);
-  const double observed = skewnessAlong(points_base, axis_yaw);
-  return (reference >= 0.0) == (observed >= 0.0) ? axis_yaw : axis_yaw + M_PI;
-}
-
 PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const PickRequest& request,
                    const PickOptions& o) {
   if (!models.robot) throw std::invalid_argument("runPick: no robot model");
@@ -393,12 +387,24 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
     return r;
   }
   Eigen::Isometry3d T_initial = d.T_base_object;
-  if (!d.yaw_resolved) {
-    const double yaw = resolveYaw(d.points_base, std::atan2(T_initial.linear()(1, 0), T_initial.linear()(0, 0)), shape_model);
-    T_initial.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  double pose_s = d.pose_s;
+  if (request.T_base_object_prior) {
+    T_initial = *request.T_base_object_prior;
+  } else {
+    // The detector's yaw (a principal axis) chosen again on the category's whole shape.
+    t = Clock::now();
+    const perception::TemplateYawResult fit = perception::fitTemplateYaw(d.points_base, shape_model.canonical, T_initial, o.template_yaw);
+    pose_s += since(t);
+    r.times_s["pose"] += since(t);
+    if (!fit.ok()) {
+      r.stages.push_back({Stage::kPose, false, pose_s, "template yaw: " + fit.reason});
+      r.failed_stage = Stage::kPose;
+      r.reason = "pose: template yaw: " + fit.reason;
+      return r;
+    }
+    T_initial = fit.T_base_object;
   }
-  if (request.T_base_object_prior) T_initial = *request.T_base_object_prior;
-  r.stages.push_back({Stage::kPose, true, d.pose_s, ""});
+  r.stages.push_back({Stage::kPose, true, pose_s, ""});
 
   // Grasp: registration and transfer (the control poses in the base frame).
   t = trial.start(Stage::kGrasp);

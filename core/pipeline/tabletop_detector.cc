@@ -148,15 +148,6 @@ double principalYaw(const Eigen::MatrixXd& P) {
   return std::atan2(axis.y(), axis.x());
 }
 
-double skewnessAlong(const Eigen::MatrixXd& P, double yaw) {
-  if (P.rows() < 3) return 0.0;
-  const Eigen::Vector2d dir(std::cos(yaw), std::sin(yaw));
-  const Eigen::VectorXd s = P.leftCols(2) * dir;
-  const Eigen::ArrayXd c = s.array() - s.mean();
-  const double var = (c * c).mean();
-  return var > 0.0 ? (c * c * c).mean() / std::pow(var, 1.5) : 0.0;
-}
-
 const char* toString(DetectionStatus status) {
   switch (status) {
     case DetectionStatus::kDetected: return "detected";

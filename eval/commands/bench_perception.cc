@@ -64,22 +64,27 @@ double wrapped(double a) {
 
 struct FrameDetail {
   std::string instance, category;
-  double iou = 0.0, pose_m = -1.0, yaw_rad = -1.0, oracle_pose_m = -1.0, oracle_yaw_rad = -1.0;
+  double iou = 0.0, region_iou = 0.0, pose_m = -1.0, yaw_rad = -1.0, oracle_pose_m = -1.0, oracle_yaw_rad = -1.0;
   double view_residual_m = 0.0;
+  double axes_pose_m = -1.0, axes_yaw_rad = -1.0;  // the principal-axes pose before the template fit
 };
+
+// The category's template (its shape space's canonical cloud, object frame) for the pose fit.
+using Templates = std::map<std::string, Eigen::MatrixXd>;
 
 struct Row {
   std::string name;
   std::vector<FrameDetail> details;
   std::vector<double> cpu_seg;  // thread CPU time of segmentation (one libtorch thread: all of it)
   std::map<std::string, std::vector<double>> iou;  // per category
+  std::map<std::string, std::vector<double>> region_iou;  // per category: the dominant region's
   int frames = 0, found = 0;
-  std::vector<double> pose_m, yaw_rad, oracle_pose_m, oracle_yaw_rad, view_residual_m;
+  std::vector<double> pose_m, yaw_rad, oracle_pose_m, oracle_yaw_rad, view_residual_m, axes_pose_m, axes_yaw_rad;
   std::vector<double> t_seg, t_cloud, t_pose;
 };
 
-void runFrame(const perception::Segmenter& segmenter, const perception::PerceptionOptions& po,
-              const perception::LabelledFrame& s, Row& row) {
+void runFrame(const perception::Segmenter& segmenter, const Templates& templates,
+              const perception::PerceptionOptions& po, const perception::LabelledFrame& s, Row& row) {
   const std::string& category = s.truth.category;
   const std::uint8_t label = perception::labelOf(category);
   ++row.frames;
@@ -94,35 +99,52 @@ void runFrame(const perception::Segmenter& segmenter, const perception::Percepti
   if (!seg.ok()) throw std::runtime_error("bench perception: segmentation failed: " + seg.reason);
   row.iou[category].push_back(perception::classIou(seg.labels, s.labels, label));
   detail.iou = row.iou[category].back();
-
   perception::PoseEstimationOptions pose_options = po.pose;
   pose_options.camera_base = s.frame.T_base_camera.translation();
+  const Eigen::Isometry3d& truth = s.truth.T_base_object;
   auto pose = [&](const perception::LabelImage& labels, bool timed) -> std::optional<perception::PoseEstimate> {
     Clock::time_point t = Clock::now();
     const perception::ObjectMask mask = perception::findDominantObject(labels, s.frame, category, po.dominant);
     if (!mask.ok()) return std::nullopt;
     if (timed) {
-      int target = 0;
-      for (size_t i = 0; i < mask.mask.size(); ++i) target += mask.mask[i] && s.labels.labels[i] == label;
+      int target = 0, both = 0, either = 0;
+      for (size_t i = 0; i < mask.mask.size(); ++i) {
+        target += mask.mask[i] && s.labels.labels[i] == label;
+        both += mask.region[i] && s.labels.labels[i] == label;
+        either += mask.region[i] || s.labels.labels[i] == label;
+      }
+      detail.region_iou = either ? static_cast<double>(both) / either : 0.0;
       if (target < kFoundPurity * mask.pixels) return std::nullopt;
     }
     const perception::ObjectCloudResult cloud = perception::objectCloud(s.frame, mask, po.cloud);
     if (timed) row.t_cloud.push_back(seconds(t));
     if (!cloud.ok()) return std::nullopt;
     t = Clock::now();
-    const perception::PoseEstimate p = perception::estimatePose(cloud.points_base, category, pose_options);
-    if (timed) row.t_pose.push_back(seconds(t));
+    perception::PoseEstimationOptions frame_pose_options = pose_options;
+    frame_pose_options.support_height = cloud.support_height;
+    perception::PoseEstimate p = perception::estimatePose(cloud.points_base, category, frame_pose_options);
     if (!p.ok()) return std::nullopt;
+    if (timed) {
+      detail.axes_pose_m = (p.T_base_object.translation() - truth.translation()).norm();
+      detail.axes_yaw_rad = wrapped(yawOf(p.T_base_object) - yawOf(truth));
+    }
+    const perception::TemplateYawResult fit =
+        perception::fitTemplateYaw(cloud.points_base, templates.at(category), p.T_base_object, po.template_yaw);
+    if (timed) row.t_pose.push_back(seconds(t));
+    if (!fit.ok()) return std::nullopt;
+    p.T_base_object = fit.T_base_object;
     return p;
   };
-  const Eigen::Isometry3d& truth = s.truth.T_base_object;
   if (const auto p = pose(seg.labels, true)) {
     ++row.found;
     row.pose_m.push_back((p->T_base_object.translation() - truth.translation()).norm());
     row.yaw_rad.push_back(wrapped(yawOf(p->T_base_object) - yawOf(truth)));
     detail.pose_m = row.pose_m.back();
     detail.yaw_rad = row.yaw_rad.back();
+    row.axes_pose_m.push_back(detail.axes_pose_m);
+    row.axes_yaw_rad.push_back(detail.axes_yaw_rad);
   }
+  row.region_iou[category].push_back(detail.region_iou);
   if (const auto p = pose(s.labels, false)) {
     row.oracle_pose_m.push_back((p->T_base_object.translation() - truth.translation()).norm());
     row.oracle_yaw_rad.push_back(wrapped(yawOf(p->T_base_object) - yawOf(truth)));
@@ -167,7 +189,11 @@ std::vector<Row> byCategory(const Row& r) {
     c.name = r.name + "/" + category;
     ++c.frames;
     c.iou[category].push_back(d.iou);
-    if (d.pose_m >= 0) c.pose_m.push_back(d.pose_m), c.yaw_rad.push_back(d.yaw_rad), ++c.found;
+    c.region_iou[category].push_back(d.region_iou);
+    if (d.pose_m >= 0) {
+      c.pose_m.push_back(d.pose_m), c.yaw_rad.push_back(d.yaw_rad), ++c.found;
+      c.axes_pose_m.push_back(d.axes_pose_m), c.axes_yaw_rad.push_back(d.axes_yaw_rad);
+    }
     if (d.oracle_pose_m >= 0) {
       c.oracle_pose_m.push_back(d.oracle_pose_m);
       c.oracle_yaw_rad.push_back(d.oracle_yaw_rad);
@@ -182,15 +208,20 @@ std::vector<Row> byCategory(const Row& r) {
 nlohmann::json report(const Row& r) {
   nlohmann::json iou = nlohmann::json::object();
   for (const auto& [c, v] : r.iou) iou[c] = mean(v);
+  nlohmann::json region_iou = nlohmann::json::object();
+  for (const auto& [c, v] : r.region_iou) region_iou[c] = mean(v);
   return {{"name", r.name},
           {"frames", r.frames},
           {"iou", iou},
+          {"iou_dominant_region", region_iou},
           {"detection_rate", r.frames ? static_cast<double>(r.found) / r.frames : 0.0},
           {"pose_error_m", stats(r.pose_m)},
           {"yaw_error_rad", stats(r.yaw_rad)},
           {"oracle_labels", {{"pose_error_m", stats(r.oracle_pose_m)}, {"yaw_error_rad", stats(r.oracle_yaw_rad)},
                              {"view_residual_m_mean", mean(r.view_residual_m)}}},
           {"yaw_flip_rate", flipRate(r.yaw_rad)},
+          {"principal_axes_baseline", {{"pose_error_m", stats(r.axes_pose_m)}, {"yaw_error_rad", stats(r.axes_yaw_rad)},
+                                       {"yaw_flip_rate", flipRate(r.axes_yaw_rad)}}},
           {"segmentation_cpu_ms", 1000.0 * percentile(r.cpu_seg, 0.5)},
           {"times_ms", {{"segmentation", 1000.0 * percentile(r.t_seg, 0.5)},
                         {"cloud", 1000.0 * percentile(r.t_cloud, 0.5)},
@@ -199,12 +230,14 @@ nlohmann::json report(const Row& r) {
 
 void print(const Row& r) {
   std::string iou;
-  for (const auto& [c, v] : r.iou) iou += fmt::format(" {} {:.3f}", c, mean(v));
+  for (const auto& [c, v] : r.iou) iou += fmt::format(" {} {:.3f} (dominant region {:.3f})", c, mean(v), mean(r.region_iou.at(c)));
   spdlog::info("{}: {} frames, IoU{}, detection {:.1f} %, pose error median {:.1f} mm p90 {:.1f} mm, yaw median {:.3f} "
-               "p90 {:.3f} rad; oracle labels: pose {:.1f} mm, yaw {:.3f} rad, view residual {:+.1f} mm",
+               "p90 {:.3f} rad, flips {:.0f} % (principal axes alone: {:.1f} mm, yaw {:.3f} rad, flips {:.0f} %); "
+               "oracle labels: pose {:.1f} mm, yaw {:.3f} rad, view residual {:+.1f} mm",
                r.name, r.frames, iou, r.frames ? 100.0 * r.found / r.frames : 0.0, 1000 * percentile(r.pose_m, 0.5),
                1000 * percentile(r.pose_m, 0.9), percentile(r.yaw_rad, 0.5), percentile(r.yaw_rad, 0.9),
-               1000 * percentile(r.oracle_pose_m, 0.5), percentile(r.oracle_yaw_rad, 0.5),
+               100 * flipRate(r.yaw_rad), 1000 * percentile(r.axes_pose_m, 0.5), percentile(r.axes_yaw_rad, 0.5),
+               100 * flipRate(r.axes_yaw_rad), 1000 * percentile(r.oracle_pose_m, 0.5), percentile(r.oracle_yaw_rad, 0.5),
                1000 * mean(r.view_residual_m));
   const double seg = percentile(r.t_seg, 0.5);
   spdlog::info("{}: times (median) segmentation {:.1f} ms ({:.3f} x the seed's 720 ms), cloud {:.1f} ms, pose {:.2f} ms",
@@ -252,6 +285,9 @@ Runner setupBenchPerception(CLI::App& app) {
     const std::string weights =
         a->weights.empty() ? sim::resolveModelPath(a->options.weights) : a->weights;
     const perception::Segmenter segmenter = perception::Segmenter::load(weights);
+    Templates templates;
+    for (const char* category : {"watering_can", "drill"})
+      templates[category] = shape::loadShapeSpace(std::string(DUALPICK_SOURCE_DIR) + "/models/shape_spaces/" + category + ".json").canonical;
     sim::SceneGeneratorOptions options;
     options.sim = simOptionsFrom(a->sim);
     const Clock::time_point start = Clock::now();
@@ -260,7 +296,7 @@ Runner setupBenchPerception(CLI::App& app) {
     row.name = "test_split";
     for (int i = 0; i < a->frames; ++i) {
       const sim::GeneratedScene scene = drawScene(generator, a->seed, i);
-      runFrame(segmenter, a->options, scene.sample, row);
+      runFrame(segmenter, templates, a->options, scene.sample, row);
       if ((i + 1) % 20 == 0) spdlog::info("[{}/{}] {:.0f} s", i + 1, a->frames, seconds(start));
     }
     print(row);
@@ -273,7 +309,8 @@ Runner setupBenchPerception(CLI::App& app) {
     out["by_category"] = categories;
     nlohmann::json details = nlohmann::json::array();
     for (const FrameDetail& d : row.details)
-      details.push_back({{"instance", d.instance}, {"iou", d.iou}, {"pose_m", d.pose_m}, {"yaw_rad", d.yaw_rad},
+      details.push_back({{"instance", d.instance}, {"iou", d.iou}, {"region_iou", d.region_iou}, {"pose_m", d.pose_m}, {"yaw_rad", d.yaw_rad},
+                         {"axes_pose_m", d.axes_pose_m}, {"axes_yaw_rad", d.axes_yaw_rad},
                          {"oracle_pose_m", d.oracle_pose_m}, {"oracle_yaw_rad", d.oracle_yaw_rad},
                          {"view_residual_m", d.view_residual_m}});
     out["frames_detail"] = details;
@@ -296,7 +333,7 @@ Runner setupBenchPerception(CLI::App& app) {
         const sim::SceneGenerator real_generator({o}, options);
         Row r;
         r.name = o.name;
-        for (int i = 0; i < a->real_frames; ++i) runFrame(segmenter, a->options, drawScene(real_generator, a->seed, i).sample, r);
+        for (int i = 0; i < a->real_frames; ++i) runFrame(segmenter, templates, a->options, drawScene(real_generator, a->seed, i).sample, r);
         print(r);
         real.push_back(report(r));
       }

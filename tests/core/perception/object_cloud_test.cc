@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace dualpick::perception {
 namespace {
 
@@ -46,6 +48,21 @@ TEST(ObjectCloud, StatisticalOutliersAreRemoved) {
   const ObjectCloudResult r = objectCloud(f, square(20, 14, 44, 34));
   ASSERT_TRUE(r.ok()) << r.reason;
   EXPECT_GT(r.points_base.col(2).minCoeff(), 0.5 - kPointTol);
+}
+
+TEST(ObjectCloud, TheSupportHeightIsThePlaneRoundTheObject) {
+  robot::RgbdFrame f = frame(1.0f);  // the plane at z = 0.5
+  ObjectMask m = square(24, 18, 40, 30);
+  for (int v = 18; v < 30; ++v)
+    for (int u = 24; u < 40; ++u) f.depth[static_cast<size_t>(v * kW + u)] = 0.8f;  // the object, 0.2 m up
+  const ObjectCloudResult without_region = objectCloud(f, m);
+  ASSERT_TRUE(without_region.ok()) << without_region.reason;
+  EXPECT_TRUE(std::isnan(without_region.support_height)) << "no region: no ring";
+  m.region = m.mask;
+  const ObjectCloudResult r = objectCloud(f, m);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_NEAR(r.support_height, 0.5, kPointTol);
+  EXPECT_NEAR(r.points_base.col(2).mean(), 0.7, kPointTol);
 }
 
 TEST(ObjectCloud, EmptyMaskAndInvalidDepthGiveAReason) {

@@ -83,6 +83,34 @@ TEST(PoseEstimation, RecoversKnownPosesOfSyntheticViews) {
   }
 }
 
+TEST(PoseEstimation, TheSupportingPlaneGivesTheOriginsHeight) {
+  const Eigen::Vector3d camera(0.15, 0.0, 1.55);
+  std::mt19937_64 rng(3);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0.8, 0.05, 0.0);
+  const Eigen::MatrixXd all = view(instance("watering_can", 0), T, camera, rng);
+  // The lowest 2.5 cm lost (as segmentation and the mask's erosion lose them).
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < all.rows(); ++i)
+    if (all(i, 2) > 0.025) keep.push_back(i);
+  Eigen::MatrixXd seen(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t i = 0; i < keep.size(); ++i) seen.row(static_cast<Eigen::Index>(i)) = all.row(keep[i]);
+  PoseEstimationOptions o;
+  o.camera_base = camera;
+  const PoseEstimate points_only = estimatePose(seen, "watering_can", o);
+  ASSERT_TRUE(points_only.ok()) << points_only.reason;
+  EXPECT_FALSE(points_only.on_support);
+  EXPECT_GT(points_only.T_base_object.translation().z(), 0.02);
+  o.support_height = 0.001;
+  const PoseEstimate supported = estimatePose(seen, "watering_can", o);
+  EXPECT_TRUE(supported.on_support);
+  EXPECT_NEAR(supported.T_base_object.translation().z(), 0.001, 1e-9);
+  o.support_height = -0.2;  // a plane far below the object (the floor): not its support
+  const PoseEstimate floor = estimatePose(seen, "watering_can", o);
+  EXPECT_FALSE(floor.on_support);
+  EXPECT_NEAR(floor.T_base_object.translation().z(), points_only.T_base_object.translation().z(), 1e-9);
+}
+
 TEST(PoseEstimation, BadInputsGiveAReason) {
   EXPECT_EQ(estimatePose(Eigen::MatrixXd(3, 3).setZero(), "drill").status, PoseStatus::kTooFewPoints);
   EXPECT_EQ(estimatePose(Eigen::MatrixXd(20, 2).setZero(), "drill").status, PoseStatus::kBadInput);

@@ -73,14 +73,12 @@ TEST(TabletopDetector, EmptyTableAndInvalidDepthAreStatuses) {
   EXPECT_THROW(pipeline::detector("no_such"), std::invalid_argument);
 }
 
-TEST(YawHelpers, SkewnessTellsTheLongTailApart) {
+TEST(YawHelpers, PrincipalYawFollowsTheLongAxis) {
   // Points along x: a dense body around 0 and a sparse tail to +x (a spout).
   std::mt19937 rng(2);
   std::normal_distribution<double> n(0.0, 0.03);
   Eigen::MatrixXd P(400, 3);
   for (int i = 0; i < 400; ++i) P.row(i) = i < 360 ? Eigen::RowVector3d(n(rng), n(rng), 0.1) : Eigen::RowVector3d(0.1 + 0.003 * (i - 360), 0, 0.1);
-  EXPECT_GT(skewnessAlong(P, 0.0), 0.5);
-  EXPECT_LT(skewnessAlong(P, M_PI), -0.5);
   EXPECT_NEAR(std::remainder(principalYaw(P), M_PI), 0.0, kYaw);
 }
 

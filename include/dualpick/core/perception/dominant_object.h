@@ -26,6 +26,7 @@ struct ObjectMask {
   std::string reason;
   int width = 0, height = 0;
   std::vector<std::uint8_t> mask;  // 1 = object pixel (after erosion), row-major
+  std::vector<std::uint8_t> region;  // 1 = pixel of the dominant region (before erosion), row-major
   int region_pixels = 0;           // of the dominant region before erosion
   int pixels = 0;                  // after erosion
   int regions = 0;                 // regions of the category found

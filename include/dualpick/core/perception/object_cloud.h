@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 
 #include "dualpick/core/perception/dominant_object.h"
@@ -17,6 +18,13 @@ struct ObjectCloudOptions {
   int outlier_neighbours = 8;
   double outlier_stddev = 3.0;
   int min_points = 30;          // fewer points after filtering: kTooFewPoints
+  // The supporting plane's height: the depth in a ring of pixels round the object's region, the
+  // densest height bin along up_base (the table round the object; the segmentation and the mask's
+  // erosion lose the object's lowest centimetres, so its own points put the origin too high).
+  Eigen::Vector3d up_base = Eigen::Vector3d::UnitZ();
+  int support_ring_px = 8;      // ring width round the dominant region
+  double support_bin = 0.01;    // m, height histogram bin
+  int support_min_points = 40;  // ring points in the densest bin and its neighbours, fewer: none found
 };
 
 enum class ObjectCloudStatus { kOk, kEmptyMask, kNoValidDepth, kTooFewPoints, kBadInput };
@@ -27,6 +35,8 @@ struct ObjectCloudResult {
   std::string reason;
   Eigen::MatrixXd points_base;  // N x 3, robot base frame
   int raw_points = 0;           // masked pixels with valid depth
+  // Height (along up_base, base frame) of the plane round the object; NaN when the ring shows none.
+  double support_height = std::numeric_limits<double>::quiet_NaN();
   bool ok() const { return status == ObjectCloudStatus::kOk; }
 };
 

@@ -6,6 +6,7 @@
 #include "dualpick/core/perception/dominant_object.h"
 #include "dualpick/core/perception/object_cloud.h"
 #include "dualpick/core/perception/pose_estimation.h"
+#include "dualpick/core/perception/template_yaw.h"
 
 namespace dualpick::perception {
 
@@ -14,6 +15,7 @@ struct PerceptionOptions {
   DominantObjectOptions dominant;
   ObjectCloudOptions cloud;
   PoseEstimationOptions pose;
+  TemplateYawOptions template_yaw;  // the principal-axes yaw chosen on the category's shape
 };
 
 }  // namespace dualpick::perception

@@ -41,6 +41,12 @@ struct PoseEstimationOptions {
   // camera is on the robot's chest, above it, within a few centimetres horizontally).
   Eigen::Vector3d camera_base = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   int min_points = 10;
+  // Height along up_base of the plane the object stands on (ObjectCloudResult::support_height):
+  // the origin's height when it lies within [bottom - support_below, bottom + support_above] of the
+  // points' bottom quantile; NaN or outside: the bottom quantile.
+  double support_height = std::numeric_limits<double>::quiet_NaN();
+  double support_below = 0.05;
+  double support_above = 0.02;
 };
 
 enum class PoseStatus { kOk, kTooFewPoints, kDegenerate, kBadInput };
@@ -51,6 +57,7 @@ struct PoseEstimate {
   std::string reason;
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
   double elongation = 0.0;  // ratio of the two horizontal principal extents (>= 1); near 1: yaw unreliable
+  bool on_support = false;  // the origin's height is the supporting plane's (else the points' bottom)
   bool ok() const { return status == PoseStatus::kOk; }
 };
 

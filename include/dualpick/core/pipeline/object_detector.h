@@ -39,11 +39,10 @@ struct Detection {
   DetectionStatus status = DetectionStatus::kInvalidInput;
   std::string reason;
   Eigen::MatrixXd points_base = Eigen::MatrixXd(0, 3);  // N x 3, the dominant object
-  // Translation: the points' centroid on the table; rotation: a yaw about base z (the table
-  // normal) along the points' principal axis (mod pi: the pick loop picks the sign by the
-  // category's asymmetry, pipeline::resolveYaw).
+  // Translation: the object's origin on the table; rotation: a yaw about base z (the table
+  // normal) along the points' principal axis (the pick loop chooses the yaw again on the
+  // category's shape, perception/template_yaw.h, so its sign may be either).
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
-  bool yaw_resolved = false;  // true: the detector told the axis's ends apart itself
   double segmentation_s = 0.0, cloud_s = 0.0, pose_s = 0.0;
   bool ok() const { return status == DetectionStatus::kDetected; }
 };
@@ -69,9 +68,5 @@ std::unique_ptr<ObjectDetector> makeNetworkDetector(const DetectorOptions& optio
 
 // The yaw (mod pi) of the principal axis of the points' footprint (x, y; base frame, N x 3).
 double principalYaw(const Eigen::MatrixXd& points_base);
-// The skewness (third standardised moment) of the points' coordinates along the horizontal
-// direction at `yaw`: its sign tells the two ends of a principal axis apart (a can's long thin
-// spout against its short handle).
-double skewnessAlong(const Eigen::MatrixXd& points, double yaw);
 
 }  // namespace dualpick::pipeline

@@ -16,6 +16,7 @@
 
 #include "dualpick/core/kinematics/inverse_kinematics.h"
 #include "dualpick/core/kinematics/robot_model.h"
+#include "dualpick/core/perception/template_yaw.h"
 #include "dualpick/core/pipeline/object_detector.h"
 #include "dualpick/core/planning/planners.h"
 #include "dualpick/core/shape/registration.h"
@@ -44,6 +45,9 @@ struct PickOptions {
   std::string base_link = "pelvis";
   std::string detector = "tabletop";   // registry name (object_detector.h)
   DetectorOptions detection;
+  // The detector's yaw is chosen again on the shape space's canonical cloud (perception/template_yaw.h)
+  // unless the request gives the pose.
+  perception::TemplateYawOptions template_yaw;
   shape::RegistrationOptions registration;
   // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
   // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight
@@ -98,11 +102,6 @@ struct PickModels {
   const kinematics::RobotModel* robot = nullptr;
   std::map<std::string, const shape::ShapeSpaceModel*> shape_spaces;  // by category
 };
-
-// The yaw of the object's canonical x axis: `axis_yaw` (mod pi, principalYaw) or axis_yaw + pi,
-// whichever makes the observed points' skewness along it agree in sign with the category's
-// canonical cloud's along its x axis.
-double resolveYaw(const Eigen::MatrixXd& points_base, double axis_yaw, const shape::ShapeSpaceModel& model);
 
 // Runs one pick. Throws std::invalid_argument for options naming an unknown detector or
 // planner, or a category without a shape space; failures of the stages come back in the result.
