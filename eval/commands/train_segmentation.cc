@@ -42,6 +42,11 @@ Runner setupTrainSegmentation(CLI::App& app) {
   app.add_option("--batch", a->options.batch, "Crops per batch")->check(CLI::Range(1, 1024));
   app.add_option("--crop", a->options.crop, "Crop size (network input pixels)")->check(CLI::Range(16, 4096));
   app.add_option("--lr", a->options.learning_rate, "Adam learning rate (cosine decay)");
+  app.add_option("--object-crop-fraction", a->options.object_crop_fraction,
+                 "Crops centred near the target object (the rest anywhere in the frame)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--object-weight", a->options.object_weight, "Cross-entropy weight of the object classes")
+      ->check(CLI::PositiveNumber);
   app.add_option("--threads", a->options.threads, "libtorch CPU threads")->check(CLI::Range(1, 256));
   app.add_option("--time-limit", a->options.time_limit_s, "Stop after this many seconds of training");
   app.add_option("--log-every", a->options.log_every, "Iterations between log entries");
