@@ -7,7 +7,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <tuple>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -78,26 +80,49 @@ class TabletopDetector final : public ObjectDetector {
       it->second.first += p;
       it->second.second += 1;
     }
+    // Flood fill over a dense grid of the occupied voxels' bounding box: the neighbourhood of a
+    // cluster gap holds (2 reach + 1)^3 cells, too many for hash lookups (0.3 s a frame).
     const int reach = static_cast<int>(std::ceil(o_.cluster_gap / o_.voxel));
-    std::unordered_map<Key, int, KeyHash> label;
-    std::vector<std::vector<Key>> clusters;
+    Key lo{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+    Key hi{std::numeric_limits<int>::min(), std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
     for (const auto& [key, cell] : voxels) {
-      if (label.count(key)) continue;
+      lo = {std::min(lo.x, key.x), std::min(lo.y, key.y), std::min(lo.z, key.z)};
+      hi = {std::max(hi.x, key.x), std::max(hi.y, key.y), std::max(hi.z, key.z)};
+    }
+    const int nx = voxels.empty() ? 0 : hi.x - lo.x + 1, ny = voxels.empty() ? 0 : hi.y - lo.y + 1,
+              nz = voxels.empty() ? 0 : hi.z - lo.z + 1;
+    auto indexOf = [&](int x, int y, int z) {
+      return (static_cast<std::size_t>(z - lo.z) * static_cast<std::size_t>(ny) + static_cast<std::size_t>(y - lo.y)) *
+                 static_cast<std::size_t>(nx) +
+             static_cast<std::size_t>(x - lo.x);
+    };
+    constexpr int kEmpty = -2, kUnlabelled = -1;
+    std::vector<int> grid(static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny) * static_cast<std::size_t>(nz), kEmpty);
+    std::vector<Key> occupied;
+    occupied.reserve(voxels.size());
+    for (const auto& [key, c] : voxels) occupied.push_back(key);
+    std::sort(occupied.begin(), occupied.end(), [](const Key& a, const Key& b) {  // deterministic cluster order
+      return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    });
+    for (const Key& k : occupied) grid[indexOf(k.x, k.y, k.z)] = kUnlabelled;
+    std::vector<std::vector<Key>> clusters;
+    for (const Key& key : occupied) {
+      if (grid[indexOf(key.x, key.y, key.z)] != kUnlabelled) continue;
       const int id = static_cast<int>(clusters.size());
       clusters.emplace_back();
       std::vector<Key> stack = {key};
-      label[key] = id;
+      grid[indexOf(key.x, key.y, key.z)] = id;
       while (!stack.empty()) {
         const Key k = stack.back();
         stack.pop_back();
         clusters[static_cast<std::size_t>(id)].push_back(k);
-        for (int dx = -reach; dx <= reach; ++dx)
-          for (int dy = -reach; dy <= reach; ++dy)
-            for (int dz = -reach; dz <= reach; ++dz) {
-              const Key n{k.x + dx, k.y + dy, k.z + dz};
-              if (voxels.count(n) && !label.count(n)) {
-                label[n] = id;
-                stack.push_back(n);
+        for (int z = std::max(lo.z, k.z - reach); z <= std::min(hi.z, k.z + reach); ++z)
+          for (int y = std::max(lo.y, k.y - reach); y <= std::min(hi.y, k.y + reach); ++y)
+            for (int x = std::max(lo.x, k.x - reach); x <= std::min(hi.x, k.x + reach); ++x) {
+              int& g = grid[indexOf(x, y, z)];
+              if (g == kUnlabelled) {
+                g = id;
+                stack.push_back({x, y, z});
               }
             }
       }
