@@ -43,7 +43,8 @@ void OffscreenContext::makeCurrent() {
                              std::to_string(height_) + " buffer");
 }
 
-RenderContext::RenderContext(const mjModel* model, int min_width, int min_height, int max_geom) : model_(model) {
+RenderContext::RenderContext(const mjModel* model, int min_width, int min_height, int max_geom, const RenderBuffer& buffer)
+    : model_(model) {
   if (!model) throw std::invalid_argument("RenderContext: model is null");
   if (min_width <= 0 || min_height <= 0)
     throw std::invalid_argument("RenderContext: image size " + std::to_string(min_width) + "x" +
@@ -59,6 +60,11 @@ RenderContext::RenderContext(const mjModel* model, int min_width, int min_height
   mjModel sized = *model;
   sized.vis.global.offwidth = std::max(model->vis.global.offwidth, min_width);
   sized.vis.global.offheight = std::max(model->vis.global.offheight, min_height);
+  if (buffer.exact) {
+    sized.vis.global.offwidth = min_width;
+    sized.vis.global.offheight = min_height;
+  }
+  if (buffer.samples >= 0) sized.vis.quality.offsamples = buffer.samples;
   mjr_makeContext(&sized, &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < min_width || context_.offHeight < min_height) {

@@ -64,7 +64,7 @@ SimKinect::SimKinect(const mjModel* model, SimKinectOptions options)
                                 "] m");
 
   gl_ = std::make_unique<OffscreenContext>(in.width, in.height);
-  sensor_ = std::make_unique<RenderContext>(model_, in.width, in.height);
+  sensor_ = std::make_unique<RenderContext>(model_, in.width, in.height, 10000, RenderBuffer::sensor());
   if (!options_.show_sites) hideSites(sensor_->option());
   sensor_->scene().flags[mjRND_SKYBOX] = 0;  // the sky is not a surface the sensor sees
   raw_depth_.resize(static_cast<size_t>(in.width) * static_cast<size_t>(in.height));

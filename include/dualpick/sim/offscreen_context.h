@@ -39,9 +39,20 @@ class OffscreenContext {
 // only during the call), so the caller's model is never modified. The OpenGL context that is
 // current at construction must be current whenever this object is used and when it is destroyed.
 // The model must outlive this object.
+//
+// A sensor passes its own buffer (RenderBuffer::sensor): exactly its size and no multisampling.
+// mjr_makeContext then takes 0.17-0.29 s instead of 0.29-0.42 s for a pick world (software GL,
+// built once per trial), and a depth camera's pixels are not blended at the edges anyway.
+struct RenderBuffer {
+  int samples = -1;    // multisampling; -1: the model's vis.quality.offsamples
+  bool exact = false;  // the off-screen buffer exactly min_width x min_height (not the model's if larger)
+  static RenderBuffer sensor() { return {0, true}; }
+};
+
 class RenderContext {
  public:
-  RenderContext(const mjModel* model, int min_width, int min_height, int max_geom = 10000);
+  RenderContext(const mjModel* model, int min_width, int min_height, int max_geom = 10000,
+                const RenderBuffer& buffer = {});
   ~RenderContext();
   RenderContext(const RenderContext&) = delete;
   RenderContext& operator=(const RenderContext&) = delete;
