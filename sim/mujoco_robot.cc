@@ -133,6 +133,11 @@ void MujocoRobot::applyControls() {
 void MujocoRobot::stepOnce() {
   applyControls();
   mj_step(model_.get(), data_.get());
+  // MuJoCo drops constraints past njmax / nconmax with only a warning count: never silently.
+  if (data_->warning[mjWARN_CNSTRFULL].number > 0 || data_->warning[mjWARN_CONTACTFULL].number > 0)
+    throw std::runtime_error("MuJoCo: more constraint rows or contacts than the model's njmax " +
+                             std::to_string(model_->njmax) + " / nconmax " + std::to_string(model_->nconmax) +
+                             " (sim/mjcf_writer.cc) at t = " + std::to_string(data_->time) + " s");
   if (observer_ && data_->time + 1e-9 >= next_observation_) {
     observer_(model_.get(), data_.get());
     next_observation_ += observer_period_;
