@@ -139,7 +139,9 @@ class FreeIk {
       const std::string& name = model_.links()[static_cast<std::size_t>(worst)].name;
       const collision::DistanceResult closest = checker_->checker().minDistance();
       const std::string other = closest.first == name ? closest.second : closest.second == name ? closest.first : "";
-      last = "in collision (" + name + (other.empty() ? "" : " with " + other) + ")";
+      last = "in collision (" + name + (other.empty() ? "" : " with " + other) + ", " +
+             std::to_string(static_cast<int>(std::lround(-1000.0 * per_link[static_cast<std::size_t>(worst)]))) +
+             " mm deep)";
     }
     return last;
   }
