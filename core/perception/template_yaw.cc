@@ -129,38 +129,40 @@ TemplateYawResult fitTemplateYaw(const Eigen::MatrixXd& points_base, const Eigen
 
   const TemplateGrid grid(template_object, o.truncation);
   const double trunc2 = o.truncation * o.truncation;
-  // Model: p = Rz(yaw) m + (shift, 0). Residuals of the observed points against the template.
+  // Model: p = Rz(yaw) m + (shift, 0). Each observed point's nearest template point (-1: none
+  // within the truncation) under s, and the RMS truncated residual.
+  std::vector<int> nearest(p.size());
+  auto residuals = [&](const Planar& s) {
+    const Eigen::Matrix2d Rt = Eigen::Rotation2Dd(s.yaw).toRotationMatrix().transpose();
+    double sum = 0.0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      Eigen::Vector3d local;
+      local.head<2>() = Rt * (p[i].head<2>() - s.shift);
+      local.z() = p[i].z();
+      double d2 = 0.0;
+      nearest[i] = grid.nearest(local, d2);
+      sum += nearest[i] < 0 ? trunc2 : d2;
+    }
+    return std::sqrt(sum / static_cast<double>(p.size()));
+  };
   auto solve = [&](Planar s) {
     for (int it = 0; it < o.iterations; ++it) {
-      const Eigen::Rotation2Dd R(s.yaw);
-      const Eigen::Matrix2d Rt = R.toRotationMatrix().transpose();
+      s.cost = residuals(s);
       Eigen::Vector2d mc = Eigen::Vector2d::Zero(), pc = Eigen::Vector2d::Zero();
-      std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> pairs;
-      pairs.reserve(p.size());
-      double sum = 0.0;
-      for (const Eigen::Vector3d& x : p) {
-        Eigen::Vector3d local;
-        local.head<2>() = Rt * (x.head<2>() - s.shift);
-        local.z() = x.z();
-        double d2 = 0.0;
-        const int j = grid.nearest(local, d2);
-        if (j < 0) {
-          sum += trunc2;
-          continue;
-        }
-        sum += d2;
-        const Eigen::Vector2d m = template_object.row(j).head<2>().transpose();
-        pairs.emplace_back(m, x.head<2>());
-        mc += m;
-        pc += x.head<2>();
+      int matched = 0;
+      for (size_t i = 0; i < p.size(); ++i) {
+        if (nearest[i] < 0) continue;
+        mc += template_object.row(nearest[i]).head<2>().transpose();
+        pc += p[i].head<2>();
+        ++matched;
       }
-      s.cost = std::sqrt(sum / static_cast<double>(p.size()));
-      if (pairs.size() < 3) return s;
-      mc /= static_cast<double>(pairs.size());
-      pc /= static_cast<double>(pairs.size());
+      if (matched < 3) return s;
+      mc /= static_cast<double>(matched);
+      pc /= static_cast<double>(matched);
       double cross = 0.0, dot = 0.0;
-      for (const auto& [m, x] : pairs) {
-        const Eigen::Vector2d a = m - mc, b = x - pc;
+      for (size_t i = 0; i < p.size(); ++i) {
+        if (nearest[i] < 0) continue;
+        const Eigen::Vector2d a = template_object.row(nearest[i]).head<2>().transpose() - mc, b = p[i].head<2>() - pc;
         dot += a.dot(b);
         cross += a.x() * b.y() - a.y() * b.x();
       }
@@ -172,17 +174,7 @@ TemplateYawResult fitTemplateYaw(const Eigen::MatrixXd& points_base, const Eigen
       s.shift = shift;
       if (step < o.converged) break;
     }
-    // The cost at the final estimate.
-    const Eigen::Matrix2d Rt = Eigen::Rotation2Dd(s.yaw).toRotationMatrix().transpose();
-    double sum = 0.0;
-    for (const Eigen::Vector3d& x : p) {
-      Eigen::Vector3d local;
-      local.head<2>() = Rt * (x.head<2>() - s.shift);
-      local.z() = x.z();
-      double d2 = 0.0;
-      sum += grid.nearest(local, d2) < 0 ? trunc2 : d2;
-    }
-    s.cost = std::sqrt(sum / static_cast<double>(p.size()));
+    s.cost = residuals(s);  // at the final estimate
     return s;
   };
 
