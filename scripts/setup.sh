@@ -15,6 +15,7 @@ PACKAGES=(
   libfcl-dev liboctomap-dev  # collision distances (FCL 0.7; its CMake config names octomap)
   libgtest-dev libgmock-dev libbenchmark-dev
   liborocos-kdl-dev  # bench ik: the KDL ChainIkSolverPos_NR_JL baseline
+  libompl-dev  # the sampling-based planners beside STOMP-New
   ros-core-dev libsensor-msgs-dev libtrajectory-msgs-dev libtf2-ros-dev libmessage-filters-dev  # ROS 1 backend
   python3-rosmaster  # the tests' private loopback ROS master
   libtorch-dev libopencv-dev  # perception: segmentation network (CPU), contours, dataset PNGs

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -71,6 +72,73 @@ double arcCovered(const std::vector<Eigen::Vector2d>& pts, const std::vector<int
   return 2.0 * M_PI - gap;
 }
 
+// The straight extent of the bar whose axis passes through `centre` along `axis` with `radius`:
+// slices along the axis, each "bar" (most of its points on the cylinder), "other" (most off it)
+// or "empty" (too few points), walked outwards from the slice at 0 (the contact's plane).
+void measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                   double radius, const BarRefinementOptions& o, BarRefinement& out) {
+  const int half = static_cast<int>(std::ceil(o.max_extent / o.slice));
+  std::vector<int> on(static_cast<std::size_t>(2 * half), 0), all(static_cast<std::size_t>(2 * half), 0);
+  const double reach = radius + o.along_search;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const Eigen::Vector3d d = points.row(i).transpose() - centre;
+    const double s = d.dot(axis);
+    if (std::abs(s) >= half * o.slice) continue;
+    const double rho = (d - s * axis).norm();
+    if (rho > reach) continue;
+    const auto k = static_cast<std::size_t>(static_cast<int>(std::floor(s / o.slice)) + half);
+    ++all[k];
+    on[k] += std::abs(rho - radius) <= o.along_tolerance ? 1 : 0;
+  }
+  enum class Slice { kBar, kOther, kEmpty };
+  auto kind = [&](int k) {  // k: slice index from -half to half - 1
+    const auto j = static_cast<std::size_t>(k + half);
+    if (all[j] < o.slice_min_points) return Slice::kEmpty;
+    return on[j] >= o.slice_min_share * all[j] ? Slice::kBar : Slice::kOther;
+  };
+  // Walks from slice `from` in steps of `step`; the last bar slice before another part, or the
+  // reason it is not seen.
+  auto walk = [&](int from, int step, int& last, std::string& why) {
+    last = from;
+    int gap = 0;
+    for (int k = from + step; k >= -half && k < half; k += step) {
+      const Slice c = kind(k);
+      if (c == Slice::kOther) return true;
+      if (c == Slice::kBar) {
+        last = k;
+        gap = 0;
+      } else if (++gap > o.max_gap_slices) {
+        why = "its " + std::string(step > 0 ? "upper" : "lower") + " end is out of view";
+        return false;
+      }
+    }
+    why = "it runs on past " + std::to_string(o.max_extent) + " m";
+    return false;
+  };
+  if (kind(0) != Slice::kBar && kind(-1) != Slice::kBar) {
+    out.extent = BarExtentStatus::kOpen;
+    out.extent_reason = "the contact's slice is not on the fitted cylinder";
+    return;
+  }
+  const int start = kind(0) == Slice::kBar ? 0 : -1;
+  int hi = 0, lo = 0;
+  std::string why;
+  if (!walk(start, 1, hi, why) || !walk(start, -1, lo, why)) {
+    out.extent = BarExtentStatus::kOpen;
+    out.extent_reason = why;
+    return;
+  }
+  out.extent_low = lo * o.slice;
+  out.extent_high = (hi + 1) * o.slice;
+  if (out.extent_high - out.extent_low < o.min_length) {
+    out.extent = BarExtentStatus::kTooShort;
+    out.extent_reason = "the straight bar is " + std::to_string(out.extent_high - out.extent_low) + " m long (needs " +
+                        std::to_string(o.min_length) + ")";
+    return;
+  }
+  out.extent = BarExtentStatus::kFound;
+}
+
 void check(bool ok, const char* field, const std::string& what) {
   if (!ok) throw std::invalid_argument(std::string("refineBarGrasp: options.") + field + " " + what);
 }
@@ -87,8 +155,25 @@ const char* toString(BarRefinementStatus status) {
   return "?";
 }
 
+const char* toString(BarExtentStatus status) {
+  switch (status) {
+    case BarExtentStatus::kNotRun: return "not run";
+    case BarExtentStatus::kFound: return "found";
+    case BarExtentStatus::kOpen: return "open";
+    case BarExtentStatus::kTooShort: return "too short";
+    case BarExtentStatus::kTooFar: return "too far";
+  }
+  return "?";
+}
+
+double BarRefinement::contactFraction() const {
+  if (extent != BarExtentStatus::kFound) return std::numeric_limits<double>::quiet_NaN();
+  return -extent_low / (extent_high - extent_low);
+}
+
 BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::Isometry3d& grasp_base,
-                             const Eigen::Vector3d& palm_contact, const BarRefinementOptions& o) {
+                             const Eigen::Vector3d& palm_contact, const BarRefinementOptions& o,
+                             double bar_fraction) {
   BarRefinement out;
   if (!o.enabled) {
     out.reason = "disabled";
@@ -99,6 +184,13 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   check(o.inlier_distance > 0.0 && o.max_shift > 0.0, "inlier_distance and max_shift", "must be > 0");
   check(o.min_inliers >= 3 && o.ransac_iterations >= 1, "min_inliers / ransac_iterations", "must be >= 3 / >= 1");
   check(o.clearance >= 0.0 && o.max_clutter >= 0.0, "clearance and max_clutter", "must be >= 0");
+  check(o.slice > 0.0 && o.max_extent >= o.slice && o.along_tolerance > 0.0 && o.along_search >= 0.0,
+        "slice / max_extent / along_tolerance / along_search", "must be > 0, max_extent >= slice");
+  check(o.slice_min_points >= 1 && o.slice_min_share > 0.0 && o.slice_min_share <= 1.0 && o.max_gap_slices >= 0,
+        "slice_min_points / slice_min_share / max_gap_slices", "must be >= 1 / in (0, 1] / >= 0");
+  check(o.min_length >= 0.0 && o.max_along_shift >= 0.0, "min_length and max_along_shift", "must be >= 0");
+  if (!(std::isnan(bar_fraction) || (bar_fraction >= 0.0 && bar_fraction <= 1.0)))
+    throw std::invalid_argument("refineBarGrasp: bar_fraction must be in [0, 1] or NaN, got " + std::to_string(bar_fraction));
   if (observed_base.cols() != 3) throw std::invalid_argument("refineBarGrasp: observed cloud must have 3 columns");
 
   // The slab about the predicted contact point, in (palm normal, fingers) coordinates.
@@ -168,6 +260,18 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   const Eigen::Vector2d s = shiftOf(fitted);
   out.shift = s.x() * n + s.y() * fingers;
   out.status = BarRefinementStatus::kRefined;
+  if (!o.along) return out;
+  measureExtent(observed_base, p + fitted.centre.x() * n + fitted.centre.y() * fingers, axis, fitted.radius, o, out);
+  if (out.extent != BarExtentStatus::kFound || std::isnan(bar_fraction)) return out;
+  const double along = out.extent_low + bar_fraction * (out.extent_high - out.extent_low);
+  if (std::abs(along) > o.max_along_shift) {
+    out.extent = BarExtentStatus::kTooFar;
+    out.extent_reason = "the hand would move " + std::to_string(along) + " m along the bar (at most " +
+                        std::to_string(o.max_along_shift) + ")";
+    return out;
+  }
+  out.along_shift = along;
+  out.shift += along * axis;
   return out;
 }
 

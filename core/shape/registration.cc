@@ -253,10 +253,13 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   const Eigen::Isometry3d& T = result.T_base_object;
   result.grasp_base = {T * g.left_pregrasp, T * g.left_grasp, T * g.right_pregrasp, T * g.right_grasp};
   const AnchoredGrasp anchored = model.canonicalGrasp(best.x, variant);  // its anchor_in_hand: the palm contacts
-  for (auto [bar, pre, grasp, contact] :
-       {std::make_tuple(&result.left_bar, &result.grasp_base.left_pregrasp, &result.grasp_base.left_grasp, anchored.anchor_in_hand[1]),
-        std::make_tuple(&result.right_bar, &result.grasp_base.right_pregrasp, &result.grasp_base.right_grasp, anchored.anchor_in_hand[3])}) {
-    *bar = refineBarGrasp(observed_base, *grasp, contact, options.bars);
+  const auto& fraction = model.grasp_regressions[static_cast<std::size_t>(variant)].bar_fraction;
+  for (auto [bar, pre, grasp, contact, along] :
+       {std::make_tuple(&result.left_bar, &result.grasp_base.left_pregrasp, &result.grasp_base.left_grasp,
+                        anchored.anchor_in_hand[1], fraction[0]),
+        std::make_tuple(&result.right_bar, &result.grasp_base.right_pregrasp, &result.grasp_base.right_grasp,
+                        anchored.anchor_in_hand[3], fraction[1])}) {
+    *bar = refineBarGrasp(observed_base, *grasp, contact, options.bars, along);
     pre->translation() += bar->shift;
     grasp->translation() += bar->shift;
   }

@@ -1,4 +1,4 @@
-// The shape-space file: versioned JSON (format "dualpick-shape-space", version 3).
+// The shape-space file: versioned JSON (format "dualpick-shape-space", version 4).
 //
 // Layout (top-level keys in this order; each row of a matrix on its own line):
 //   format, version, category, canonical_instance, training_instances (n names),
@@ -11,8 +11,10 @@
 //     "right_pregrasp", "right_grasp"}, each pose anchored {"translation": [x, y, z],
 //     "rotation": 3 rows of 3, "anchor_in_hand": [x, y, z]} (AnchoredGrasp),
 //   grasp_regressions: one object per distinct variant {"variant", "offset": 48,
-//     "matrix": 48 rows of q} (descriptor = offset + matrix x).
-// Versions 1 (hand poses without anchors) and 2 (one regression for all variants) are refused:
+//     "matrix": 48 rows of q, "bar_fraction": [left, right], each in [0, 1] or null}
+//     (descriptor = offset + matrix x; GraspRegression::bar_fraction, null for NaN).
+// Versions 1 (hand poses without anchors), 2 (one regression for all variants) and 3 (no
+// bar_fraction) are refused:
 // retrain (models/shape_spaces/README.md).
 // Doubles are written by nlohmann's shortest round-trip formatting (17 significant digits at
 // most), so a load returns bit-identical values. Non-finite values are refused on save (JSON
@@ -141,6 +143,8 @@ void checkModel(const ShapeSpaceModel& m, const FileError& fail) {
       fail(f + ".matrix", "is " + str(g.matrix.rows()) + " x " + str(g.matrix.cols()) + ", expected " +
                               str(static_cast<Eigen::Index>(kDescriptorSize)) + " x " + str(q) + " (w_basis columns)");
     checkFinite(fail, f + ".matrix", g.matrix);
+    for (const double b : g.bar_fraction)
+      if (!std::isnan(b) && !(b >= 0.0 && b <= 1.0)) fail(f + ".bar_fraction", "has " + std::to_string(b) + ", not in [0, 1]");
   }
   for (std::size_t i = 0; i < m.grasp_variants.size(); ++i)
     if (!regressed.count(m.grasp_variants[i]))
@@ -271,7 +275,12 @@ void saveShapeSpace(const ShapeSpaceModel& m, const std::string& path) {
   }
   json regressions = json::array();
   for (const GraspRegression& g : m.grasp_regressions)
-    regressions.push_back({{"variant", g.variant}, {"offset", vectorJson(g.offset)}, {"matrix", rowsJson(g.matrix)}});
+  {
+    json fractions = json::array();
+    for (const double b : g.bar_fraction) fractions.push_back(std::isnan(b) ? json(nullptr) : json(b));
+    regressions.push_back({{"variant", g.variant}, {"offset", vectorJson(g.offset)}, {"matrix", rowsJson(g.matrix)},
+                           {"bar_fraction", fractions}});
+  }
   const std::vector<std::pair<std::string, json>> fields = {
       {"format", kFormat},
       {"version", ShapeSpaceModel::kFormatVersion},
@@ -383,6 +392,13 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
     g.variant = r.string(r.member(regressions[v], "variant", f + ".variant"), f + ".variant");
     g.offset = r.vector(r.member(regressions[v], "offset", f + ".offset"), f + ".offset", kDescriptorSize);
     g.matrix = r.rows(r.member(regressions[v], "matrix", f + ".matrix"), f + ".matrix", q);
+    const json& fractions = r.array(r.member(regressions[v], "bar_fraction", f + ".bar_fraction"), f + ".bar_fraction");
+    if (fractions.size() != 2) fail(f + ".bar_fraction", "has " + str(fractions.size()) + " values, expected 2 (left, right)");
+    for (std::size_t hand = 0; hand < 2; ++hand) {
+      if (fractions[hand].is_null()) continue;
+      if (!fractions[hand].is_number()) fail(f + ".bar_fraction", "value " + str(hand) + " is neither a number nor null");
+      g.bar_fraction[hand] = fractions[hand].get<double>();
+    }
     m.grasp_regressions.push_back(std::move(g));
   }
   checkModel(m, fail);  // the cross-field consistency (counts, orthonormality, rotations)

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -358,6 +359,13 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
                    std::to_string(options.pose_axis_length));
   if (!(options.rotation_radius >= 0.0) || !std::isfinite(options.rotation_radius))
     return invalid("trainShapeSpace: options.rotation_radius must be >= 0, got " + std::to_string(options.rotation_radius));
+  if (!(options.min_bar_fraction >= 0.0 && options.min_bar_fraction <= options.max_bar_fraction &&
+        options.max_bar_fraction <= 1.0))
+    return invalid("trainShapeSpace: options.min_bar_fraction / max_bar_fraction must be 0 <= min <= max <= 1, got " +
+                   std::to_string(options.min_bar_fraction) + " / " + std::to_string(options.max_bar_fraction));
+  if (!(options.max_bar_fraction_spread >= 0.0))
+    return invalid("trainShapeSpace: options.max_bar_fraction_spread must be >= 0, got " +
+                   std::to_string(options.max_bar_fraction_spread));
   if (!(options.regression_ridge >= 0.0) || !std::isfinite(options.regression_ridge))
     return invalid("trainShapeSpace: options.regression_ridge must be >= 0, got " +
                    std::to_string(options.regression_ridge));
@@ -471,6 +479,14 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
     model.canonical_grasps.push_back(c);
     D.row(i) = toDescriptor(c).transpose();
   }
+  // Where each hand holds its bar, along the bar: measured on the instance's own cloud.
+  for (int i = 0; i < n; ++i) {
+    const TrainingInstance& t = instances[static_cast<std::size_t>(i)];
+    const AnchoredGrasp g = anchorGrasp(t.grasp, t.left_anchor, t.right_anchor);
+    result.bar_fractions.push_back(
+        {refineBarGrasp(t.cloud, t.grasp.left_grasp, g.anchor_in_hand[1], options.bars).contactFraction(),
+         refineBarGrasp(t.cloud, t.grasp.right_grasp, g.anchor_in_hand[3], options.bars).contactFraction()});
+  }
   // One regression per grasp variant, on that variant's instances only.
   for (const TrainingInstance& t : instances) model.grasp_variants.push_back(t.grasp_variant);
   for (const std::string& variant : model.grasp_variants) {
@@ -484,6 +500,19 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
     r.variant = variant;
     if (!fitGraspRegression(model.training_latents(rows, Eigen::all), D(rows, Eigen::all), options.regression_ridge, r))
       return failed(std::move(result), "trainShapeSpace: the grasp regression of variant '" + variant + "' is singular");
+    // A convention of the variant only when most of its instances show it and agree on it.
+    for (std::size_t hand = 0; hand < 2; ++hand) {
+      std::vector<double> f;
+      for (const Eigen::Index i : rows)
+        if (const double v = result.bar_fractions[static_cast<std::size_t>(i)][hand]; !std::isnan(v)) f.push_back(v);
+      if (2 * f.size() <= rows.size()) continue;
+      double mean = 0.0, var = 0.0;
+      for (const double v : f) mean += v / static_cast<double>(f.size());
+      for (const double v : f) var += (v - mean) * (v - mean) / static_cast<double>(f.size());
+      if (std::sqrt(var) <= options.max_bar_fraction_spread && mean >= options.min_bar_fraction &&
+          mean <= options.max_bar_fraction)
+        r.bar_fraction[hand] = mean;
+    }
     model.grasp_regressions.push_back(std::move(r));
   }
 

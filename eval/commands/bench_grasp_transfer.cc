@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <random>
 
@@ -17,6 +18,7 @@
 #include "commands/common.h"
 #include "commands/scenario.h"
 #include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/mesh_import.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/shape/gaussian_kernel.h"
 #include "dualpick/core/shape/registration.h"
@@ -54,19 +56,46 @@ std::pair<double, double> poseErrors(const shape::ControlPoses& a, const shape::
   return {dp, dr};
 }
 
+// The largest component of the two grasps' position errors along their bars (the true palm
+// frame's y) and across them: the bar refinement moves the hands across, the field decides along.
+std::pair<double, double> alongAcrossErrors(const shape::ControlPoses& estimate, const shape::ControlPoses& truth) {
+  double along = 0.0, across = 0.0;
+  for (const auto& [e, t] : {std::make_pair(&estimate.left_grasp, &truth.left_grasp),
+                             std::make_pair(&estimate.right_grasp, &truth.right_grasp)}) {
+    const Eigen::Vector3d d = e->translation() - t->translation();
+    const double a = d.dot(t->linear().col(1));
+    along = std::max(along, std::abs(a));
+    across = std::max(across, std::sqrt(std::max(0.0, d.squaredNorm() - a * a)));
+  }
+  return {along, across};
+}
+
 // Symmetric mean nearest-neighbour distance.
 double chamfer(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
   const Eigen::MatrixXd D2 = shape::squaredDistances(A, B);
   return 0.5 * (D2.rowwise().minCoeff().cwiseSqrt().mean() + D2.colwise().minCoeff().cwiseSqrt().mean());
 }
 
+// "left: refined, along found (moved); right: no bar (why)" and the like.
+std::string barsSummary(const shape::RegistrationResult& r) {
+  std::string out;
+  for (const auto& [hand, b] : {std::make_pair("left", &r.left_bar), std::make_pair("right", &r.right_bar)}) {
+    out += std::string(out.empty() ? "" : "; ") + hand + ": " + shape::toString(b->status);
+    if (b->refined()) out += std::string(", along ") + shape::toString(b->extent) + (b->movedAlong() ? " (moved)" : "");
+    if (!b->refined() && b->status != shape::BarRefinementStatus::kDisabled) out += " (" + b->reason + ")";
+  }
+  return out;
+}
+
 struct Case {
   std::string group, instance;
   double time_s = 0.0, error_m = 0.0, error_rad = 0.0, chamfer_m = 0.0;
   double grasp_error_m = 0.0, grasp_error_rad = 0.0;  // the two grasps only
+  double along_bar_m = 0.0, across_bar_m = 0.0;          // the two grasps, alongAcrossErrors
   double object_error_m = 0.0, object_error_rad = 0.0;  // the registered object pose against the true one
   std::string status;
   bool variant_correct = true;  // the registration chose the instance's own grasp variant
+  std::string bars;             // what the bar refinement did per hand (registration only)
 };
 
 struct Observation {
@@ -84,7 +113,10 @@ struct Args {
   double regression_ridge = shape::ShapeSpaceOptions{}.regression_ridge;
   bool test_only = false;
   bool baseline = true;
+  shape::RegistrationOptions registration;
   std::string scenario;  // views placed as this pick scenario places its objects
+  std::string assets = DUALPICK_ASSETS_DIR;
+  int real_views = 3;  // per real mesh (0: none)
 };
 
 // Where the views are taken: the object's origin in the world, its yaws (cycled) and the world.
@@ -127,13 +159,14 @@ Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& ful
 }
 
 void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance& o, const Observation& obs,
-              double yaw_error, const std::string& prefix, bool baseline, std::vector<Case>& out) {
+              double yaw_error, const std::string& prefix, bool baseline, const shape::RegistrationOptions& options,
+              std::vector<Case>& out) {
   Eigen::Isometry3d T_initial = obs.T_base_object;
   T_initial.linear() = T_initial.linear() * Eigen::AngleAxisd(yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const shape::ControlPoses truth = moved(obs.T_base_object, groundTruth(o));
   for (const bool partial : {false, true}) {
     const Eigen::MatrixXd& view = partial ? obs.partial_base : obs.full_base;
-    const shape::RegistrationResult r = shape::registerView(model, view, T_initial);
+    const shape::RegistrationResult r = shape::registerView(model, view, T_initial, options);
     Case c;
     c.group = prefix + (partial ? "partial" : "full");
     c.instance = o.name;
@@ -142,6 +175,8 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     c.variant_correct = r.grasp_variant == trainingInstance(o, {}).grasp_variant;
     std::tie(c.error_m, c.error_rad) = poseErrors(r.grasp_base, truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(r.grasp_base, truth, true);
+    std::tie(c.along_bar_m, c.across_bar_m) = alongAcrossErrors(r.grasp_base, truth);
+    c.bars = barsSummary(r);
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
     c.object_error_m = (r.T_base_object.translation() - obs.T_base_object.translation()).norm();
     c.object_error_rad = Eigen::AngleAxisd(r.T_base_object.linear().transpose() * obs.T_base_object.linear()).angle();
@@ -164,11 +199,80 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     const shape::ControlPoses warped = shape::handPoses(shape::warpGrasp(cpd.field, g, model.rotation_radius));
     std::tie(c.error_m, c.error_rad) = poseErrors(moved(T_initial, warped), truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(moved(T_initial, warped), truth, true);
+    std::tie(c.along_bar_m, c.across_bar_m) = alongAcrossErrors(moved(T_initial, warped), truth);
     c.chamfer_m = chamfer(transformed(T_initial, cpd.moved), obs.full_base);
   } else {
     c.error_m = c.error_rad = c.chamfer_m = c.grasp_error_m = c.grasp_error_rad = std::nan("");
+    c.along_bar_m = c.across_bar_m = std::nan("");
   }
   out.push_back(c);
+}
+
+// A real mesh has no ground-truth grasps: its rows give the reconstruction's chamfer, the time,
+// how far the partial view's control poses are from the full view's (the view's effect alone),
+// and how often each hand's bar was refined across and along.
+struct RealCase {
+  std::string mesh;
+  double full_time_s = 0.0, partial_time_s = 0.0, full_chamfer_m = 0.0, partial_chamfer_m = 0.0;
+  double disagreement_m = 0.0, disagreement_rad = 0.0;
+  int bars_across = 0, bars_along = 0;  // of the two hands, partial view
+  std::string variant;
+};
+
+RealCase evaluateReal(const shape::ShapeSpaceModel& model, const std::string& mesh, const Observation& obs, double yaw_error,
+                      const shape::RegistrationOptions& options) {
+  Eigen::Isometry3d T_initial = obs.T_base_object;
+  T_initial.linear() = T_initial.linear() * Eigen::AngleAxisd(yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const shape::RegistrationResult full = shape::registerView(model, obs.full_base, T_initial, options);
+  const shape::RegistrationResult partial = shape::registerView(model, obs.partial_base, T_initial, options);
+  RealCase c;
+  c.mesh = mesh;
+  c.full_time_s = full.seconds;
+  c.partial_time_s = partial.seconds;
+  c.full_chamfer_m = chamfer(full.shape_base, obs.full_base);
+  c.partial_chamfer_m = chamfer(partial.shape_base, obs.full_base);
+  std::tie(c.disagreement_m, c.disagreement_rad) = poseErrors(partial.grasp_base, full.grasp_base);
+  for (const shape::BarRefinement* b : {&partial.left_bar, &partial.right_bar}) {
+    c.bars_across += b->refined() ? 1 : 0;
+    c.bars_along += b->movedAlong() ? 1 : 0;
+  }
+  c.variant = partial.grasp_variant;
+  return c;
+}
+
+nlohmann::json summariseReal(const std::vector<RealCase>& cases) {
+  std::map<std::string, std::vector<const RealCase*>> meshes;
+  for (const auto& c : cases) meshes[c.mesh].push_back(&c);
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, list] : meshes) {
+    std::vector<double> tf, tp, cf, cp, dm, dr;
+    int across = 0, along = 0;
+    for (const RealCase* c : list) {
+      tf.push_back(c->full_time_s);
+      tp.push_back(c->partial_time_s);
+      cf.push_back(c->full_chamfer_m);
+      cp.push_back(c->partial_chamfer_m);
+      dm.push_back(c->disagreement_m);
+      dr.push_back(c->disagreement_rad);
+      across += c->bars_across;
+      along += c->bars_along;
+    }
+    const double hands = 2.0 * static_cast<double>(list.size());
+    out[name] = {{"n", list.size()},
+                 {"full", {{"time_s", {{"median", percentile(tf, 0.5)}}}, {"chamfer_m", {{"median", percentile(cf, 0.5)}}}}},
+                 {"partial", {{"time_s", {{"median", percentile(tp, 0.5)}, {"p95", percentile(tp, 0.95)}}},
+                              {"chamfer_m", {{"median", percentile(cp, 0.5)}}}}},
+                 {"partial_vs_full_control_poses_m", {{"median", percentile(dm, 0.5)}, {"max", percentile(dm, 1.0)}}},
+                 {"partial_vs_full_control_poses_rad", {{"median", percentile(dr, 0.5)}, {"max", percentile(dr, 1.0)}}},
+                 {"bars_refined_across", across / hands},
+                 {"bars_moved_along", along / hands}};
+    std::printf("%-28s %4zu partial %.3f s, chamfer full %.1f / partial %.1f mm, partial vs full %.1f mm / %.3f rad, "
+                "bars across %.0f%% along %.0f%%\n",
+                ("real " + name).c_str(), list.size(), percentile(tp, 0.5), 1e3 * percentile(cf, 0.5),
+                1e3 * percentile(cp, 0.5), 1e3 * percentile(dm, 0.5), percentile(dr, 0.5), 100.0 * across / hands,
+                100.0 * along / hands);
+  }
+  return out;
 }
 
 nlohmann::json summarise(const std::vector<Case>& cases) {
@@ -176,7 +280,7 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
   for (const auto& c : cases) groups[c.group].push_back(&c);
   nlohmann::json s = nlohmann::json::object();
   for (const auto& [name, list] : groups) {
-    std::vector<double> t, em, er, ch, gm, gr;
+    std::vector<double> t, em, er, ch, gm, gr, al, ac;
     int within = 0, variant_correct = 0;
     for (const Case* c : list) {
       variant_correct += c->variant_correct ? 1 : 0;
@@ -186,6 +290,8 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
       ch.push_back(c->chamfer_m);
       gm.push_back(c->grasp_error_m);
       gr.push_back(c->grasp_error_rad);
+      al.push_back(c->along_bar_m);
+      ac.push_back(c->across_bar_m);
       within += (c->error_m <= 0.01 && c->error_rad <= 0.1) ? 1 : 0;
     }
     s[name] = {{"n", list.size()},
@@ -195,6 +301,8 @@ nlohmann::json summarise(const std::vector<Case>& cases) {
                {"chamfer_m", {{"median", percentile(ch, 0.5)}}},
                {"grasp_only_error_m", {{"median", percentile(gm, 0.5)}, {"p90", percentile(gm, 0.9)}}},
                {"grasp_only_error_rad", {{"median", percentile(gr, 0.5)}, {"p90", percentile(gr, 0.9)}}},
+               {"grasp_along_bar_m", {{"median", percentile(al, 0.5)}, {"p90", percentile(al, 0.9)}}},
+               {"grasp_across_bar_m", {{"median", percentile(ac, 0.5)}, {"p90", percentile(ac, 0.9)}}},
                {"within_1cm_0.1rad", static_cast<double>(within) / static_cast<double>(list.size())},
                {"grasp_variant_correct", static_cast<double>(variant_correct) / static_cast<double>(list.size())}};
   }
@@ -221,6 +329,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--seed", a->seed, "Seed of the yaw noise and the Kinect noise");
   app.add_option("--folds", a->folds, "Cross-validation folds to run (0: all)")->check(CLI::NonNegativeNumber);
   app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
+  app.add_flag("!--no-bar-along", a->registration.bars.along, "Ablation: refine the bars across only, not along");
   app.add_option("--train-count", a->train_count, "Training instances of the family (default: the category's, as train shape-space)")
       ->check(CLI::Range(3, 1000));
   app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")
@@ -232,6 +341,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                  "Take the views where this pick scenario puts its objects (x, y, yaws, table, Kinect); "
                  "default: x 0.9 on the 0.80 m table, yaws +0.25, 0, -0.25")
       ->check(CLI::ExistingFile);
+  app.add_option("--assets", a->assets, "Real meshes: ASSETS/objects/... (rows skipped when absent)");
+  app.add_option("--real-views", a->real_views, "Views per real mesh, yaws cycled (0: none)")->check(CLI::NonNegativeNumber);
   return [a]() {
     const auto& category = objects::category(a->category);
     objects::GenerateOptions gen;
@@ -253,7 +364,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
 
     auto run = [&](const std::vector<size_t>& train_idx, const std::vector<objects::ObjectInstance>& held,
                    const std::vector<Eigen::MatrixXd>& held_clouds, const std::vector<size_t>& held_idx,
-                   const std::string& prefix) {
+                   const std::string& prefix) -> shape::ShapeSpaceModel {
       shape::ShapeSpaceOptions options;
       options.variance_fraction = a->variance_fraction;
       options.regression_ridge = a->regression_ridge;
@@ -266,13 +377,14 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
         const double yaw = place.yaws[static_cast<std::size_t>(view_index) % place.yaws.size()];
         const Observation obs = observe(held[i], held_clouds[i], place, yaw, a->seed + static_cast<unsigned>(view_index));
         ++view_index;
-        evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, cases);
+        evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, a->registration, cases);
         const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
         spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad (grasps {:.1f} mm / {:.3f} "
-                     "rad), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad",
+                     "rad; along the bars {:.1f} mm, across {:.1f} mm), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad; {}",
                      prefix, held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.grasp_error_m,
-                     c.grasp_error_rad, 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad);
+                     c.grasp_error_rad, 1e3 * c.along_bar_m, 1e3 * c.across_bar_m, 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad, c.bars);
       }
+      return tr.model;
     };
 
     const size_t n = train.size();
@@ -286,7 +398,31 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
     std::vector<size_t> all(n), test_idx(test.size());
     for (size_t i = 0; i < n; ++i) all[i] = i;
     for (size_t i = 0; i < test.size(); ++i) test_idx[i] = i;
-    run(all, test, test_clouds, test_idx, "test_");
+    const shape::ShapeSpaceModel model = run(all, test, test_clouds, test_idx, "test_");
+
+    // The real meshes of the category, against the model of the whole training split.
+    std::vector<RealCase> real_cases;
+    const std::filesystem::path dir = std::filesystem::path(a->assets) / "objects";
+    if (a->real_views > 0 && std::filesystem::is_directory(dir)) {
+      for (const RealMesh& m : realMeshes()) {
+        const std::filesystem::path file = dir / m.file;
+        if (m.category != a->category || !std::filesystem::exists(file)) continue;
+        objects::MeshImportOptions io;
+        io.scale = m.scale;
+        io.up_axis = m.up;
+        io.forward_axis = m.forward;
+        const objects::ObjectInstance o =
+            importedInstance(file.string(), file.stem().string(), m.category, io, {}, kRealMeshDensity, 0.0);
+        const Eigen::MatrixXd cloud = toMatrix(objects::fullCloud(o.surface));
+        for (int v = 0; v < a->real_views; ++v) {
+          const double yaw = place.yaws[static_cast<std::size_t>(v) % place.yaws.size()];
+          const Observation obs = observe(o, cloud, place, yaw, a->seed + static_cast<unsigned>(view_index++));
+          real_cases.push_back(evaluateReal(model, o.name, obs, yaw_error(rng), a->registration));
+        }
+      }
+    } else if (a->real_views > 0) {
+      spdlog::info("no real meshes ({} absent): skipped", dir.string());
+    }
 
     const nlohmann::json summary = summarise(cases);
     std::printf("%-28s %4s %10s %10s %12s %12s %12s %12s %11s %8s %14s %7s\n", "group", "n", "median s", "p95 s", "pose mm med",
@@ -300,16 +436,26 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                   1e3 * s["grasp_only_error_m"]["median"].get<double>(), s["grasp_only_error_rad"]["median"].get<double>(),
                   100.0 * s["grasp_variant_correct"].get<double>());
     }
+    const nlohmann::json real_summary = summariseReal(real_cases);
     if (!a->json.empty()) {
+      nlohmann::json real_list = nlohmann::json::array();
+      for (const auto& c : real_cases)
+        real_list.push_back({{"mesh", c.mesh}, {"variant", c.variant}, {"full_time_s", c.full_time_s},
+                             {"partial_time_s", c.partial_time_s}, {"full_chamfer_m", c.full_chamfer_m},
+                             {"partial_chamfer_m", c.partial_chamfer_m}, {"partial_vs_full_m", c.disagreement_m},
+                             {"partial_vs_full_rad", c.disagreement_rad}, {"bars_across", c.bars_across},
+                             {"bars_along", c.bars_along}});
       nlohmann::json list = nlohmann::json::array();
       for (const auto& c : cases)
         list.push_back({{"group", c.group}, {"instance", c.instance}, {"status", c.status}, {"variant_correct", c.variant_correct}, {"time_s", c.time_s},
                         {"control_pose_error_m", c.error_m}, {"control_pose_error_rad", c.error_rad},
                         {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
-                        {"grasp_only_error_rad", c.grasp_error_rad}, {"object_pose_error_m", c.object_error_m},
+                        {"grasp_only_error_rad", c.grasp_error_rad}, {"grasp_along_bar_m", c.along_bar_m},
+                        {"grasp_across_bar_m", c.across_bar_m}, {"bars", c.bars}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
       writeJson(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
-                          {"training", training}, {"summary", summary}, {"cases", list}});
+                          {"training", training}, {"summary", summary}, {"cases", list},
+                          {"real_meshes", {{"summary", real_summary}, {"cases", real_list}}}});
     }
     return 0;
   };

@@ -245,24 +245,6 @@ void print(const Row& r) {
                1000 * percentile(r.t_pose, 0.5));
 }
 
-struct RealMesh {
-  const char* file;
-  const char* category;
-  double scale;
-  const char* up;
-  const char* forward;
-};
-
-// The import settings of models/objects/README.md; the density only matters to the scene's physics.
-constexpr double kRealMeshDensity = 1000.0;  // kg/m^3
-const RealMesh kRealMeshes[] = {
-    {"drill/costar_drill.stl", "drill", 1.0, "z", "x"},
-    {"drill/gazebo_cordless_drill.stl", "drill", 1.0, "z", "y"},
-    {"drill/ycb_035_power_drill.obj", "drill", 1.0, "-y", "-x"},
-    {"watering_can/mandraker_watering_can.obj", "watering_can", 0.02, "y", "x"},
-    {"watering_can/oyonale_watering_can.obj", "watering_can", 0.0075, "y", "z"},
-};
-
 }  // namespace
 
 Runner setupBenchPerception(CLI::App& app) {
@@ -321,7 +303,7 @@ Runner setupBenchPerception(CLI::App& app) {
     nlohmann::json real = nlohmann::json::array();
     const std::filesystem::path dir = std::filesystem::path(a->assets) / "objects";
     if (a->real_frames > 0 && std::filesystem::is_directory(dir)) {
-      for (const RealMesh& m : kRealMeshes) {
+      for (const RealMesh& m : realMeshes()) {
         const std::filesystem::path file = dir / m.file;
         if (!std::filesystem::exists(file)) continue;
         objects::MeshImportOptions io;

@@ -76,4 +76,15 @@ objects::ObjectInstance importedInstance(const std::string& file, const std::str
   return o;
 }
 
+const std::vector<RealMesh>& realMeshes() {
+  static const std::vector<RealMesh> meshes = {
+      {"drill/costar_drill.stl", "drill", 1.0, "z", "x"},
+      {"drill/gazebo_cordless_drill.stl", "drill", 1.0, "z", "y"},
+      {"drill/ycb_035_power_drill.obj", "drill", 1.0, "-y", "-x"},
+      {"watering_can/mandraker_watering_can.obj", "watering_can", 0.02, "y", "x"},
+      {"watering_can/oyonale_watering_can.obj", "watering_can", 0.0075, "y", "z"},
+  };
+  return meshes;
+}
+
 }  // namespace dualpick::eval

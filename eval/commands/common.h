@@ -37,4 +37,17 @@ objects::ObjectInstance importedInstance(const std::string& file, const std::str
                                          const objects::ConvexDecompositionOptions& decomposition, double density,
                                          double mass);
 
+// The real meshes of ../shared/assets/objects with the import settings of
+// models/objects/README.md (the benches' real-mesh rows); `file` is relative to ASSETS/objects.
+struct RealMesh {
+  const char* file;
+  const char* category;
+  double scale;
+  const char* up;
+  const char* forward;
+};
+const std::vector<RealMesh>& realMeshes();
+// The density only matters to a scene's physics.
+constexpr double kRealMeshDensity = 1000.0;  // kg/m^3
+
 }  // namespace dualpick::eval

@@ -94,6 +94,14 @@ Runner setupShapeSpace(CLI::App& app) {
                  cpd_count ? cpd_total / cpd_count : 0.0, cpd_max, r.seconds, r.seconds + data_seconds);
     spdlog::info("control poses into canonical space: warp(inverse) residual at most {:.2e} m, {:.2e} rad", inverse_m,
                  inverse_rad);
+    for (const shape::GraspRegression& g : m.grasp_regressions) {
+      std::string per_instance;
+      for (std::size_t i = 0; i < data.size(); ++i)
+        if (m.grasp_variants[i] == g.variant)
+          per_instance += fmt::format(" {}:{:.2f}/{:.2f}", data[i].name, r.bar_fractions[i][0], r.bar_fractions[i][1]);
+      spdlog::info("variant {}: the hands along their bars (left/right) {:.3f}/{:.3f};{}", g.variant, g.bar_fraction[0],
+                   g.bar_fraction[1], per_instance);
+    }
     spdlog::info("wrote {} ({} bytes)", a->out, std::filesystem::file_size(a->out));
     return 0;
   };

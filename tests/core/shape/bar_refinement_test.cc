@@ -87,6 +87,74 @@ TEST(BarRefinement, ABarOutOfViewOrTooFarIsNotRefined) {
   EXPECT_EQ(far.shift, Eigen::Vector3d::Zero());
 }
 
+// A handle's grip: the seen side of the bar over y in [-kGripHalf, kGripHalf] with a post at each
+// end (a tube of the same radius along +x, towards the body), as the cans' rear and top handles.
+constexpr double kGripHalf = 0.04;
+constexpr double kAlongTol = 0.004;  // m: each end is found to a slice (5 mm)
+
+Eigen::MatrixXd handleView(unsigned seed, int n = 600) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> along(-kGripHalf, kGripHalf), angle(-1.2, 1.2), out(0.0, 0.06), phi(-M_PI, M_PI);
+  std::normal_distribution<double> noise(0.0, kNoise);
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < n; ++i) {
+    const double a = M_PI + angle(rng);
+    pts.emplace_back(kBarRadius + kBarRadius * std::cos(a) + noise(rng), along(rng), kBarRadius * std::sin(a) + noise(rng));
+  }
+  for (const double end : {-kGripHalf, kGripHalf})
+    for (int i = 0; i < n / 3; ++i) {
+      const double f = phi(rng);
+      pts.emplace_back(kBarRadius + out(rng), end + kBarRadius * std::cos(f) + noise(rng), kBarRadius * std::sin(f) + noise(rng));
+    }
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(pts.size()), 3);
+  for (std::size_t i = 0; i < pts.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = pts[i].transpose();
+  return m;
+}
+
+TEST(BarRefinement, MovesTheHandAlongTheBarToItsFraction) {
+  int good = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(200 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> off(-0.02, 0.02), across(-0.008, 0.008);
+    const Eigen::Vector3d error(across(rng), off(rng), across(rng));
+    const Eigen::Isometry3d G = predicted(error);
+    const BarRefinement r = refineBarGrasp(handleView(static_cast<unsigned>(seed)), G, kPalmContact, {}, 0.5);
+    const Eigen::Vector3d contact = G * kPalmContact + r.shift;
+    if (r.extent != BarExtentStatus::kFound) continue;
+    good += contact.norm() < kAlongTol ? 1 : 0;
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+}
+
+TEST(BarRefinement, MeasuresTheFractionWithoutMovingAlong) {
+  // The contact 1 cm up the grip: its fraction of the grip's straight length, and no move along.
+  const BarRefinement r = refineBarGrasp(handleView(7), predicted(Eigen::Vector3d(0.0, 0.01, 0.0)), kPalmContact);
+  ASSERT_EQ(r.extent, BarExtentStatus::kFound) << r.extent_reason;
+  EXPECT_NEAR(r.contactFraction(), 0.5 + 0.01 / (2 * (kGripHalf - kBarRadius)), 0.1);
+  EXPECT_FALSE(r.movedAlong());
+  EXPECT_NEAR(r.shift.y(), 0.0, 1e-12);
+}
+
+TEST(BarRefinement, ABarEndOutOfViewLeavesTheHandAlongItsBar) {
+  // barView's bar stops in free air at +-3 cm: no part ends it there, so neither end is known.
+  const BarRefinement r = refineBarGrasp(barView(2), predicted(Eigen::Vector3d(0.0, 0.01, 0.0)), kPalmContact, {}, 0.5);
+  ASSERT_TRUE(r.refined()) << r.reason;
+  EXPECT_EQ(r.extent, BarExtentStatus::kOpen);
+  EXPECT_FALSE(r.extent_reason.empty());
+  EXPECT_TRUE(std::isnan(r.contactFraction()));
+  EXPECT_NEAR(r.shift.y(), 0.0, 1e-12);
+}
+
+TEST(BarRefinement, AFarAlongMoveIsRefused) {
+  BarRefinementOptions o;
+  o.max_along_shift = 0.005;
+  const BarRefinement r = refineBarGrasp(handleView(3), predicted(Eigen::Vector3d(0.0, 0.02, 0.0)), kPalmContact, o, 0.5);
+  EXPECT_EQ(r.extent, BarExtentStatus::kTooFar) << r.extent_reason;
+  EXPECT_NEAR(r.shift.y(), 0.0, 1e-12);
+  EXPECT_THROW(refineBarGrasp(handleView(3), predicted(Eigen::Vector3d::Zero()), kPalmContact, {}, 1.5),
+               std::invalid_argument);
+}
+
 TEST(BarRefinement, DisabledChangesNothing) {
   BarRefinementOptions o;
   o.enabled = false;

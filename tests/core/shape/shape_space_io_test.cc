@@ -5,6 +5,7 @@
 #include <Eigen/QR>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <sstream>
@@ -59,6 +60,7 @@ ShapeSpaceModel randomModel(int M = 40, int q = 3, int n = 5) {
   // Two grasp variants, the second instance alone in its own.
   m.grasp_regressions = {{"top_handle+rear_handle", random(kGraspDescriptorSize, 1), random(kGraspDescriptorSize, q)},
                          {"body+grip", random(kGraspDescriptorSize, 1), random(kGraspDescriptorSize, q)}};
+  m.grasp_regressions[0].bar_fraction = {0.5012345678901234, std::numeric_limits<double>::quiet_NaN()};
   for (int i = 0; i < n; ++i) {
     m.grasp_variants.push_back(i == 1 ? "body+grip" : "top_handle+rear_handle");
     AnchoredGrasp grasp;
@@ -144,6 +146,10 @@ TEST_F(ShapeSpaceIo, RoundTripIsExact) {
     EXPECT_EQ(l.grasp_regressions[v].variant, m.grasp_regressions[v].variant);
     EXPECT_EQ(l.grasp_regressions[v].offset, m.grasp_regressions[v].offset);
     EXPECT_EQ(l.grasp_regressions[v].matrix, m.grasp_regressions[v].matrix);
+    for (std::size_t hand = 0; hand < 2; ++hand) {
+      const double a = l.grasp_regressions[v].bar_fraction[hand], b = m.grasp_regressions[v].bar_fraction[hand];
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << v << " " << hand << ": " << a << " vs " << b;
+    }
   }
   ASSERT_EQ(l.canonical_grasps.size(), m.canonical_grasps.size());
   for (std::size_t i = 0; i < m.canonical_grasps.size(); ++i) expectGraspsEqual(l.canonical_grasps[i], m.canonical_grasps[i]);
@@ -154,7 +160,9 @@ TEST_F(ShapeSpaceIo, RoundTripIsExact) {
   EXPECT_FALSE(std::filesystem::exists(again + ".tmp"));
   // The layout the header documents.
   EXPECT_EQ(doc_["format"], "dualpick-shape-space");
-  EXPECT_EQ(doc_["version"], 3);
+  EXPECT_EQ(doc_["version"], 4);
+  EXPECT_EQ(doc_["grasp_regressions"][0]["bar_fraction"][0], 0.5012345678901234);
+  EXPECT_TRUE(doc_["grasp_regressions"][0]["bar_fraction"][1].is_null());
   EXPECT_EQ(doc_["w_basis"].size(), 3u);          // columns
   EXPECT_EQ(doc_["w_basis"][0].size(), 120u);     // 3M each
   EXPECT_EQ(doc_["grasp_regressions"].size(), 2u);
@@ -199,6 +207,9 @@ TEST_F(ShapeSpaceIo, WrongFormatAndVersion) {
   d["version"] = 2;  // one grasp regression for all variants
   expectLoadError(variant("version_2", d), "version");
   d = doc_;
+  d["version"] = 3;  // no bar fractions
+  expectLoadError(variant("version_3", d), "version");
+  d = doc_;
   d["version"] = "1";
   expectLoadError(variant("version_string", d), "version");
 }
@@ -239,6 +250,10 @@ TEST_F(ShapeSpaceIo, InconsistentSizesAreNamed) {
       {"grasp_regressions", [&](json& d) { d["grasp_regressions"] = json::array(); }},
       {"grasp_regressions[0].offset", [&](json& d) { drop(d["grasp_regressions"][0]["offset"]); }},
       {"grasp_regressions[1].matrix[5]", [&](json& d) { d["grasp_regressions"][1]["matrix"][5].push_back(1.0); }},
+      {"grasp_regressions[0].bar_fraction", [&](json& d) { d["grasp_regressions"][0].erase("bar_fraction"); }},
+      {"grasp_regressions[0].bar_fraction", [&](json& d) { drop(d["grasp_regressions"][0]["bar_fraction"]); }},
+      {"grasp_regressions[1].bar_fraction", [&](json& d) { d["grasp_regressions"][1]["bar_fraction"][0] = 1.5; }},
+      {"grasp_regressions[1].bar_fraction", [&](json& d) { d["grasp_regressions"][1]["bar_fraction"][1] = "half"; }},
       {"grasp_regressions[1].variant", [&](json& d) { d["grasp_regressions"][1]["variant"] = "top_handle+rear_handle"; }},
       {"canonical_grasps[3].variant", [&](json& d) { d["canonical_grasps"][3]["variant"] = "unknown+grip"; }},
       {"canonical_grasps[2].variant", [&](json& d) { d["canonical_grasps"][2].erase("variant"); }},
@@ -303,6 +318,25 @@ TEST(CommittedShapeSpaces, LoadAndEvaluate) {
     const ControlPoses p = m.transferGrasp(x);
     EXPECT_TRUE(p.left_grasp.matrix().allFinite() && p.right_grasp.matrix().allFinite());
     EXPECT_TRUE(m.shape(x).allFinite());
+  }
+}
+
+TEST(CommittedShapeSpaces, TheHandsPlacesAlongTheirBars) {
+  // The generators put both can grasps at the middle of their handle's straight part, the drills'
+  // left hand 3/4 along the side handle (its middle, 1/4 of its length out); a drill's grip is
+  // held just under the trigger, at an end of the grip's straight part, which training drops.
+  constexpr double kMiddleTol = 0.05;
+  const std::string dir = std::string(dualpick::test::kModelsDir) + "/shape_spaces/";
+  const ShapeSpaceModel cans = loadShapeSpace(dir + "watering_can.json");
+  ASSERT_EQ(cans.grasp_regressions.size(), 1u);
+  EXPECT_NEAR(cans.grasp_regressions[0].bar_fraction[0], 0.5, kMiddleTol);
+  EXPECT_NEAR(cans.grasp_regressions[0].bar_fraction[1], 0.5, kMiddleTol);
+  const ShapeSpaceModel drills = loadShapeSpace(dir + "drill.json");
+  for (const GraspRegression& g : drills.grasp_regressions) {
+    EXPECT_TRUE(std::isnan(g.bar_fraction[1])) << g.variant << ": the grip";
+    if (g.variant == "side_handle+grip") {
+      EXPECT_GT(g.bar_fraction[0], 0.5) << "the side handle's outer half";
+    }
   }
 }
 

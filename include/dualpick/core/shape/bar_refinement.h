@@ -1,22 +1,28 @@
 // Refinement of a transferred bar grasp on the observed points. The shape space's field is
 // smooth (its kernel is ~0.1 m wide), so a handle's place relative to the body comes out 1-3 cm
-// off even when the whole shape fits to 6 mm (bench grasp-transfer, watering cans: the error is
-// across the bar, not along it). Where the view shows the bar, its section is fitted here: a
-// circle in the plane across the grasp's bar axis (the palm frame's y) through the palm's
-// contact point, found by RANSAC among the points of a slab around that point and refined by
-// Gauss-Newton on the inliers, and kept only when it has room around it for the fingers; the hand then moves across the bar so that its palm touches the
-// fitted circle where it touched the predicted one. Along the bar nothing changes.
+// off even when the whole shape fits to 6 mm (bench grasp-transfer, watering cans).
+// Across the bar: its section is fitted, a circle in the plane across the grasp's bar axis (the
+// palm frame's y) through the palm's contact point, found by RANSAC among the points of a slab
+// around that point and refined by Gauss-Newton on the inliers, and kept only when it has room
+// around it for the fingers; the hand then moves across the bar so that its palm touches the
+// fitted circle where it touched the predicted one.
+// Along the bar: from the fitted section the straight cylinder is followed both ways in thin
+// slices until the points leave it (a bend, a post, the body the handle joins); where both ends
+// are seen, the hand moves along the bar to the place the category's training put it, as a
+// fraction of that straight length (ShapeSpaceModel's GraspRegression::bar_fraction). A bar end
+// that is out of view (slices without points) leaves the hand where the field put it.
 // Ownership and threads: pure function of its arguments; thread-safe.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 
 namespace dualpick::shape {
 
 struct BarRefinementOptions {
   bool enabled = true;
-  double half_length = 0.025;    // m: the slab of points along the bar about the contact point
+  double half_length = 0.015;    // m: the slab of points along the bar about the contact point
   double search_radius = 0.05;   // m: points this far from the predicted bar axis count
   double min_radius = 0.006;     // m: the fitted bar's radius range (the categories' bars are
   double max_radius = 0.021;     //    1-2 cm; a can body's 7-10 cm is not a bar)
@@ -31,10 +37,26 @@ struct BarRefinementOptions {
   double clearance = 0.012;      // m
   double max_clutter = 0.15;
   unsigned seed = 1;
+  // Along the bar (the straight extent).
+  bool along = true;
+  double slice = 0.005;             // m, the slices' width along the axis
+  double max_extent = 0.15;         // m each way from the contact
+  double along_tolerance = 0.004;   // m: a point this far off the fitted cylinder belongs to another part
+  double along_search = 0.02;       // m beyond the radius: points this far from the axis are looked at
+  int slice_min_points = 4;         // fewer: the slice is empty (out of view)
+  double slice_min_share = 0.85;    // of a slice's points on the cylinder, for the bar to go on
+  int max_gap_slices = 1;           // empty slices the bar may cross (the view's holes)
+  double min_length = 0.03;         // m: a shorter straight piece is not a bar to slide along
+  double max_along_shift = 0.05;    // m: a larger correction means another bar or a wrong end
 };
 
 enum class BarRefinementStatus { kRefined, kDisabled, kTooFewPoints, kNoBar };
 const char* toString(BarRefinementStatus status);
+// kFound: both ends seen; kOpen: an end runs into slices without points; kTooShort / kTooFar: the
+// extent is shorter than min_length, or the hand would move more than max_along_shift;
+// kNotRun: the section was not refined, or `along` is off.
+enum class BarExtentStatus { kNotRun, kFound, kOpen, kTooShort, kTooFar };
+const char* toString(BarExtentStatus status);
 
 struct BarRefinement {
   BarRefinementStatus status = BarRefinementStatus::kDisabled;
@@ -44,11 +66,23 @@ struct BarRefinement {
   double radius = 0.0;                              // m, fitted
   int points = 0;                                   // in the slab
   int inliers = 0;
+  // Along the bar.
+  BarExtentStatus extent = BarExtentStatus::kNotRun;
+  std::string extent_reason;  // empty when kFound
+  double extent_low = 0.0, extent_high = 0.0;  // m along the palm's y from the predicted contact
+  double along_shift = 0.0;                    // m along the palm's y, part of `shift`
+  bool movedAlong() const { return along_shift != 0.0; }
+  // Where the predicted contact lies on the straight extent: 0 at extent_low, 1 at extent_high;
+  // NaN unless kFound.
+  double contactFraction() const;
 };
 
 // grasp_base: the hand's grasp pose (palm frame: x palm normal, y along the bar, z fingers);
-// palm_contact: the point of the palm on the bar, in that frame (AnchoredGrasp::anchor_in_hand).
+// palm_contact: the point of the palm on the bar, in that frame (AnchoredGrasp::anchor_in_hand);
+// bar_fraction: where along the straight extent the contact belongs (0..1); NaN: the extent is
+// measured (to learn the fraction in training) but the hand is not moved along.
 BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::Isometry3d& grasp_base,
-                             const Eigen::Vector3d& palm_contact, const BarRefinementOptions& options = {});
+                             const Eigen::Vector3d& palm_contact, const BarRefinementOptions& options = {},
+                             double bar_fraction = std::numeric_limits<double>::quiet_NaN());
 
 }  // namespace dualpick::shape

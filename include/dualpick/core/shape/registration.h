@@ -50,7 +50,8 @@ struct RegistrationOptions {
   double selection_sigma = 0.01;  // m, the common sigma of the energy that picks the best start
   double axis_length = 0.01;      // m, of DeformationField::warpPose
   // After the transfer, each hand's grasp and pre-grasp moved across its bar onto the bar the
-  // view shows there (bar_refinement.h; every observed point, not the subsample).
+  // view shows there, and along it to the model's bar_fraction where the view shows both of the
+  // bar's ends (bar_refinement.h; every observed point, not the subsample).
   BarRefinementOptions bars;
 };
 

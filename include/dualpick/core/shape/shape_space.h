@@ -14,9 +14,11 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "dualpick/core/shape/bar_refinement.h"
 #include "dualpick/core/shape/cpd.h"
 #include "dualpick/core/shape/deformation_field.h"
 #include "dualpick/core/shape/pca_em.h"
@@ -106,6 +108,14 @@ struct ShapeSpaceOptions {
   // exactly; the light ridge damps only latent directions with little training spread (their
   // slopes would fit noise), and moves the well-supported ones by about this fraction.
   double regression_ridge = 1e-3;
+  // The hands' places along their bars (GraspRegression::bar_fraction), measured on each training
+  // cloud about its true grasp with these options (registration should use the same).
+  BarRefinementOptions bars;
+  double max_bar_fraction_spread = 0.1;  // largest standard deviation over a variant's instances
+  // A mean fraction outside this range is not kept: a hand next to one end of the straight part
+  // (a drill's grip under its trigger) is placed by that end, and a view that misses the part
+  // ending it there would move the hand by the whole grip.
+  double min_bar_fraction = 0.2, max_bar_fraction = 0.8;
   // Called after each instance's CPD (index into the instances, name, seconds; 0 for the
   // canonical), for progress output; empty: nothing is called.
   std::function<void(int index, const std::string& name, double cpd_seconds)> progress;
@@ -117,10 +127,19 @@ struct GraspRegression {
   std::string variant;
   Eigen::VectorXd offset;  // kGraspDescriptorSize
   Eigen::MatrixXd matrix;  // kGraspDescriptorSize x q
+  // Per hand (left, right): where along its bar's straight extent the palm contact lies, 0 at the
+  // palm y's low end, 1 at its high end (BarRefinement::contactFraction), the mean over the
+  // variant's training instances; NaN where the training clouds show no such bar, the instances
+  // disagree by more than ShapeSpaceOptions::max_bar_fraction_spread or the hand sits near an
+  // end (outside [min_bar_fraction, max_bar_fraction]), and then
+  // registration does not move that hand along its bar.
+  std::array<double, 2> bar_fraction = {std::numeric_limits<double>::quiet_NaN(),
+                                        std::numeric_limits<double>::quiet_NaN()};
 };
 
 struct ShapeSpaceModel {
-  static constexpr int kFormatVersion = 3;  // 2: anchored grasp knowledge; 3: per grasp variant
+  // 2: anchored grasp knowledge; 3: per grasp variant; 4: the hands' places along their bars
+  static constexpr int kFormatVersion = 4;
   std::string category;
   std::string canonical_instance;
   std::vector<std::string> training_instances;
@@ -169,6 +188,9 @@ struct TrainResult {
   // instance's over its four control poses (ShapeSpaceOptions::inverse_newton_iterations).
   std::vector<double> inverse_error_m;
   std::vector<double> inverse_error_rad;
+  // Per instance and hand (left, right): BarRefinement::contactFraction of its true grasp on its
+  // cloud (NaN where no bar's both ends were found).
+  std::vector<std::array<double, 2>> bar_fractions;
   double seconds = 0.0;
   bool ok() const { return status == TrainStatus::kTrained; }
 };
