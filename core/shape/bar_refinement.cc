@@ -75,7 +75,11 @@ double arcCovered(const std::vector<Eigen::Vector2d>& pts, const std::vector<int
 // The straight extent of the bar whose axis passes through `centre` along `axis` with `radius`:
 // slices along the axis, each "bar" (most of its points on the cylinder), "other" (most off it)
 // or "empty" (too few points), walked outwards from the slice at 0 (the contact's plane).
-void measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+// Returns the span of bar slices seen about the contact (m along the axis), found or not.
+struct Span {
+  double low = 0.0, high = 0.0;
+};
+Span measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
                    double radius, const BarRefinementOptions& o, BarRefinement& out) {
   const int half = static_cast<int>(std::ceil(o.max_extent / o.slice));
   std::vector<int> on(static_cast<std::size_t>(2 * half), 0), all(static_cast<std::size_t>(2 * half), 0);
@@ -118,25 +122,78 @@ void measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre,
   if (kind(0) != Slice::kBar && kind(-1) != Slice::kBar) {
     out.extent = BarExtentStatus::kOpen;
     out.extent_reason = "the contact's slice is not on the fitted cylinder";
-    return;
+    return {};
   }
   const int start = kind(0) == Slice::kBar ? 0 : -1;
   int hi = 0, lo = 0;
   std::string why;
-  if (!walk(start, 1, hi, why) || !walk(start, -1, lo, why)) {
+  const bool hi_found = walk(start, 1, hi, why);
+  const bool lo_found = walk(start, -1, lo, why);
+  const Span span{lo * o.slice, (hi + 1) * o.slice};
+  if (!hi_found || !lo_found) {
     out.extent = BarExtentStatus::kOpen;
     out.extent_reason = why;
-    return;
+    return span;
   }
-  out.extent_low = lo * o.slice;
-  out.extent_high = (hi + 1) * o.slice;
+  out.extent_low = span.low;
+  out.extent_high = span.high;
   if (out.extent_high - out.extent_low < o.min_length) {
     out.extent = BarExtentStatus::kTooShort;
     out.extent_reason = "the straight bar is " + std::to_string(out.extent_high - out.extent_low) + " m long (needs " +
                         std::to_string(o.min_length) + ")";
-    return;
+    return span;
   }
   out.extent = BarExtentStatus::kFound;
+  return span;
+}
+
+// The bar's direction: a cylinder (axis point in the plane across `axis` at `centre`, direction,
+// radius) fitted by Gauss-Newton to the points on the first-guess cylinder within the span.
+// Returns the fitted direction (same sense as `axis`), or nothing when the fit is short, has
+// few points, does not converge or does not fit.
+bool fitBarDirection(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                     const Eigen::Vector3d& e1, const Eigen::Vector3d& e2, double radius, const Span& span,
+                     const BarRefinementOptions& o, Eigen::Vector3d& direction) {
+  if (span.high - span.low < o.min_axis_length) return false;
+  std::vector<Eigen::Vector3d> in;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const Eigen::Vector3d d = points.row(i).transpose() - centre;
+    const double s = d.dot(axis);
+    if (s < span.low || s > span.high) continue;
+    if (std::abs((d - s * axis).norm() - radius) <= o.along_tolerance) in.push_back(d);
+  }
+  if (static_cast<int>(in.size()) < 2 * o.min_inliers) return false;
+  // Parameters: axis point c = g e1 + h e2, direction u ~ axis + a e1 + b e2, radius r.
+  Eigen::Matrix<double, 5, 1> x;
+  x << 0.0, 0.0, 0.0, 0.0, radius;
+  auto residuals = [&](const Eigen::Matrix<double, 5, 1>& p) {
+    const Eigen::Vector3d u = (axis + p[0] * e1 + p[1] * e2).normalized();
+    const Eigen::Vector3d c = p[2] * e1 + p[3] * e2;
+    Eigen::VectorXd r(static_cast<Eigen::Index>(in.size()));
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const Eigen::Vector3d d = in[i] - c;
+      r[static_cast<Eigen::Index>(i)] = (d - d.dot(u) * u).norm() - p[4];
+    }
+    return r;
+  };
+  constexpr double kStep = 1e-6;
+  for (int it = 0; it < 10; ++it) {
+    const Eigen::VectorXd r0 = residuals(x);
+    Eigen::MatrixXd J(r0.size(), 5);
+    for (int k = 0; k < 5; ++k) {
+      Eigen::Matrix<double, 5, 1> xk = x;
+      xk[k] += kStep;
+      J.col(k) = (residuals(xk) - r0) / kStep;
+    }
+    const Eigen::Matrix<double, 5, 1> step = (J.transpose() * J).ldlt().solve(-J.transpose() * r0);
+    if (!step.allFinite()) return false;
+    x += step;
+    if (step.norm() < 1e-9) break;
+  }
+  const Eigen::VectorXd r = residuals(x);
+  if (!(std::sqrt(r.squaredNorm() / static_cast<double>(r.size())) <= o.inlier_distance)) return false;
+  direction = (axis + x[0] * e1 + x[1] * e2).normalized();
+  return true;
 }
 
 void check(bool ok, const char* field, const std::string& what) {
@@ -189,6 +246,7 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   check(o.slice_min_points >= 1 && o.slice_min_share > 0.0 && o.slice_min_share <= 1.0 && o.max_gap_slices >= 0,
         "slice_min_points / slice_min_share / max_gap_slices", "must be >= 1 / in (0, 1] / >= 0");
   check(o.min_length >= 0.0 && o.max_along_shift >= 0.0, "min_length and max_along_shift", "must be >= 0");
+  check(o.min_axis_length >= 0.0 && o.max_tilt >= 0.0, "min_axis_length and max_tilt", "must be >= 0");
   if (!(std::isnan(bar_fraction) || (bar_fraction >= 0.0 && bar_fraction <= 1.0)))
     throw std::invalid_argument("refineBarGrasp: bar_fraction must be in [0, 1] or NaN, got " + std::to_string(bar_fraction));
   if (observed_base.cols() != 3) throw std::invalid_argument("refineBarGrasp: observed cloud must have 3 columns");
@@ -260,9 +318,22 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   const Eigen::Vector2d s = shiftOf(fitted);
   out.shift = s.x() * n + s.y() * fingers;
   out.status = BarRefinementStatus::kRefined;
-  if (!o.along) return out;
-  measureExtent(observed_base, p + fitted.centre.x() * n + fitted.centre.y() * fingers, axis, fitted.radius, o, out);
-  if (out.extent != BarExtentStatus::kFound || std::isnan(bar_fraction)) return out;
+  out.correction = Eigen::Translation3d(out.shift) * Eigen::Isometry3d::Identity();
+  if (!o.along && !o.tilt) return out;
+  const Eigen::Vector3d bar_centre = p + fitted.centre.x() * n + fitted.centre.y() * fingers;
+  const Span span = measureExtent(observed_base, bar_centre, axis, fitted.radius, o, out);
+  // Turned about the refined contact so that the palm's y lies along the fitted bar.
+  Eigen::Vector3d direction;
+  if (o.tilt && fitBarDirection(observed_base, bar_centre, axis, n, fingers, fitted.radius, span, o, direction)) {
+    const double tilt = std::acos(std::clamp(direction.dot(axis), -1.0, 1.0));
+    if (tilt <= o.max_tilt) {
+      out.tilt = tilt;
+      const Eigen::Vector3d pivot = p + out.shift;
+      out.correction = Eigen::Translation3d(pivot) * Eigen::Quaterniond::FromTwoVectors(axis, direction) *
+                       Eigen::Translation3d(-pivot) * out.correction;
+    }
+  }
+  if (!o.along || out.extent != BarExtentStatus::kFound || std::isnan(bar_fraction)) return out;
   const double along = out.extent_low + bar_fraction * (out.extent_high - out.extent_low);
   if (std::abs(along) > o.max_along_shift) {
     out.extent = BarExtentStatus::kTooFar;
@@ -272,6 +343,7 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   }
   out.along_shift = along;
   out.shift += along * axis;
+  out.correction = Eigen::Translation3d(along * axis) * out.correction;
   return out;
 }
 

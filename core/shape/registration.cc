@@ -260,8 +260,8 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
         std::make_tuple(&result.right_bar, &result.grasp_base.right_pregrasp, &result.grasp_base.right_grasp,
                         anchored.anchor_in_hand[3], fraction[1])}) {
     *bar = refineBarGrasp(observed_base, *grasp, contact, options.bars, along);
-    pre->translation() += bar->shift;
-    grasp->translation() += bar->shift;
+    *pre = bar->correction * *pre;
+    *grasp = bar->correction * *grasp;
   }
   result.energy = best.energy;
   result.sigma2 = best.sigma2;

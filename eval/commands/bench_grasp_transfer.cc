@@ -18,7 +18,6 @@
 #include "commands/common.h"
 #include "commands/scenario.h"
 #include "dualpick/core/objects/categories.h"
-#include "dualpick/core/objects/mesh_import.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/shape/gaussian_kernel.h"
 #include "dualpick/core/shape/registration.h"
@@ -87,11 +86,25 @@ std::string barsSummary(const shape::RegistrationResult& r) {
   return out;
 }
 
+// The two grasps' rotation errors split by axis of the true palm frame: the largest |component|
+// of the error's rotation vector about the palm normal (x), the bar (y) and the fingers (z). A
+// turn about the bar rolls the hand round it; about x or z it tilts the hand off the bar's line.
+Eigen::Vector3d rotationErrorAxes(const shape::ControlPoses& estimate, const shape::ControlPoses& truth) {
+  Eigen::Vector3d worst = Eigen::Vector3d::Zero();
+  for (const auto& [e, t] : {std::make_pair(&estimate.left_grasp, &truth.left_grasp),
+                             std::make_pair(&estimate.right_grasp, &truth.right_grasp)}) {
+    const Eigen::AngleAxisd d(t->linear().transpose() * e->linear());
+    worst = worst.cwiseMax((d.angle() * d.axis()).cwiseAbs());
+  }
+  return worst;
+}
+
 struct Case {
   std::string group, instance;
   double time_s = 0.0, error_m = 0.0, error_rad = 0.0, chamfer_m = 0.0;
   double grasp_error_m = 0.0, grasp_error_rad = 0.0;  // the two grasps only
   double along_bar_m = 0.0, across_bar_m = 0.0;          // the two grasps, alongAcrossErrors
+  Eigen::Vector3d rotation_axes = Eigen::Vector3d::Zero();  // rad, rotationErrorAxes
   double object_error_m = 0.0, object_error_rad = 0.0;  // the registered object pose against the true one
   std::string status;
   bool variant_correct = true;  // the registration chose the instance's own grasp variant
@@ -176,6 +189,7 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     std::tie(c.error_m, c.error_rad) = poseErrors(r.grasp_base, truth);
     std::tie(c.grasp_error_m, c.grasp_error_rad) = poseErrors(r.grasp_base, truth, true);
     std::tie(c.along_bar_m, c.across_bar_m) = alongAcrossErrors(r.grasp_base, truth);
+    c.rotation_axes = rotationErrorAxes(r.grasp_base, truth);
     c.bars = barsSummary(r);
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
     c.object_error_m = (r.T_base_object.translation() - obs.T_base_object.translation()).norm();
@@ -240,11 +254,17 @@ RealCase evaluateReal(const shape::ShapeSpaceModel& model, const std::string& me
   return c;
 }
 
+// The cases by a key, in the key's order.
+template <class T, class Key>
+std::map<std::string, std::vector<const T*>> groupBy(const std::vector<T>& cases, Key key) {
+  std::map<std::string, std::vector<const T*>> groups;
+  for (const T& c : cases) groups[key(c)].push_back(&c);
+  return groups;
+}
+
 nlohmann::json summariseReal(const std::vector<RealCase>& cases) {
-  std::map<std::string, std::vector<const RealCase*>> meshes;
-  for (const auto& c : cases) meshes[c.mesh].push_back(&c);
   nlohmann::json out = nlohmann::json::object();
-  for (const auto& [name, list] : meshes) {
+  for (const auto& [name, list] : groupBy(cases, [](const RealCase& c) { return c.mesh; })) {
     std::vector<double> tf, tp, cf, cp, dm, dr;
     int across = 0, along = 0;
     for (const RealCase* c : list) {
@@ -276,10 +296,8 @@ nlohmann::json summariseReal(const std::vector<RealCase>& cases) {
 }
 
 nlohmann::json summarise(const std::vector<Case>& cases) {
-  std::map<std::string, std::vector<const Case*>> groups;
-  for (const auto& c : cases) groups[c.group].push_back(&c);
   nlohmann::json s = nlohmann::json::object();
-  for (const auto& [name, list] : groups) {
+  for (const auto& [name, list] : groupBy(cases, [](const Case& c) { return c.group; })) {
     std::vector<double> t, em, er, ch, gm, gr, al, ac;
     int within = 0, variant_correct = 0;
     for (const Case* c : list) {
@@ -329,7 +347,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--seed", a->seed, "Seed of the yaw noise and the Kinect noise");
   app.add_option("--folds", a->folds, "Cross-validation folds to run (0: all)")->check(CLI::NonNegativeNumber);
   app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
-  app.add_flag("!--no-bar-along", a->registration.bars.along, "Ablation: refine the bars across only, not along");
+  app.add_flag("!--no-bar-along", a->registration.bars.along, "Ablation: do not move the hands along their bars");
+  app.add_flag("!--no-bar-tilt", a->registration.bars.tilt, "Ablation: do not turn the hands onto their bars' direction");
   app.add_option("--train-count", a->train_count, "Training instances of the family (default: the category's, as train shape-space)")
       ->check(CLI::Range(3, 1000));
   app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")
@@ -380,9 +399,9 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
         evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, a->registration, cases);
         const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
         spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad (grasps {:.1f} mm / {:.3f} "
-                     "rad; along the bars {:.1f} mm, across {:.1f} mm), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad; {}",
+                     "rad; along the bars {:.1f} mm, across {:.1f} mm; turned about palm x/y/z {:.3f}/{:.3f}/{:.3f} rad), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad; {}",
                      prefix, held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.grasp_error_m,
-                     c.grasp_error_rad, 1e3 * c.along_bar_m, 1e3 * c.across_bar_m, 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad, c.bars);
+                     c.grasp_error_rad, 1e3 * c.along_bar_m, 1e3 * c.across_bar_m, c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z(), 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad, c.bars);
       }
       return tr.model;
     };
@@ -407,12 +426,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
       for (const RealMesh& m : realMeshes()) {
         const std::filesystem::path file = dir / m.file;
         if (m.category != a->category || !std::filesystem::exists(file)) continue;
-        objects::MeshImportOptions io;
-        io.scale = m.scale;
-        io.up_axis = m.up;
-        io.forward_axis = m.forward;
-        const objects::ObjectInstance o =
-            importedInstance(file.string(), file.stem().string(), m.category, io, {}, kRealMeshDensity, 0.0);
+        const objects::ObjectInstance o = importRealMesh(m, file.string());
         const Eigen::MatrixXd cloud = toMatrix(objects::fullCloud(o.surface));
         for (int v = 0; v < a->real_views; ++v) {
           const double yaw = place.yaws[static_cast<std::size_t>(v) % place.yaws.size()];
@@ -451,7 +465,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                         {"control_pose_error_m", c.error_m}, {"control_pose_error_rad", c.error_rad},
                         {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
                         {"grasp_only_error_rad", c.grasp_error_rad}, {"grasp_along_bar_m", c.along_bar_m},
-                        {"grasp_across_bar_m", c.across_bar_m}, {"bars", c.bars}, {"object_pose_error_m", c.object_error_m},
+                        {"grasp_across_bar_m", c.across_bar_m}, {"bars", c.bars},
+                        {"grasp_rotation_error_about_palm_xyz_rad", {c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z()}}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
       writeJson(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
                           {"training", training}, {"summary", summary}, {"cases", list},

@@ -22,7 +22,6 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "dualpick/core/objects/convex_decomposition.h"
-#include "dualpick/core/objects/mesh_import.h"
 #include "dualpick/core/perception/dominant_object.h"
 #include "dualpick/core/perception/object_cloud.h"
 #include "dualpick/core/perception/perception_options.h"
@@ -306,12 +305,7 @@ Runner setupBenchPerception(CLI::App& app) {
       for (const RealMesh& m : realMeshes()) {
         const std::filesystem::path file = dir / m.file;
         if (!std::filesystem::exists(file)) continue;
-        objects::MeshImportOptions io;
-        io.scale = m.scale;
-        io.up_axis = m.up;
-        io.forward_axis = m.forward;
-        const objects::ObjectInstance o =
-            importedInstance(file.string(), file.stem().string(), m.category, io, {}, kRealMeshDensity, 0.0);
+        const objects::ObjectInstance o = importRealMesh(m, file.string());
         const sim::SceneGenerator real_generator({o}, options);
         Row r;
         r.name = o.name;

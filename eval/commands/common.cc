@@ -87,4 +87,12 @@ const std::vector<RealMesh>& realMeshes() {
   return meshes;
 }
 
+objects::ObjectInstance importRealMesh(const RealMesh& m, const std::string& file) {
+  objects::MeshImportOptions io;
+  io.scale = m.scale;
+  io.up_axis = m.up;
+  io.forward_axis = m.forward;
+  return importedInstance(file, std::filesystem::path(file).stem().string(), m.category, io, {}, kRealMeshDensity, 0.0);
+}
+
 }  // namespace dualpick::eval

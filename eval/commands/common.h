@@ -47,6 +47,9 @@ struct RealMesh {
   const char* forward;
 };
 const std::vector<RealMesh>& realMeshes();
+// The mesh imported from `file` (the path of m.file) with m's settings, as importedInstance at
+// kRealMeshDensity, named after the file's stem.
+objects::ObjectInstance importRealMesh(const RealMesh& m, const std::string& file);
 // The density only matters to a scene's physics.
 constexpr double kRealMeshDensity = 1000.0;  // kg/m^3
 

@@ -6,6 +6,8 @@
 // around that point and refined by Gauss-Newton on the inliers, and kept only when it has room
 // around it for the fingers; the hand then moves across the bar so that its palm touches the
 // fitted circle where it touched the predicted one.
+// The bar's direction: a cylinder fitted to the points of the bar seen about the contact (at
+// least min_axis_length of it) turns the hand about its contact onto the bar's axis.
 // Along the bar: from the fitted section the straight cylinder is followed both ways in thin
 // slices until the points leave it (a bend, a post, the body the handle joins); where both ends
 // are seen, the hand moves along the bar to the place the category's training put it, as a
@@ -48,6 +50,11 @@ struct BarRefinementOptions {
   int max_gap_slices = 1;           // empty slices the bar may cross (the view's holes)
   double min_length = 0.03;         // m: a shorter straight piece is not a bar to slide along
   double max_along_shift = 0.05;    // m: a larger correction means another bar or a wrong end
+  // The bar's direction: a cylinder fitted over the straight part seen about the contact turns
+  // the hand about its contact so that the palm's y lies along the bar.
+  bool tilt = true;
+  double min_axis_length = 0.04;    // m of bar seen, for the direction to be trusted
+  double max_tilt = 0.3;            // rad: a larger turn is refused
 };
 
 enum class BarRefinementStatus { kRefined, kDisabled, kTooFewPoints, kNoBar };
@@ -71,6 +78,10 @@ struct BarRefinement {
   std::string extent_reason;  // empty when kFound
   double extent_low = 0.0, extent_high = 0.0;  // m along the palm's y from the predicted contact
   double along_shift = 0.0;                    // m along the palm's y, part of `shift`
+  double tilt = 0.0;                           // rad the hand was turned onto the bar's direction
+  // The whole correction, base frame: refined hand pose = correction * predicted hand pose (the
+  // contact moved by `shift`, the hand turned by `tilt` about it). Apply it to the pre-grasp too.
+  Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();
   bool movedAlong() const { return along_shift != 0.0; }
   // Where the predicted contact lies on the straight extent: 0 at extent_low, 1 at extent_high;
   // NaN unless kFound.
