@@ -155,6 +155,39 @@ TEST(BarRefinement, AFarAlongMoveIsRefused) {
                std::invalid_argument);
 }
 
+TEST(BarRefinement, TurnsTheHandOntoTheBarsDirection) {
+  // The prediction turned off the grip by up to 0.15 rad about the palm normal and the fingers;
+  // the refined hand's y lies along the grip, its contact on it. A prediction along the grip
+  // stays within kTiltTol of it.
+  constexpr double kTiltTol = 0.03;  // rad
+  int good = 0, straight = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(300 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> turn(-0.15, 0.15);
+    Eigen::Isometry3d G = Eigen::Isometry3d::Identity();
+    G.linear() = (Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitZ()))
+                     .toRotationMatrix();
+    const Eigen::MatrixXd view = handleView(static_cast<unsigned>(seed));
+    const BarRefinement r = refineBarGrasp(view, G, kPalmContact);
+    const Eigen::Isometry3d refined = r.correction * G;
+    const double off = std::acos(std::min(1.0, std::abs(refined.linear().col(1).dot(Eigen::Vector3d::UnitY()))));
+    const Eigen::Vector3d contact = refined * kPalmContact;
+    good += r.tilt > 0.0 && off < kTiltTol && std::hypot(contact.x(), contact.z()) < kContactTol ? 1 : 0;
+    const BarRefinement s0 = refineBarGrasp(view, predicted(Eigen::Vector3d::Zero()), kPalmContact);
+    straight += s0.tilt < kTiltTol ? 1 : 0;
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+  EXPECT_GE(straight, kMinSuccessRate * kSeeds);
+  // Off: the hand keeps its direction.
+  BarRefinementOptions o;
+  o.tilt = false;
+  Eigen::Isometry3d G = Eigen::Isometry3d::Identity();
+  G.linear() = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const BarRefinement r = refineBarGrasp(handleView(1), G, kPalmContact, o);
+  EXPECT_EQ(r.tilt, 0.0);
+  EXPECT_TRUE(r.correction.linear().isIdentity(1e-12));
+}
+
 TEST(BarRefinement, DisabledChangesNothing) {
   BarRefinementOptions o;
   o.enabled = false;
