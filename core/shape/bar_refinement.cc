@@ -322,9 +322,13 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   if (!o.along && !o.tilt) return out;
   const Eigen::Vector3d bar_centre = p + fitted.centre.x() * n + fitted.centre.y() * fingers;
   const Span span = measureExtent(observed_base, bar_centre, axis, fitted.radius, o, out);
-  // Turned about the refined contact so that the palm's y lies along the fitted bar.
+  // Turned about the palm normal through the refined contact so that the palm's y lies along the
+  // fitted bar as seen in the palm's plane: the hand keeps its approach (a bar that leans towards
+  // the palm is held as the categories' grasps hold it, objects::barGrasp's projected axis).
   Eigen::Vector3d direction;
-  if (o.tilt && fitBarDirection(observed_base, bar_centre, axis, n, fingers, fitted.radius, span, o, direction)) {
+  if (o.tilt && fitBarDirection(observed_base, bar_centre, axis, n, fingers, fitted.radius, span, o, direction) &&
+      (direction - direction.dot(n) * n).norm() > 0.5) {
+    direction = (direction - direction.dot(n) * n).normalized();
     const double tilt = std::acos(std::clamp(direction.dot(axis), -1.0, 1.0));
     if (tilt <= o.max_tilt) {
       out.tilt = tilt;

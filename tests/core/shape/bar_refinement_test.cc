@@ -156,21 +156,26 @@ TEST(BarRefinement, AFarAlongMoveIsRefused) {
 }
 
 TEST(BarRefinement, TurnsTheHandOntoTheBarsDirection) {
-  // The prediction turned off the grip by up to 0.15 rad about the palm normal and the fingers;
-  // the refined hand's y lies along the grip, its contact on it. A prediction along the grip
-  // stays within kTiltTol of it.
+  // The prediction turned off the grip by up to 0.15 rad about the palm normal (x): the refined
+  // hand's y lies along the grip, its contact on it. Turned about the fingers (z, the bar leaning
+  // towards the palm) the hand keeps its approach, as objects::barGrasp holds such a bar. A
+  // prediction along the grip stays within kTiltTol of it.
   constexpr double kTiltTol = 0.03;  // rad
   int good = 0, straight = 0;
   for (int seed = 0; seed < kSeeds; ++seed) {
     std::mt19937 rng(300 + static_cast<unsigned>(seed));
     std::uniform_real_distribution<double> turn(-0.15, 0.15);
     Eigen::Isometry3d G = Eigen::Isometry3d::Identity();
-    G.linear() = (Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(turn(rng), Eigen::Vector3d::UnitZ()))
+    const double about_x = turn(rng), about_z = turn(rng);
+    G.linear() = (Eigen::AngleAxisd(about_x, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(about_z, Eigen::Vector3d::UnitZ()))
                      .toRotationMatrix();
     const Eigen::MatrixXd view = handleView(static_cast<unsigned>(seed));
     const BarRefinement r = refineBarGrasp(view, G, kPalmContact);
     const Eigen::Isometry3d refined = r.correction * G;
-    const double off = std::acos(std::min(1.0, std::abs(refined.linear().col(1).dot(Eigen::Vector3d::UnitY()))));
+    // What is left of the turn about x, and the palm normal unchanged.
+    const Eigen::Vector3d y = refined.linear().col(1);
+    const double off = std::abs(std::atan2(y.z(), y.y()));
+    EXPECT_NEAR((refined.linear().col(0) - G.linear().col(0)).norm(), 0.0, 1e-9) << "the approach changed";
     const Eigen::Vector3d contact = refined * kPalmContact;
     good += r.tilt > 0.0 && off < kTiltTol && std::hypot(contact.x(), contact.z()) < kContactTol ? 1 : 0;
     const BarRefinement s0 = refineBarGrasp(view, predicted(Eigen::Vector3d::Zero()), kPalmContact);

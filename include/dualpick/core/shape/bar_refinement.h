@@ -7,7 +7,8 @@
 // around it for the fingers; the hand then moves across the bar so that its palm touches the
 // fitted circle where it touched the predicted one.
 // The bar's direction: a cylinder fitted to the points of the bar seen about the contact (at
-// least min_axis_length of it) turns the hand about its contact onto the bar's axis.
+// least min_axis_length of it) turns the hand about its palm normal through the contact until
+// the palm's y lies along the bar's axis projected onto the palm's plane.
 // Along the bar: from the fitted section the straight cylinder is followed both ways in thin
 // slices until the points leave it (a bend, a post, the body the handle joins); where both ends
 // are seen, the hand moves along the bar to the place the category's training put it, as a
@@ -51,7 +52,7 @@ struct BarRefinementOptions {
   double min_length = 0.03;         // m: a shorter straight piece is not a bar to slide along
   double max_along_shift = 0.05;    // m: a larger correction means another bar or a wrong end
   // The bar's direction: a cylinder fitted over the straight part seen about the contact turns
-  // the hand about its contact so that the palm's y lies along the bar.
+  // the hand about its palm normal so that the palm's y lies along the bar (in the palm's plane).
   bool tilt = true;
   double min_axis_length = 0.04;    // m of bar seen, for the direction to be trusted
   double max_tilt = 0.3;            // rad: a larger turn is refused
