@@ -262,18 +262,22 @@ std::map<std::string, std::vector<const T*>> groupBy(const std::vector<T>& cases
   return groups;
 }
 
+// One field of every case.
+template <class T>
+std::vector<double> column(const std::vector<const T*>& list, double T::*field) {
+  std::vector<double> v;
+  for (const T* c : list) v.push_back(c->*field);
+  return v;
+}
+
 nlohmann::json summariseReal(const std::vector<RealCase>& cases) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [name, list] : groupBy(cases, [](const RealCase& c) { return c.mesh; })) {
-    std::vector<double> tf, tp, cf, cp, dm, dr;
+    const auto tf = column(list, &RealCase::full_time_s), tp = column(list, &RealCase::partial_time_s);
+    const auto cf = column(list, &RealCase::full_chamfer_m), cp = column(list, &RealCase::partial_chamfer_m);
+    const auto dm = column(list, &RealCase::disagreement_m), dr = column(list, &RealCase::disagreement_rad);
     int across = 0, along = 0;
     for (const RealCase* c : list) {
-      tf.push_back(c->full_time_s);
-      tp.push_back(c->partial_time_s);
-      cf.push_back(c->full_chamfer_m);
-      cp.push_back(c->partial_chamfer_m);
-      dm.push_back(c->disagreement_m);
-      dr.push_back(c->disagreement_rad);
       across += c->bars_across;
       along += c->bars_along;
     }
@@ -298,18 +302,13 @@ nlohmann::json summariseReal(const std::vector<RealCase>& cases) {
 nlohmann::json summarise(const std::vector<Case>& cases) {
   nlohmann::json s = nlohmann::json::object();
   for (const auto& [name, list] : groupBy(cases, [](const Case& c) { return c.group; })) {
-    std::vector<double> t, em, er, ch, gm, gr, al, ac;
+    const auto t = column(list, &Case::time_s), em = column(list, &Case::error_m), er = column(list, &Case::error_rad);
+    const auto ch = column(list, &Case::chamfer_m), gm = column(list, &Case::grasp_error_m);
+    const auto gr = column(list, &Case::grasp_error_rad), al = column(list, &Case::along_bar_m);
+    const auto ac = column(list, &Case::across_bar_m);
     int within = 0, variant_correct = 0;
     for (const Case* c : list) {
       variant_correct += c->variant_correct ? 1 : 0;
-      t.push_back(c->time_s);
-      em.push_back(c->error_m);
-      er.push_back(c->error_rad);
-      ch.push_back(c->chamfer_m);
-      gm.push_back(c->grasp_error_m);
-      gr.push_back(c->grasp_error_rad);
-      al.push_back(c->along_bar_m);
-      ac.push_back(c->across_bar_m);
       within += (c->error_m <= 0.01 && c->error_rad <= 0.1) ? 1 : 0;
     }
     s[name] = {{"n", list.size()},
