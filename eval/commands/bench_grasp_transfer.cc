@@ -389,7 +389,9 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
       const shape::TrainResult tr = shape::trainShapeSpace(a->category, trainingSet(train, train_clouds, train_idx), options);
       if (!tr.ok()) throw std::runtime_error("bench grasp-transfer: training failed: " + tr.reason);
       training.push_back({{"held_out", nlohmann::json::array()}, {"seconds", tr.seconds},
-                          {"latent_dimension", tr.model.latentDimension()}});
+                          {"latent_dimension", tr.model.latentDimension()}, {"canonical", tr.model.canonical_instance},
+                          {"inverse_error_m_max", *std::max_element(tr.inverse_error_m.begin(), tr.inverse_error_m.end())},
+                          {"inverse_error_rad_max", *std::max_element(tr.inverse_error_rad.begin(), tr.inverse_error_rad.end())}});
       for (const size_t i : held_idx) {
         training.back()["held_out"].push_back(held[i].name);
         const double yaw = place.yaws[static_cast<std::size_t>(view_index) % place.yaws.size()];
