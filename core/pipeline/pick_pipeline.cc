@@ -416,15 +416,17 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   r.registration = shape::registerView(shape_model, d.points_base, T_initial, o.registration);
   const double grasp_registration_s = since(t);
   if (!trial.record(Stage::kGrasp, t, r.registration.ok(), r.registration.reason)) return r;
-  const shape::ControlPoses& g_base_frame = request.oracle_grasps ? *request.oracle_grasps : r.registration.grasp_base;
+  const GraspTargets targets =
+      request.oracle_grasps ? *request.oracle_grasps : graspTargets(r.registration, o.nominal_bar_radius);
 
   // IK: both pre-grasps near the current configuration, the grasps from there, the lift above.
   t = trial.start(Stage::kIk);
-  const GraspConfigurations ik = solveGraspIk(model, g_base_frame, q_now, o);
+  const GraspConfigurations ik = solveGraspIk(model, targets, q_now, o);
   if (!trial.record(Stage::kIk, t, ik.failure.empty(), ik.failure)) return r;
   r.q_pregrasp = ik.q_pregrasp;
   r.q_grasp = ik.q_grasp;
   r.q_lift = ik.q_lift;
+  r.grasp_roll = ik.roll;
   r.times_s["grasp"] = grasp_registration_s + r.stages.back().time_s;
 
   // Trajectory to both pre-grasps around the table and the reconstructed object.
@@ -455,22 +457,64 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   return r;
 }
 
-GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const shape::ControlPoses& gb,
+GraspTargets graspTargets(const shape::RegistrationResult& reg, double nominal_bar_radius) {
+  GraspTargets t;
+  t.poses = reg.grasp_base;
+  for (std::size_t hand = 0; hand < 2; ++hand) {
+    const shape::BarRefinement& bar = hand == 0 ? reg.left_bar : reg.right_bar;
+    const double radius = bar.refined() ? bar.radius : nominal_bar_radius;
+    t.bar_axis_point[hand] = reg.palm_contact[hand] + radius * Eigen::Vector3d::UnitX();
+  }
+  return t;
+}
+
+Eigen::Isometry3d turnedAboutBar(const Eigen::Isometry3d& pose, const Eigen::Isometry3d& grasp,
+                                 const Eigen::Vector3d& axis_point, double angle) {
+  const Eigen::Vector3d p = grasp * axis_point;
+  Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+  turn.linear() = Eigen::AngleAxisd(angle, grasp.linear().col(1)).toRotationMatrix();
+  turn.translation() = p - turn.linear() * p;
+  return turn * pose;
+}
+
+GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const GraspTargets& targets,
                                  const Eigen::VectorXd& q_now, const PickOptions& o) {
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
-  const shape::ControlPoses g = {T_root_base * gb.left_pregrasp, T_root_base * gb.left_grasp,
-                                 T_root_base * gb.right_pregrasp, T_root_base * gb.right_grasp};
+  // The turns to try, both hands', in order of the total turn (the stable sort keeps the
+  // options' order among equals); the targets as given first.
+  std::vector<std::array<double, 2>> rolls = {{0.0, 0.0}};
+  for (const double l : o.bar_rolls)
+    for (const double r : o.bar_rolls)
+      if (l != 0.0 || r != 0.0) rolls.push_back({l, r});
+  std::stable_sort(rolls.begin() + 1, rolls.end(), [](const auto& a, const auto& b) {
+    return std::abs(a[0]) + std::abs(a[1]) < std::abs(b[0]) + std::abs(b[1]);
+  });
   FreeIk solveFree(model, o, T_root_base);
-  kinematics::IkResult pre, grasp, lift;
   GraspConfigurations out;
-  out.failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
-  if (out.failure.empty()) out.failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
-  if (out.failure.empty())
-    out.failure = solveFree.lift(g.left_grasp, g.right_grasp, o.lift_height, grasp.q, lift);
-  if (!out.failure.empty()) return out;
-  out.q_pregrasp = armsOf(model, pre.q);
-  out.q_grasp = armsOf(model, grasp.q);
-  out.q_lift = armsOf(model, lift.q);
+  const shape::ControlPoses& gb = targets.poses;
+  for (const auto& roll : rolls) {
+    const auto& a = targets.bar_axis_point;
+    const shape::ControlPoses turned = {turnedAboutBar(gb.left_pregrasp, gb.left_grasp, a[0], roll[0]),
+                                        turnedAboutBar(gb.left_grasp, gb.left_grasp, a[0], roll[0]),
+                                        turnedAboutBar(gb.right_pregrasp, gb.right_grasp, a[1], roll[1]),
+                                        turnedAboutBar(gb.right_grasp, gb.right_grasp, a[1], roll[1])};
+    const shape::ControlPoses g = {T_root_base * turned.left_pregrasp, T_root_base * turned.left_grasp,
+                                   T_root_base * turned.right_pregrasp, T_root_base * turned.right_grasp};
+    kinematics::IkResult pre, grasp, lift;
+    std::string failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
+    if (failure.empty()) failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
+    if (failure.empty()) failure = solveFree.lift(g.left_grasp, g.right_grasp, o.lift_height, grasp.q, lift);
+    if (failure.empty()) {
+      out.failure.clear();
+      out.q_pregrasp = armsOf(model, pre.q);
+      out.q_grasp = armsOf(model, grasp.q);
+      out.q_lift = armsOf(model, lift.q);
+      out.roll = roll;
+      out.poses = turned;
+      return out;
+    }
+    if (out.failure.empty()) out.failure = failure;  // the targets as given: the one reported
+  }
   return out;
 }
 

@@ -254,6 +254,7 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   result.grasp_base = {T * g.left_pregrasp, T * g.left_grasp, T * g.right_pregrasp, T * g.right_grasp};
   const AnchoredGrasp anchored = model.canonicalGrasp(best.x, variant);  // its anchor_in_hand: the palm contacts
   const auto& fraction = model.grasp_regressions[static_cast<std::size_t>(variant)].bar_fraction;
+  result.palm_contact = {anchored.anchor_in_hand[1], anchored.anchor_in_hand[3]};
   for (auto [bar, pre, grasp, contact, along] :
        {std::make_tuple(&result.left_bar, &result.grasp_base.left_pregrasp, &result.grasp_base.left_grasp,
                         anchored.anchor_in_hand[1], fraction[0]),

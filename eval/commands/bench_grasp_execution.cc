@@ -44,7 +44,7 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     return out;
   };
-  shape::ControlPoses grasps = trueControlPoses(o, w.T_base_object);
+  pipeline::GraspTargets targets = trueGraspTargets(o, w.T_base_object, w.pick.nominal_bar_radius);
   if (space) {
     // Transferred: the tabletop detector's points, registration from the true pose with yaw noise.
     const auto detector = pipeline::detector("tabletop").make(w.pick.detection);
@@ -71,15 +71,16 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
       spdlog::debug("{}: {} bar {}: shifted {:.1f} mm, radius {:.1f} mm, {} of {} points; {}", o.name, side,
                     shape::toString(bar->status), 1e3 * bar->shift.norm(), 1e3 * bar->radius, bar->inliers, bar->points,
                     bar->reason);
-    grasps = reg.grasp_base;
+    targets = pipeline::graspTargets(reg, w.pick.nominal_bar_radius);
   }
+  const shape::ControlPoses& grasps = targets.poses;
   spdlog::debug("{}: left grasp at ({:.3f}, {:.3f}, {:.3f}) fingers ({:.2f}, {:.2f}, {:.2f}), right grasp at ({:.3f}, {:.3f}, {:.3f}) fingers ({:.2f}, {:.2f}, {:.2f}) (base frame)",
                 o.name, grasps.left_grasp.translation().x(), grasps.left_grasp.translation().y(),
                 grasps.left_grasp.translation().z(), grasps.left_grasp.linear()(0, 2), grasps.left_grasp.linear()(1, 2),
                 grasps.left_grasp.linear()(2, 2), grasps.right_grasp.translation().x(), grasps.right_grasp.translation().y(),
                 grasps.right_grasp.translation().z(), grasps.right_grasp.linear()(0, 2), grasps.right_grasp.linear()(1, 2),
                 grasps.right_grasp.linear()(2, 2));
-  const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, grasps, robot.robotPositions(), w.pick);
+  const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, robot.robotPositions(), w.pick);
   if (!ik.failure.empty()) return finish("ik", ik.failure);
   // --from-grasp (diagnostics): the hands are placed at the grasps, into whatever is there.
   const Eigen::VectorXd& start = from_grasp ? ik.q_grasp : ik.q_pregrasp;
@@ -96,7 +97,7 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
                                                                   Eigen::Vector3d(0, 0, 0.1));
     } else {  // 0.45 m from that hand's grasp, from its own side
       const bool right = close_up == "right";
-      const Eigen::Isometry3d& g = right ? grasps.right_grasp : grasps.left_grasp;
+      const Eigen::Isometry3d& g = right ? ik.poses.right_grasp : ik.poses.left_grasp;
       video = std::make_unique<TrialVideo>(robot, video_path, robot.T_world_base() * g.translation(), 0.45,
                                            right ? 90.0 : -90.0);
     }

@@ -231,7 +231,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
     request.T_base_object_prior = prior;
   }
   if (s.oracle_grasps)
-    request.oracle_grasps = trueControlPoses(o, T_base_object);
+    request.oracle_grasps = trueGraspTargets(o, T_base_object, pick.nominal_bar_radius);
   pipeline::PickModels models;
   models.robot = &model;
   models.shape_spaces[s.category] = &space;
@@ -266,6 +266,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"object_pose_error_m", registered ? (r.registration.T_base_object.translation() - T_base_object.translation()).norm() : -1.0},
                 {"object_yaw_error_rad", registered ? Eigen::AngleAxisd(r.registration.T_base_object.linear().transpose() * T_base_object.linear()).angle() : -1.0},
                 {"regions_touched", check.regions_touched},
+                {"grasp_roll_rad", r.grasp_roll},
                 {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});

@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -126,7 +127,8 @@ Scenario loadScenario(const std::string& path) {
   if (const YAML::Node p = root["pick"]) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
-                            "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights"});
+                            "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
+                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -140,6 +142,9 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "object_spheres", "pick", o.object_spheres);
     r.get(p, "cluster_gap", "pick", o.detection.cluster_gap);
     r.get(p, "weights", "pick", o.detection.weights);
+    r.get(p, "ik_collision_retries", "pick", o.ik_collision_retries);
+    r.get(p, "bar_rolls", "pick", o.bar_rolls);
+    r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
     try {
       (void)pipeline::detector(o.detector);
       (void)planning::planner(o.planner);
@@ -150,6 +155,10 @@ Scenario loadScenario(const std::string& path) {
     if (!(o.lift_height > 0.0)) r.fail("pick.lift_height", "must be positive");
     if (!(o.hold_time >= 0.0)) r.fail("pick.hold_time", "must be >= 0");
     if (!(o.approach_speed > 0.0 && o.approach_speed <= 1.0)) r.fail("pick.approach_speed", "must be in (0, 1]");
+    if (o.ik_collision_retries < 0) r.fail("pick.ik_collision_retries", "must be >= 0");
+    for (const double a : o.bar_rolls)
+      if (!(std::abs(a) <= 1.0)) r.fail("pick.bar_rolls", "angles must be within [-1, 1] rad, has " + std::to_string(a));
+    if (!(o.nominal_bar_radius >= 0.0 && o.nominal_bar_radius <= 0.05)) r.fail("pick.nominal_bar_radius", "must be in [0, 0.05] m");
   }
   if (s.protocol != "attempts" && s.protocol != "trials") r.fail("protocol", "must be 'attempts' or 'trials', is '" + s.protocol + "'");
   if (s.protocol == "attempts" && s.max_attempts < 1) r.fail("max_attempts", "must be >= 1");

@@ -115,4 +115,13 @@ shape::ControlPoses trueControlPoses(const objects::ObjectInstance& o, const Eig
           T * o.right.T_object_grasp};
 }
 
+pipeline::GraspTargets trueGraspTargets(const objects::ObjectInstance& o, const Eigen::Isometry3d& T,
+                                        double nominal_bar_radius) {
+  pipeline::GraspTargets t;
+  t.poses = trueControlPoses(o, T);
+  t.bar_axis_point = {o.left.palm_contact + nominal_bar_radius * Eigen::Vector3d::UnitX(),
+                      o.right.palm_contact + nominal_bar_radius * Eigen::Vector3d::UnitX()};
+  return t;
+}
+
 }  // namespace dualpick::eval

@@ -64,5 +64,9 @@ class TrialVideo {
 
 // The instance's ground-truth control poses in the base frame.
 shape::ControlPoses trueControlPoses(const objects::ObjectInstance& instance, const Eigen::Isometry3d& T_base_object);
+// The true control poses as IK targets; the bars' axes behind the palm contacts by
+// nominal_bar_radius, as for a registration that did not fit the bars.
+pipeline::GraspTargets trueGraspTargets(const objects::ObjectInstance& instance, const Eigen::Isometry3d& T_base_object,
+                                        double nominal_bar_radius);
 
 }  // namespace dualpick::eval

@@ -237,14 +237,14 @@
       <mass value="1.5088101"/>
       <inertia ixx="0.00469819" ixy="-0.00026547" ixz="0.00077706" iyy="0.00501755" iyz="0.00029679" izz="0.00310954"/>
     </inertial>
-    <visual name="arm1_3_0_capsule">
-      <origin xyz="0.0118 -0.0002 -0.0407" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0967" length="0.0666"/></geometry>
+    <visual name="arm1_3_0_box">
+      <origin xyz="0.0118 -0.0002 -0.0319" rpy="0 0 0"/>
+      <geometry><box size="0.1564 0.1197 0.1842"/></geometry>
       <material name="dark_grey"/>
     </visual>
-    <collision name="arm1_3_0_capsule">
-      <origin xyz="0.0118 -0.0002 -0.0407" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0967" length="0.0666"/></geometry>
+    <collision name="arm1_3_0_box">
+      <origin xyz="0.0118 -0.0002 -0.0319" rpy="0 0 0"/>
+      <geometry><box size="0.1564 0.1197 0.1842"/></geometry>
     </collision>
   </link>
   <link name="arm1_4">
@@ -365,14 +365,14 @@
       <mass value="1.5088101"/>
       <inertia ixx="0.00469819" ixy="0.00026547" ixz="0.00077706" iyy="0.00501755" iyz="-0.00029679" izz="0.00310954"/>
     </inertial>
-    <visual name="arm2_3_0_capsule">
-      <origin xyz="0.0118 0.0002 -0.0407" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0967" length="0.0666"/></geometry>
+    <visual name="arm2_3_0_box">
+      <origin xyz="0.0118 0.0002 -0.0319" rpy="0 0 0"/>
+      <geometry><box size="0.1564 0.1197 0.1842"/></geometry>
       <material name="dark_grey"/>
     </visual>
-    <collision name="arm2_3_0_capsule">
-      <origin xyz="0.0118 0.0002 -0.0407" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.0967" length="0.0666"/></geometry>
+    <collision name="arm2_3_0_box">
+      <origin xyz="0.0118 0.0002 -0.0319" rpy="0 0 0"/>
+      <geometry><box size="0.1564 0.1197 0.1842"/></geometry>
     </collision>
   </link>
   <link name="arm2_4">

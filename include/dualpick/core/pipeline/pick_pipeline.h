@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -54,6 +55,16 @@ struct PickOptions {
   // default refused reachable cans at 0.2-0.3 mm (watering_can_sim, 2 of 18 cells).
   kinematics::IkOptions ik{1e-3, 5e-3};
   int ik_collision_retries = 20;       // IK solves from random configurations when one collides
+  // A hand holding a bar holds it as well turned about the bar's axis. When the transferred
+  // poses have no collision-free configuration, the IK turns the hands (pre-grasp and grasp
+  // together) by these angles about their bars, the pairs in order of the total turn; the
+  // first angle should be 0 (the poses as given). Why: a drill's grip or a can's handle held
+  // from the side at yaw +-0.25 rad put the elbow into the pelvis on every arm branch, while
+  // 0.2-0.4 rad about the bar frees it.
+  std::vector<double> bar_rolls = {0.0, 0.2, -0.2, 0.4, -0.4};  // rad
+  // m: the radius assumed for a bar the registration did not fit (its axis lies this far behind
+  // the palm contact along the palm normal; the categories' bars are 1-2 cm).
+  double nominal_bar_radius = 0.015;
   std::string planner = "stomp_new";   // registry name (planners.h)
   planning::PlanningOptions planning;
   planning::PlannerConfig planner_config;
@@ -70,6 +81,17 @@ struct PickOptions {
   int object_spheres = 80;
 };
 
+// Where the hands go: the control poses and, per hand, its bar's axis (a point of it in the
+// grasp frame; the axis runs along the frame's y), about which the IK may turn the hand
+// (PickOptions::bar_rolls).
+struct GraspTargets {
+  shape::ControlPoses poses;  // base frame
+  std::array<Eigen::Vector3d, 2> bar_axis_point = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};  // left, right
+};
+// The targets of a registration: its control poses; the bar axes behind its palm contacts by the
+// fitted radius where the bar was refined, else by nominal_bar_radius.
+GraspTargets graspTargets(const shape::RegistrationResult& registration, double nominal_bar_radius);
+
 // What the loop is told about the trial beyond the frame.
 struct PickRequest {
   std::string category;
@@ -78,7 +100,7 @@ struct PickRequest {
   std::optional<Eigen::Isometry3d> T_base_object_prior;
   // Ablation: these control poses (base frame) replace the transferred ones after registration
   // (ground truth in the simulation: separates grasp-transfer error from the rest of the loop).
-  std::optional<shape::ControlPoses> oracle_grasps;
+  std::optional<GraspTargets> oracle_grasps;
   // Called as each stage starts (videos label their frames with it); may be empty.
   std::function<void(Stage)> on_stage;
 };
@@ -95,6 +117,7 @@ struct PickResult {
   Detection detection;
   shape::RegistrationResult registration;
   Eigen::VectorXd q_pregrasp, q_grasp, q_lift;  // over the planned arm joints
+  std::array<double, 2> grasp_roll = {0.0, 0.0};  // rad the IK turned each hand about its bar (left, right)
 };
 
 // Borrowed models; all must outlive the pipeline.
@@ -110,13 +133,20 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
 
 // The IK stage: collision-free configurations (self and table) at both pre-grasps (from q_now,
 // all model coordinates), the grasps (from there) and the grasps raised by lift_height, over
-// plannedJoints(); `failure` names the first pose without one (empty on success).
+// plannedJoints(), for the targets as given or turned about their bars (options.bar_rolls);
+// `failure` names the first pose without one for the targets as given (empty on success).
 struct GraspConfigurations {
   std::string failure;
   Eigen::VectorXd q_pregrasp, q_grasp, q_lift;
+  std::array<double, 2> roll = {0.0, 0.0};  // rad each hand was turned about its bar (left, right)
+  shape::ControlPoses poses;                // the control poses reached (base frame), turned by `roll`
 };
-GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const shape::ControlPoses& grasps_base,
+GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const GraspTargets& targets,
                                  const Eigen::VectorXd& q_now, const PickOptions& options);
+// `pose` turned by `angle` about the bar of a hand at `grasp` (the axis through
+// grasp * axis_point along grasp's y).
+Eigen::Isometry3d turnedAboutBar(const Eigen::Isometry3d& pose, const Eigen::Isometry3d& grasp,
+                                 const Eigen::Vector3d& axis_point, double angle);
 // The joints the loop plans and commands (both arms).
 const std::vector<std::string>& plannedJoints();
 

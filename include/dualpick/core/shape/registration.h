@@ -21,6 +21,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,9 @@ struct RegistrationResult {
   Eigen::MatrixXd shape_base;  // M x 3, the reconstructed full shape in the base frame
   ControlPoses grasp_base;     // per arm pre-grasp and grasp, base frame (refined on the bars)
   BarRefinement left_bar, right_bar;  // what the refinement did per hand
+  // Per hand (left, right): the point of the palm on the part it holds, in its grasp frame (the
+  // regression's anchor_in_hand).
+  std::array<Eigen::Vector3d, 2> palm_contact = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::string grasp_variant;   // the variant whose regression gave grasp_base (ShapeSpaceModel::graspVariant)
   double energy = 0.0;         // at selection_sigma, the winning start's
   double sigma2 = 0.0;         // final, m^2

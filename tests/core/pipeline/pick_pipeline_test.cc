@@ -1,0 +1,136 @@
+// The IK stage of the pick loop (pick_pipeline.h): grasp targets, the turn about a bar and the
+// collision-free configurations it finds for a two-handed drill at the edge of the reach.
+#include "dualpick/core/pipeline/pick_pipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dualpick/core/kinematics/forward_kinematics.h"
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/sim/sim_options.h"
+#include "dualpick_test_paths.h"
+
+namespace dualpick::pipeline {
+namespace {
+
+constexpr double kPoseTolerance = 1e-9;      // m / rad, exact geometry
+constexpr double kReachedPosition = 1.5e-3;  // m: the IK's 1 mm with rounding
+constexpr double kReachedRotation = 6e-3;    // rad: the IK's 5 mrad
+constexpr int kSeeds = 6;
+
+Eigen::Isometry3d somePose() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, -0.5, 1.0).normalized()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.8, -0.1, -0.05);
+  return T;
+}
+
+TEST(TurnedAboutBar, KeepsTheBarAxisAndTurnsAboutIt) {
+  const Eigen::Isometry3d grasp = somePose();
+  Eigen::Isometry3d pregrasp = grasp;
+  pregrasp.translation() -= 0.1 * grasp.linear().col(0);
+  const Eigen::Vector3d axis_point(0.03, 0.0, 0.09);
+  const double angle = 0.3;
+  const Eigen::Isometry3d g = turnedAboutBar(grasp, grasp, axis_point, angle);
+  const Eigen::Isometry3d p = turnedAboutBar(pregrasp, grasp, axis_point, angle);
+  // The bar's axis stays where it was, in the world and in the hand.
+  EXPECT_LT((g * axis_point - grasp * axis_point).norm(), kPoseTolerance);
+  EXPECT_LT((g.linear().col(1) - grasp.linear().col(1)).norm(), kPoseTolerance);
+  // The hand turned by the angle about it, and the pre-grasp with it (same offset in the hand).
+  EXPECT_NEAR(Eigen::AngleAxisd(grasp.linear().transpose() * g.linear()).angle(), angle, kPoseTolerance);
+  EXPECT_LT(((g.inverse() * p).matrix() - (grasp.inverse() * pregrasp).matrix()).norm(), kPoseTolerance);
+  // No turn, no change.
+  EXPECT_LT((turnedAboutBar(pregrasp, grasp, axis_point, 0.0).matrix() - pregrasp.matrix()).norm(), kPoseTolerance);
+}
+
+TEST(GraspTargets, BarAxesLieBehindThePalmContactsByTheFittedOrNominalRadius) {
+  shape::RegistrationResult reg;
+  reg.status = shape::RegistrationStatus::kConverged;
+  reg.grasp_base.left_grasp = somePose();
+  reg.palm_contact = {Eigen::Vector3d(-0.02, 0, 0.035), Eigen::Vector3d(0.017, 0, 0.095)};
+  reg.right_bar.status = shape::BarRefinementStatus::kRefined;
+  reg.right_bar.radius = 0.012;
+  const GraspTargets t = graspTargets(reg, 0.015);
+  EXPECT_LT((t.bar_axis_point[0] - Eigen::Vector3d(-0.005, 0, 0.035)).norm(), kPoseTolerance);  // nominal
+  EXPECT_LT((t.bar_axis_point[1] - Eigen::Vector3d(0.029, 0, 0.095)).norm(), kPoseTolerance);   // fitted
+  EXPECT_LT((t.poses.left_grasp.matrix() - reg.grasp_base.left_grasp.matrix()).norm(), kPoseTolerance);
+}
+
+// A two-handed drill (test split) at yaw +0.25 rad, 0.9 m in front of the pelvis on the desk
+// table: held as transferred, the left elbow meets the pelvis on every arm branch
+// (drill_sim, session 9).
+class DrillReachTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const objects::Category& drill = objects::category("drill");
+    const std::vector<objects::ObjectInstance> split = objects::generateSplit(drill, {}, objects::Split::kTest);
+    const objects::ObjectInstance* o = nullptr;
+    for (const auto& i : split)
+      if (i.name == "drill_test_01") o = &i;
+    ASSERT_NE(o, nullptr);
+    const sim::SimOptions so;
+    q_now_ = model_.zeroConfiguration();
+    for (const auto& [name, value] : so.home) q_now_[model_.joints()[static_cast<std::size_t>(model_.jointIndex(name))].q_index] = value;
+    const Eigen::Isometry3d T_world_base =
+        kinematics::linkPoses(model_, q_now_)[static_cast<std::size_t>(model_.linkIndex(options_.base_link))];
+    const Eigen::Vector3d b = T_world_base.translation();
+    constexpr double kDeskHeight = 0.72;  // scenarios/worlds/desk_table.yaml
+    Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+    T_base_object.linear() = Eigen::AngleAxisd(0.25, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T_base_object.translation() = Eigen::Vector3d(0.90, 0.0, kDeskHeight) - b;
+    auto& table = options_.detection.table;
+    table.top_z = kDeskHeight - b.z();
+    table.min_x = so.table.front_x - b.x();
+    table.max_x = so.table.front_x + so.table.depth - b.x();
+    table.min_y = -0.5 * so.table.width - b.y();
+    table.max_y = 0.5 * so.table.width - b.y();
+    targets_.poses = {T_base_object * o->left.T_object_pregrasp, T_base_object * o->left.T_object_grasp,
+                      T_base_object * o->right.T_object_pregrasp, T_base_object * o->right.T_object_grasp};
+    targets_.bar_axis_point = {o->left.palm_contact + options_.nominal_bar_radius * Eigen::Vector3d::UnitX(),
+                               o->right.palm_contact + options_.nominal_bar_radius * Eigen::Vector3d::UnitX()};
+  }
+
+  // How many of kSeeds IK seeds find configurations with these options; checks what they reach.
+  int solvedOver(const PickOptions& o) {
+    int solved = 0;
+    for (int seed = 1; seed <= kSeeds; ++seed) {
+      PickOptions s = o;
+      s.ik.seed = static_cast<unsigned>(seed);
+      const GraspConfigurations c = solveGraspIk(model_, targets_, q_now_, s);
+      if (!c.failure.empty()) continue;
+      ++solved;
+      EXPECT_TRUE(std::abs(c.roll[0]) <= 0.4 + kPoseTolerance && std::abs(c.roll[1]) <= 0.4 + kPoseTolerance);
+      // The reached poses are the targets turned by the reported roll.
+      const auto& a = targets_.bar_axis_point;
+      const Eigen::Isometry3d left = turnedAboutBar(targets_.poses.left_grasp, targets_.poses.left_grasp, a[0], c.roll[0]);
+      EXPECT_LT((c.poses.left_grasp.matrix() - left.matrix()).norm(), kPoseTolerance);
+      // The grasp configuration puts the left palm there.
+      Eigen::VectorXd q = q_now_;
+      const auto& joints = plannedJoints();
+      for (std::size_t i = 0; i < joints.size(); ++i)
+        q[model_.joints()[static_cast<std::size_t>(model_.jointIndex(joints[i]))].q_index] = c.q_grasp[static_cast<Eigen::Index>(i)];
+      const auto poses = kinematics::linkPoses(model_, q);
+      const Eigen::Isometry3d T_world_base = poses[static_cast<std::size_t>(model_.linkIndex(o.base_link))];
+      const Eigen::Isometry3d palm = T_world_base.inverse() * poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kLeftHandLink))];
+      EXPECT_LT((palm.translation() - c.poses.left_grasp.translation()).norm(), kReachedPosition);
+      EXPECT_LT(Eigen::AngleAxisd(palm.linear().transpose() * c.poses.left_grasp.linear()).angle(), kReachedRotation);
+    }
+    return solved;
+  }
+
+  const kinematics::RobotModel model_ = kinematics::RobotModel::fromUrdfFile(test::kRobotUrdf);
+  PickOptions options_;
+  Eigen::VectorXd q_now_;
+  GraspTargets targets_;
+};
+
+TEST_F(DrillReachTest, TurningAboutTheBarsFindsConfigurationsTheGivenPosesLack) {
+  PickOptions fixed = options_;
+  fixed.bar_rolls = {0.0};
+  EXPECT_EQ(solvedOver(fixed), 0);
+  EXPECT_GE(solvedOver(options_), kSeeds - 1);
+}
+
+}  // namespace
+}  // namespace dualpick::pipeline
