@@ -246,6 +246,13 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
 
   // Diagnostics against the simulation's truth (-1: registration did not run).
   const bool registered = r.registration.ok();
+  // How far the transferred grasps lie from the true ones (left, right; -1 when not registered).
+  std::array<double, 2> grasp_error_m = {-1.0, -1.0};
+  if (registered) {
+    const shape::ControlPoses truth = trueControlPoses(o, T_base_object);
+    grasp_error_m = {(r.registration.grasp_base.left_grasp.translation() - truth.left_grasp.translation()).norm(),
+                     (r.registration.grasp_base.right_grasp.translation() - truth.right_grasp.translation()).norm()};
+  }
   TrialOutput out;
   out.success = r.completed && check.success;
   std::string failed = r.failed_stage ? pipeline::toString(*r.failed_stage) : "";
@@ -267,6 +274,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"object_yaw_error_rad", registered ? Eigen::AngleAxisd(r.registration.T_base_object.linear().transpose() * T_base_object.linear()).angle() : -1.0},
                 {"regions_touched", check.regions_touched},
                 {"grasp_roll_rad", r.grasp_roll},
+                {"grasp_error_m", grasp_error_m},
                 {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
