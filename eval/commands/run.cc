@@ -246,9 +246,10 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
 
   // Diagnostics against the simulation's truth (-1: registration did not run).
   const bool registered = r.registration.ok();
-  // How far the transferred grasps lie from the true ones (left, right; -1 when not registered).
+  // How far the transferred grasps lie from the true ones (left, right; -1 when not registered
+  // or the object is a real mesh, which has no true grasps).
   std::array<double, 2> grasp_error_m = {-1.0, -1.0};
-  if (registered) {
+  if (registered && s.meshes.empty()) {
     const shape::ControlPoses truth = trueControlPoses(o, T_base_object);
     grasp_error_m = {(r.registration.grasp_base.left_grasp.translation() - truth.left_grasp.translation()).norm(),
                      (r.registration.grasp_base.right_grasp.translation() - truth.right_grasp.translation()).norm()};
