@@ -241,6 +241,16 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
     request.on_stage = [&video](pipeline::Stage stage) { video->setLabel(pipeline::toString(stage)); };
   }
   const pipeline::PickResult r = pipeline::runPick(robot, models, request, pick);
+  if (r.registration.ok()) {
+    const auto& g = r.registration.grasp_base;
+    const Eigen::Vector3d o_base = r.registration.T_base_object.translation();
+    spdlog::debug("trial {}: object at ({:.3f}, {:.3f}, {:.3f}); left pre-grasp ({:.3f}, {:.3f}, {:.3f}) grasp ({:.3f}, {:.3f}, {:.3f}); right pre-grasp ({:.3f}, {:.3f}, {:.3f}) grasp ({:.3f}, {:.3f}, {:.3f}) (base frame)",
+                  trial, o_base.x(), o_base.y(), o_base.z(), g.left_pregrasp.translation().x(), g.left_pregrasp.translation().y(),
+                  g.left_pregrasp.translation().z(), g.left_grasp.translation().x(), g.left_grasp.translation().y(),
+                  g.left_grasp.translation().z(), g.right_pregrasp.translation().x(), g.right_pregrasp.translation().y(),
+                  g.right_pregrasp.translation().z(), g.right_grasp.translation().x(), g.right_grasp.translation().y(),
+                  g.right_grasp.translation().z());
+  }
   if (video) video->finish();
   const sim::PickCheck check = sim::checkPick(robot, kTargetBody, o, rest_z);
 
@@ -276,6 +286,7 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"regions_touched", check.regions_touched},
                 {"grasp_roll_rad", r.grasp_roll},
                 {"grasp_error_m", grasp_error_m},
+                {"grasp_variant", r.registration.grasp_variant},
                 {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
