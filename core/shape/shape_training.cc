@@ -149,7 +149,7 @@ double meanNearest(const Eigen::MatrixXd& A, const NearestGrid& grid_b) {
 }
 
 // Summed symmetric chamfer distance of each cloud to all others.
-std::vector<double> chamferSums(const std::vector<TrainingInstance>& instances) {
+std::vector<double> chamferSums(const std::vector<TrainingInstance>& instances, CanonicalChoice choice) {
   const std::size_t n = instances.size();
   std::vector<NearestGrid> grids;
   grids.reserve(n);
@@ -157,9 +157,15 @@ std::vector<double> chamferSums(const std::vector<TrainingInstance>& instances) 
   std::vector<double> sums(n, 0.0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) {
-      const double c = meanNearest(instances[i].cloud, grids[j]) + meanNearest(instances[j].cloud, grids[i]);
-      sums[i] += c;
-      sums[j] += c;
+      const double j_to_i = meanNearest(instances[j].cloud, grids[i]);  // how well i covers j
+      const double i_to_j = meanNearest(instances[i].cloud, grids[j]);
+      if (choice == CanonicalChoice::kCoverage) {
+        sums[i] += j_to_i;
+        sums[j] += i_to_j;
+      } else {
+        sums[i] += i_to_j + j_to_i;
+        sums[j] += i_to_j + j_to_i;
+      }
     }
   return sums;
 }
@@ -391,7 +397,7 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
     if (canonical < 0)
       return invalid("trainShapeSpace: options.canonical '" + options.canonical + "' is not a training instance");
   } else {
-    result.chamfer_sums = chamferSums(instances);
+    result.chamfer_sums = chamferSums(instances, options.canonical_choice);
     canonical = static_cast<int>(std::min_element(result.chamfer_sums.begin(), result.chamfer_sums.end()) -
                                  result.chamfer_sums.begin());
   }
@@ -520,6 +526,20 @@ TrainResult trainShapeSpace(const std::string& category, const std::vector<Train
   result.reason.clear();
   result.seconds = secondsSince(start);
   return result;
+}
+
+const char* toString(CanonicalChoice choice) {
+  switch (choice) {
+    case CanonicalChoice::kSymmetricChamfer: return "symmetric_chamfer";
+    case CanonicalChoice::kCoverage: return "coverage";
+  }
+  return "?";
+}
+
+CanonicalChoice canonicalChoiceFromString(const std::string& name) {
+  for (const CanonicalChoice c : {CanonicalChoice::kSymmetricChamfer, CanonicalChoice::kCoverage})
+    if (name == toString(c)) return c;
+  throw std::invalid_argument("canonical choice '" + name + "': must be 'symmetric_chamfer' or 'coverage'");
 }
 
 }  // namespace dualpick::shape

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "core/shape/shape_test_clouds.h"
 #include "dualpick/core/shape/gaussian_kernel.h"
@@ -313,6 +314,45 @@ TEST(ShapeTraining, CanonicalByName) {
   const TrainResult fine = trainShapeSpace("ellipsoid", data, o);
   ASSERT_TRUE(fine.ok()) << fine.reason;
   EXPECT_NEAR(static_cast<double>(fine.model.canonical.rows()), static_cast<double>(o.canonical_points), 30.0);
+}
+
+// Two instances get a handle (a rod of points off their +y side) that the others lack: the
+// symmetric medoid is a plain ellipsoid (a handle costs its owner chamfer to the four without),
+// the coverage choice an instance with the handle (it covers every other surface).
+TEST(ShapeTraining, CoverageChoosesAnInstanceWithEveryPart) {
+  std::vector<TrainingInstance> data = family();
+  for (const int i : {4, 5}) {
+    const Semi s = kFamily[i];
+    Eigen::MatrixXd with(data[static_cast<std::size_t>(i)].cloud.rows() + 60, 3);
+    with.topRows(data[static_cast<std::size_t>(i)].cloud.rows()) = data[static_cast<std::size_t>(i)].cloud;
+    for (int k = 0; k < 60; ++k)
+      with.row(data[static_cast<std::size_t>(i)].cloud.rows() + k) << 0.0, s.b + 0.002 * k, s.c;
+    data[static_cast<std::size_t>(i)].cloud = with;
+  }
+  ShapeSpaceOptions o = smallOptions();
+  const TrainResult symmetric = trainShapeSpace("ellipsoid", data, o);
+  ASSERT_TRUE(symmetric.ok()) << symmetric.reason;
+  EXPECT_NE(symmetric.model.canonical_instance, "ellipsoid_4");
+  EXPECT_NE(symmetric.model.canonical_instance, "ellipsoid_5");
+  o.canonical_choice = CanonicalChoice::kCoverage;
+  const TrainResult coverage = trainShapeSpace("ellipsoid", data, o);
+  ASSERT_TRUE(coverage.ok()) << coverage.reason;
+  EXPECT_TRUE(coverage.model.canonical_instance == "ellipsoid_4" || coverage.model.canonical_instance == "ellipsoid_5")
+      << coverage.model.canonical_instance;
+  // The sums are the others' mean distances to each instance (brute force).
+  ASSERT_EQ(coverage.chamfer_sums.size(), data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < data.size(); ++j)
+      if (j != i) sum += squaredDistances(data[j].cloud, data[i].cloud).rowwise().minCoeff().array().sqrt().mean();
+    EXPECT_NEAR(coverage.chamfer_sums[i], sum, 1e-12) << data[i].name;
+  }
+}
+
+TEST(ShapeTraining, CanonicalChoiceNames) {
+  for (const CanonicalChoice c : {CanonicalChoice::kSymmetricChamfer, CanonicalChoice::kCoverage})
+    EXPECT_EQ(canonicalChoiceFromString(toString(c)), c);
+  EXPECT_THROW(canonicalChoiceFromString("medoid"), std::invalid_argument);
 }
 
 TEST(ShapeTraining, InvalidInputNamesTheInstance) {

@@ -77,11 +77,26 @@ struct TrainingInstance {
   std::string grasp_variant;
 };
 
+// How training picks the canonical instance when ShapeSpaceOptions::canonical names none.
+enum class CanonicalChoice {
+  // The medoid under the summed symmetric chamfer distance to all other instances.
+  kSymmetricChamfer,
+  // The instance that covers the others best: least summed mean distance from every other
+  // instance's points to its surface. Why: the canonical is deformed into each instance by a
+  // smooth field, which cannot grow a part the canonical lacks; the symmetric medoid of a
+  // category with optional parts (a drill's side handle) may be an instance without them.
+  kCoverage,
+};
+const char* toString(CanonicalChoice choice);
+// Throws std::invalid_argument naming the value and the known names.
+CanonicalChoice canonicalChoiceFromString(const std::string& name);
+
 struct ShapeSpaceOptions {
   NonRigidCpdOptions cpd;            // beta, lambda, sigma2 in the normalised units (RA-L: 1, 3, 0.01)
   int canonical_points = 800;        // the canonical cloud is voxel-downsampled to about this many points
   double variance_fraction = 0.95;   // latent dimension: the fewest components holding this share
-  std::string canonical;             // instance name; empty: the one with the least chamfer to all others
+  std::string canonical;             // instance name; empty: chosen by canonical_choice
+  CanonicalChoice canonical_choice = CanonicalChoice::kSymmetricChamfer;
   PcaEmOptions pca;                  // standardise must stay false: the model stores W = mean + basis x in metres
   double pose_axis_length = 0.01;    // m, h of DeformationField::warpPose
   // m, radius of the field's local rotation that turns the grasp anchors (warpGrasp); 0: the
@@ -180,8 +195,9 @@ struct TrainResult {
   ShapeSpaceModel model;
   std::vector<double> cpd_seconds;  // per training instance (0 for the canonical)
   std::vector<int> cpd_iterations;  // per training instance (0 for the canonical)
-  // Summed symmetric chamfer distance (m) of each instance to all others, the canonical choice's
-  // criterion; empty when options.canonical named the canonical.
+  // The canonical choice's criterion per instance (m): its summed symmetric chamfer distance to
+  // all others, or (CanonicalChoice::kCoverage) the summed mean distance of the others' points to
+  // it; empty when options.canonical named the canonical.
   std::vector<double> chamfer_sums;
   // Accuracy of moving the control poses into canonical space: per instance, the largest
   // translation (m) and rotation (rad) error of the warped canonical anchors against the
