@@ -123,7 +123,7 @@ struct Args {
   int folds = 0;  // 0: all leave-two-out folds
   int train_count = 0;  // 0: the category's shape_space_instances
   double variance_fraction = shape::ShapeSpaceOptions{}.variance_fraction;
-  std::string canonical_choice = shape::toString(shape::ShapeSpaceOptions{}.canonical_choice);
+  std::string canonical_choice;  // empty: the category's (as train shape-space)
   double regression_ridge = shape::ShapeSpaceOptions{}.regression_ridge;
   bool test_only = false;
   bool baseline = true;
@@ -355,7 +355,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
       ->check(CLI::Range(0.5, 1.0));
   app.add_option("--regression-ridge", a->regression_ridge, "Ridge on the grasp regression's slopes (as train shape-space)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--canonical-choice", a->canonical_choice, "symmetric_chamfer | coverage (as train shape-space)")
+  app.add_option("--canonical-choice", a->canonical_choice, "symmetric_chamfer | coverage (default: the category's, as train shape-space)")
       ->check(CLI::IsMember({"symmetric_chamfer", "coverage"}));
   app.add_flag("--test-only", a->test_only, "Only the test split (no cross-validation)");
   app.add_option("--scenario", a->scenario,
@@ -389,7 +389,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
       shape::ShapeSpaceOptions options;
       options.variance_fraction = a->variance_fraction;
       options.regression_ridge = a->regression_ridge;
-      options.canonical_choice = shape::canonicalChoiceFromString(a->canonical_choice);
+      options.canonical_choice = shape::canonicalChoiceFromString(
+          a->canonical_choice.empty() ? category.shape_space_canonical : a->canonical_choice);
       const shape::TrainResult tr = shape::trainShapeSpace(a->category, trainingSet(train, train_clouds, train_idx), options);
       if (!tr.ok()) throw std::runtime_error("bench grasp-transfer: training failed: " + tr.reason);
       training.push_back({{"held_out", nlohmann::json::array()}, {"seconds", tr.seconds},

@@ -27,7 +27,7 @@ Runner setupShapeSpace(CLI::App& app) {
     std::string category, out;
     objects::GenerateOptions generate;
     shape::ShapeSpaceOptions options;
-    std::string canonical_choice = shape::toString(shape::ShapeSpaceOptions{}.canonical_choice);
+    std::string canonical_choice;  // empty: the category's
   };
   auto a = std::make_shared<Args>();
   a->generate.train_count = 0;  // 0: the category's shape_space_instances
@@ -37,7 +37,8 @@ Runner setupShapeSpace(CLI::App& app) {
   app.add_option("--out", a->out, "Model file to write (JSON, e.g. models/shape_spaces/NAME.json)")->required();
   app.add_option("--seed", a->generate.seed, "The family's seed of the training instances (as objects generate)");
   app.add_option("--canonical-choice", a->canonical_choice,
-                 "How the canonical instance is chosen: symmetric_chamfer (medoid) | coverage (covers the others best)")
+                 "How the canonical instance is chosen: symmetric_chamfer (medoid) | coverage (covers the others best); "
+                 "default: the category's")
       ->check(CLI::IsMember({"symmetric_chamfer", "coverage"}));
   app.add_option("--canonical-points", a->options.canonical_points, "Points of the down-sampled canonical cloud")
       ->check(CLI::Range(4, 100000));
@@ -53,7 +54,8 @@ Runner setupShapeSpace(CLI::App& app) {
     const Clock::time_point start = Clock::now();
     const objects::Category& category = objects::category(a->category);  // throws listing the names
     if (a->generate.train_count == 0) a->generate.train_count = category.shape_space_instances;
-    a->options.canonical_choice = shape::canonicalChoiceFromString(a->canonical_choice);
+    a->options.canonical_choice = shape::canonicalChoiceFromString(
+        a->canonical_choice.empty() ? category.shape_space_canonical : a->canonical_choice);
     const std::vector<objects::ObjectInstance> split =
         objects::generateSplit(category, a->generate, objects::Split::kTrain);
     std::vector<shape::TrainingInstance> data;

@@ -11,6 +11,7 @@
 
 #include "dualpick/core/objects/convex_decomposition.h"
 #include "dualpick/core/objects/object_io.h"
+#include "dualpick/core/shape/shape_space.h"
 
 namespace dualpick::objects {
 namespace {
@@ -165,6 +166,8 @@ TEST(Categories, RegistryNamesAndErrors) {
     EXPECT_NE(std::string(e.what()).find("watering_can"), std::string::npos) << e.what();
   }
   EXPECT_THROW(splitFromString("validation"), std::invalid_argument);
+  // Each entry names a canonical choice training knows.
+  for (const Category& c : categories()) EXPECT_NO_THROW(shape::canonicalChoiceFromString(c.shape_space_canonical)) << c.name;
 }
 
 TEST(ObjectIo, MalformedFileNamesTheField) {

@@ -26,6 +26,13 @@ struct Category {
   // (5-7 instances of each variant for 9 latent dimensions with 12) halved their partial-view
   // transfer error with 24; watering cans: 12, where 24 did not help (models/shape_spaces/README.md).
   int shape_space_instances = 12;
+  // How its shape space picks the canonical instance (shape::canonicalChoiceFromString names):
+  // drills "coverage", as the symmetric medoid of a cross-validation fold could be a pistol drill
+  // without the side handle the other variant's hands hold (its folds' grasps 70-250 mm off;
+  // with coverage the drills' cross-validation is within 1 cm / 0.1 rad for 88 % of the partial
+  // views, against 79 %); watering cans "symmetric_chamfer", 42 % against 25 % with coverage
+  // (models/shape_spaces/README.md).
+  const char* shape_space_canonical = "symmetric_chamfer";
 };
 
 const std::vector<Category>& categories();
