@@ -45,6 +45,9 @@ SimKinect::SimKinect(const mjModel* model, SimKinectOptions options)
   if (std::abs(in.fx - in.fy) > kFocalRelTolerance * in.fy)
     throw std::invalid_argument("SimKinect: intrinsics fx = " + num(in.fx) + " and fy = " + num(in.fy) +
                                 " differ; MuJoCo renders square pixels");
+  if (options_.view_samples < 0)
+    throw std::invalid_argument("SimKinect: view_samples = " + std::to_string(options_.view_samples) +
+                                " must be >= 0");
   camera_id_ = requireId(model_, mjOBJ_CAMERA, options_.camera);
 
   const double fovy_expected = 2.0 * std::atan(0.5 * in.height / in.fy) * 180.0 / kPi;
@@ -155,7 +158,7 @@ std::vector<std::uint8_t> SimKinect::renderRgb(const mjData* data, int width, in
     const int w = video_ ? std::max(width, video_->bufferWidth()) : width;
     const int h = video_ ? std::max(height, video_->bufferHeight()) : height;
     video_.reset();
-    video_ = std::make_unique<RenderContext>(model_, w, h);
+    video_ = std::make_unique<RenderContext>(model_, w, h, 10000, RenderBuffer{options_.view_samples, false});
     if (!options_.show_sites) hideSites(video_->option());
   }
   mjr_setBuffer(mjFB_OFFSCREEN, &video_->context());

@@ -95,8 +95,12 @@ dualpick_test(batch_test eval/run/batch_test.cc dualpick_eval_run)
 dualpick_test(regression_test eval/run/regression_test.cc dualpick_eval_run)
 add_test(NAME cli_merge_regress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_regress_test.sh $<TARGET_FILE:dualpick>)
 set_tests_properties(cli_merge_regress PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
+# Three scripts, so that ctest -j runs them side by side.
 add_test(NAME cli_run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_test.sh $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli_run PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 300)
+add_test(NAME cli_video COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/video_test.sh $<TARGET_FILE:dualpick>)
+add_test(NAME cli_run_scenarios COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_scenarios_test.sh
+                                        $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_run cli_video cli_run_scenarios PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 300)
 add_test(NAME cli_regress_baseline COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/regress_baseline_test.sh
                                            $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_regress_baseline PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" TIMEOUT 600)

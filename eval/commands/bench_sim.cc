@@ -12,6 +12,7 @@
 #include "commands/reference_problems.h"
 #include "dualpick/sim/mujoco_handles.h"
 #include "dualpick/sim/mujoco_robot.h"
+#include "dualpick/sim/sim_kinect.h"
 
 namespace dualpick::eval {
 namespace {
@@ -62,6 +63,16 @@ SimRun benchProject(sim::MujocoRobot& robot, int steps) {
   return run;
 }
 
+// Milliseconds per trial-video frame (640x480, the trial videos' size), after one untimed frame.
+double videoFrameMs(sim::SimKinect& camera, const mjData* data, int frames) {
+  sim::ViewCamera view;
+  view.label = "approach";
+  camera.renderRgb(data, 640, 480, view);
+  const auto t0 = Clock::now();
+  for (int i = 0; i < frames; ++i) camera.renderRgb(data, 640, 480, view);
+  return 1e3 * seconds(t0, Clock::now()) / frames;
+}
+
 SimRun benchReference(const std::string& path, int steps) {
   auto model = sim::loadModelFromFile(path);
   auto data = sim::makeData(model.get());
@@ -98,7 +109,8 @@ Runner setupBenchSim(CLI::App& simcmd_app) {
       ->check(CLI::PositiveNumber);
   simcmd->add_option("--reference", a->reference, "Baseline MJCF stepped in the same process (skipped if absent)");
   return [a]() {
-    sim::MujocoRobot robot(simOptionsFrom(a->options));
+    const sim::SimOptions sim_options = simOptionsFrom(a->options);
+    sim::MujocoRobot robot(sim_options);
     const bool have_reference = std::filesystem::exists(a->reference);
     // Interleaved so that a slow spell of a shared machine hits both models alike.
     SimRun ours, ref;
@@ -117,10 +129,23 @@ Runner setupBenchSim(CLI::App& simcmd_app) {
       if (!frame.ok) throw std::runtime_error("Kinect frame failed: " + frame.reason);
     }
     const double frame_ms = 1e3 * seconds(t0, Clock::now()) / a->frames;
+    // Video frames: ours (SimKinectOptions::view_samples) against MuJoCo's default multisampling.
+    sim::SimKinectOptions view_options;
+    view_options.intrinsics = sim_options.kinect;
+    sim::SimKinect ours_view(robot.model(), view_options);
+    view_options.view_samples = 4;
+    sim::SimKinect msaa(robot.model(), view_options);
+    double video_ms = 1e30, msaa_ms = 1e30;
+    for (int r = 0; r < a->repeats; ++r) {
+      video_ms = std::min(video_ms, videoFrameMs(ours_view, robot.data(), a->frames));
+      msaa_ms = std::min(msaa_ms, videoFrameMs(msaa, robot.data(), a->frames));
+    }
 
     nlohmann::json out = {{"steps_per_second", ours.steps_per_second},
                           {"realtime_factor", ours.realtime_factor},
                           {"kinect_frame_ms", frame_ms},
+                          {"video_frame_ms", video_ms},
+                          {"video_frame_ms_msaa4", msaa_ms},
                           {"contacts_per_step", ours.contacts_per_step},
                           {"steps", a->steps},
                           {"repeats", a->repeats},
@@ -129,6 +154,8 @@ Runner setupBenchSim(CLI::App& simcmd_app) {
                           {"ngeom", robot.model()->ngeom}};
     spdlog::info("dualpick model: {:.0f} steps/s ({:.1f}x real time), {:.2f} contacts/step, Kinect frame {:.1f} ms",
                  ours.steps_per_second, ours.realtime_factor, ours.contacts_per_step, frame_ms);
+    spdlog::info("video frame (640x480): {:.1f} ms with {} samples, {:.1f} ms with 4; ratio {:.2f}", video_ms,
+                 ours_view.options().view_samples, msaa_ms, msaa_ms / video_ms);
     if (have_reference) {
       out["baseline"] = {{"model", a->reference},
                          {"steps_per_second", ref.steps_per_second},

@@ -1,25 +1,12 @@
 #!/usr/bin/env bash
 # dualpick run end to end on one drill cell: the result files appear, every trial is a line of
 # trials.jsonl naming its failed stage (or none), the same seed gives the same trials (timings
-# aside), --resume runs nothing again, and bad scenarios give named errors.
+# aside), also with --jobs 2, --resume runs nothing again, and bad scenarios give named errors.
 # Usage: run_test.sh DUALPICK SOURCE_DIR
-set -u
+source "$(dirname "$0")/one_cell.sh"
 bin="$1"
 src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 
-cat > "$tmp/one.yaml" <<YAML
-category: drill
-instances: [drill_test_00]
-x: 0.90
-yaws: [0.0]
-protocol: attempts
-max_attempts: 2
-seed: 3
-YAML
 for r in a b; do
   "$bin" run "$tmp/one.yaml" --out "$tmp/$r" >"$tmp/$r.log" 2>&1 || fail "run ($r) exited non-zero: $(tail -3 "$tmp/$r.log")"
 done
@@ -29,7 +16,6 @@ done
 lines=$(wc -l <"$tmp/a/trials.jsonl")
 [ "$lines" -ge 1 ] && [ "$lines" -le 2 ] || fail "trials.jsonl has $lines lines, expected 1 or 2"
 # Same scenario and seed: the same outcomes and stage sequence (times differ).
-strip() { sed -E 's/"(time_s|wall_s|pipeline|segmentation|pose|grasp|trajectory)":[-0-9.e+]+/"\1":0/g' "$1"; }
 [ "$(strip "$tmp/a/trials.jsonl")" = "$(strip "$tmp/b/trials.jsonl")" ] || fail "two runs with the same seed differ"
 grep -q '"failed_stage"' "$tmp/a/trials.jsonl" || fail "no failed_stage field"
 # --jobs 2: the same trials as one job (only the lines' order may differ).
@@ -42,43 +28,6 @@ sed 's/^yaws: \[0.0\]/yaws: [0.0, 0.25]/; s/^max_attempts: 2/max_attempts: 1/' "
 cp "$tmp/a/trials.jsonl" "$tmp/before.jsonl"
 "$bin" run "$tmp/one.yaml" --out "$tmp/a" --resume >/dev/null 2>&1 || fail "resume exited non-zero"
 cmp -s "$tmp/before.jsonl" "$tmp/a/trials.jsonl" || fail "resume changed trials.jsonl"
-
-# dualpick video: one trial of the batch again, filmed; its record is the batch's trial 0.
-"$bin" video "$tmp/one.yaml" --trial 0 -o "$tmp/trial0.mp4" >"$tmp/video.json" 2>"$tmp/video.log" ||
-  fail "video exited non-zero: $(tail -3 "$tmp/video.log")"
-[ -s "$tmp/trial0.mp4" ] || fail "video wrote no mp4"
-grep '"trial":0,' "$tmp/a/trials.jsonl" >"$tmp/trial0.jsonl"
-grep '^{' "$tmp/video.json" >"$tmp/video_record.jsonl"
-[ "$(strip "$tmp/video_record.jsonl")" = "$(strip "$tmp/trial0.jsonl")" ] || fail "the filmed trial differs from the batch's trial 0"
-if "$bin" video "$tmp/one.yaml" --trial 2 -o "$tmp/x.mp4" >"$tmp/err.log" 2>&1; then fail "video --trial 2 (of 2) exited 0"; fi
-grep -q -- "--trial 2" "$tmp/err.log" || fail "video --trial 2 (of 2): no error naming it: $(cat "$tmp/err.log")"
-[ ! -e "$tmp/x.mp4" ] || fail "video --trial 2 wrote a file"
-
-# The execution half alone (bench grasp-execution): one cell, ground-truth control poses,
-# with its labelled video; the summary line names the count.
-"$bin" bench grasp-execution "$tmp/one.yaml" --grasps true --videos "$tmp/gx" >"$tmp/gx.log" 2>&1 ||
-  fail "bench grasp-execution exited non-zero: $(tail -3 "$tmp/gx.log")"
-grep -qE 'true grasps: [01]/1 succeeded' "$tmp/gx.log" || fail "bench grasp-execution printed no summary: $(tail -3 "$tmp/gx.log")"
-[ -s "$tmp/gx/drill_test_00_0_true.mp4" ] || fail "bench grasp-execution wrote no video"
-
-# Task plan: the seed's Table I as a batch (both problems, planning only) and the bar lift
-# executed in the simulation (the bar must be carried 0.25 m).
-"$bin" run "$src/scenarios/closure_table1.yaml" --trials 4 --out "$tmp/t1" >"$tmp/t1.log" 2>&1 ||
-  fail "run closure_table1 exited non-zero: $(tail -3 "$tmp/t1.log")"
-grep -q '## Success and runtime per problem (Table I)' "$tmp/t1/report.md" || fail "closure_table1: report has no Table I"
-for p in free closure; do grep -q "^| $p | " "$tmp/t1/report.md" || fail "closure_table1: Table I has no row '$p'"; done
-"$bin" run "$src/scenarios/bar_lift.yaml" --trials 1 --out "$tmp/bar" >"$tmp/bar.log" 2>&1 ||
-  fail "run bar_lift exited non-zero: $(tail -3 "$tmp/bar.log")"
-grep -q '"success":true' "$tmp/bar/trials.jsonl" || fail "bar_lift: the bar was not carried: $(grep -o '"reason":"[^"]*"' "$tmp/bar/trials.jsonl" | head -1)"
-
-# Real meshes (../shared/assets/objects, skipped when absent): one trial of the real drills.
-if [ -d "$src/../shared/assets/objects/drill" ]; then
-  "$bin" run "$src/scenarios/real_drills.yaml" --trials 1 --out "$tmp/real" >"$tmp/real.log" 2>&1 ||
-    fail "run real_drills exited non-zero: $(tail -3 "$tmp/real.log")"
-  grep -q '"instance":"costar_drill"' "$tmp/real/trials.jsonl" || fail "real_drills: no trial of costar_drill"
-else
-  echo "skip: no real meshes under $src/../shared/assets/objects"
-fi
 
 expect_error() {
   local name="$1" needle="$2"; shift 2
@@ -105,4 +54,4 @@ expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
 printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"
 expect_error "missing world file" "$tmp/no_such_world.yaml" run "$tmp/bad4.yaml" --out "$tmp/v"
 
-[ "$failures" -eq 0 ] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
+finish

@@ -22,6 +22,7 @@ constexpr double kMarkerTolPx = 1.0;
 constexpr double kMarkerDepthTol = 2e-3;  // m, front of the marker sphere
 constexpr double kMarkerRadius = 0.012;   // m per metre of distance
 constexpr double kMinValidFraction = 0.9;
+constexpr double kSameViewMeanDifference = 2.0;  // grey levels per channel, multisampled or not
 constexpr std::uint64_t kSeed = 7;
 
 std::string fovyText(const CameraIntrinsics& in) {
@@ -269,6 +270,14 @@ TEST(SimKinect, RejectsAMissingCameraOrAWrongFovyNamingThem) {
   } catch (const std::out_of_range& e) {
     EXPECT_NE(std::string(e.what()).find("head_cam"), std::string::npos) << e.what();
   }
+  SimKinectOptions negative;
+  negative.view_samples = -1;
+  try {
+    SimKinect k(ok.get(), negative);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("view_samples = -1"), std::string::npos) << e.what();
+  }
 }
 
 TEST(SimKinect, RenderRgbGivesFreeAndFixedViews) {
@@ -288,6 +297,16 @@ TEST(SimKinect, RenderRgbGivesFreeAndFixedViews) {
   EXPECT_TRUE(std::any_of(b.begin(), b.end(), [](std::uint8_t x) { return x > 20; }));
   fixed.fixed_camera = "nope";
   EXPECT_THROW(kinect.renderRgb(data.get(), 64, 48, fixed), std::out_of_range);
+  // Multisampled views (MuJoCo's default 4) have the same size and the same picture, give or
+  // take the blended edges.
+  SimKinectOptions msaa_options;
+  msaa_options.view_samples = 4;
+  SimKinect msaa(model.get(), msaa_options);
+  const auto c = msaa.renderRgb(data.get(), 800, 600, free_view);
+  ASSERT_EQ(c.size(), b.size());
+  double mean_difference = 0;
+  for (size_t i = 0; i < b.size(); ++i) mean_difference += std::abs(int(b[i]) - int(c[i]));
+  EXPECT_LT(mean_difference / b.size(), kSameViewMeanDifference);
   // The sensor still renders after the video context was made.
   EXPECT_EQ(kinect.render(data.get(), 0, Eigen::Isometry3d::Identity()).depth.size(), 512u * 424u);
 }

@@ -25,6 +25,9 @@ struct SimKinectOptions {
   bool render_colour = true;           // false: RgbdFrame::rgb is left empty (faster)
   double fovy_tolerance_deg = 0.05;    // allowed |MJCF fovy - 2 atan(height / 2 / fy)|
   bool show_sites = false;             // sites are not physical: hidden from the sensor
+  // Multisampling of renderRgb's frames (trial videos). 0: under software GL a 640x480 frame
+  // takes ~40 ms against ~80 ms with MuJoCo's default 4, and looks alike (`bench sim` times both).
+  int view_samples = 0;
 };
 
 // A view for video frames: a named MJCF camera, or (when fixed_camera is empty) MuJoCo's free
