@@ -244,6 +244,7 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
   const double t0 = d->time;
   double sum_sq = 0.0;
   long samples = 0;
+  size_t worst_joint = 0;
   const int steps = static_cast<int>(std::ceil(trajectory.duration() / dt));
   for (int k = 1; k <= steps + static_cast<int>(std::ceil(options_.execution.settle_time / dt)); ++k) {
     trajectory.sample(k * dt, q, qd, qdd);
@@ -255,6 +256,7 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
     stepOnce();
     for (size_t i = 0; i < index.size(); ++i) {
       const double e = std::abs(q[static_cast<Eigen::Index>(i)] - d->qpos[servos_[index[i]].qpos]);
+      if (e > result.max_tracking_error) worst_joint = i;
       result.max_tracking_error = std::max(result.max_tracking_error, e);
       sum_sq += e * e;
       ++samples;
@@ -265,9 +267,12 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
         servos_[i].target_velocity = servos_[i].target_acceleration = 0.0;
       }
       result.status = ExecutionStatus::kTrackingError;
-      result.reason = "tracking error " + std::to_string(result.max_tracking_error) + " rad exceeds " +
+      const auto w = static_cast<Eigen::Index>(worst_joint);
+      result.reason = "tracking error " + std::to_string(result.max_tracking_error) + " rad of joint '" +
+                      trajectory.joint_names[worst_joint] + "' (at " + std::to_string(d->qpos[servos_[index[worst_joint]].qpos]) +
+                      ", commanded " + std::to_string(q[w]) + ") exceeds " +
                       std::to_string(options_.execution.abort_error) + " rad at t = " +
-                      std::to_string(d->time - t0) + " s (collision?)";
+                      std::to_string(d->time - t0) + " s (" + robotContacts() + ")";
       break;
     }
   }
@@ -283,6 +288,24 @@ ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
     result.reason = "reached the goal";
   }
   return result;
+}
+
+std::string MujocoRobot::robotContacts() const {
+  // Body pairs, so that a stopped motion says what it ran into.
+  std::vector<std::string> pairs;
+  for (int c = 0; c < data_->ncon; ++c) {
+    const int b1 = model_->geom_bodyid[data_->contact[c].geom1];
+    const int b2 = model_->geom_bodyid[data_->contact[c].geom2];
+    if (!body_is_robot_[b1] && !body_is_robot_[b2]) continue;
+    const char* n1 = mj_id2name(model_.get(), mjOBJ_BODY, b1);
+    const char* n2 = mj_id2name(model_.get(), mjOBJ_BODY, b2);
+    const std::string pair = std::string(n1 ? n1 : "?") + "-" + (n2 ? n2 : "?");
+    if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+  }
+  if (pairs.empty()) return "no robot contact";
+  std::string out = "contacts:";
+  for (const auto& p : pairs) out += " " + p;
+  return out;
 }
 
 std::vector<int> MujocoRobot::handServos(Arm arm) const {

@@ -7,6 +7,7 @@
 #include <random>
 #include <tuple>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <stdexcept>
 
@@ -104,13 +105,56 @@ class FreeIk {
     return "";
   }
 
+  // Both hands from their poses at seed_q straight to left/right (follow): empty on success.
+  std::string follow(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
+                     const char* what, kinematics::IkResult& out) {
+    Eigen::VectorXd q = seed_q;
+    for (const auto& [link, target, side] : {std::make_tuple(kinematics::kLeftHandLink, &left, "left hand"),
+                                             std::make_tuple(kinematics::kRightHandLink, &right, "right hand")}) {
+      const std::string failure = followArm(link, *target, q, out);
+      if (!failure.empty()) return std::string(what) + ": " + side + ": " + failure;
+      q = out.q;
+    }
+    return "";
+  }
+
+  // Pre-grasps and grasps: each arm's pre-grasp from the seeds (as operator()), accepted only
+  // when the grasp follows from it. Why: a grasp solved on its own may lie on another branch of
+  // the arm (3.5-4.3 rad on one joint in 4 of 18 drill trials), and the joint-space approach
+  // between the two then swings the hand about instead of moving it 10 cm along the line.
+  std::string approach(const shape::ControlPoses& g, const Eigen::VectorXd& seed_q, kinematics::IkResult& pre,
+                       kinematics::IkResult& grasp) {
+    Eigen::VectorXd q_pre = seed_q, q_grasp = seed_q;
+    for (const auto& [link, pre_target, grasp_target, side] :
+         {std::make_tuple(kinematics::kLeftHandLink, &g.left_pregrasp, &g.left_grasp, "left hand"),
+          std::make_tuple(kinematics::kRightHandLink, &g.right_pregrasp, &g.right_grasp, "right hand")}) {
+      const std::vector<int> coords = armCoordinates(link);
+      const Accept grasp_follows = [&, link = link, grasp_target = grasp_target](const Eigen::VectorXd& q) {
+        Eigen::VectorXd start = q_grasp;
+        for (const int c : coords) start[c] = q[c];
+        const std::string failure = followArm(link, *grasp_target, start, grasp);
+        return failure.empty() ? failure : "the grasp does not follow from the pre-grasp: " + failure;
+      };
+      const std::string failure = solveArm(link, *pre_target, q_pre, pre, grasp_follows);
+      if (!failure.empty()) return std::string("pre-grasp: ") + side + ": " + failure;
+      q_pre = pre.q;
+      q_grasp = grasp.q;
+    }
+    return "";
+  }
+
   // Both hands raised by `height` from left/right: straight up, else also drawn back towards the
   // body (a lift far out at the edge of the reach, as the watering cans' top handle at x 0.95,
   // often has no configuration straight above). Same translation for both: the closure holds.
+  // Followed from seed_q where it can be (the lift then stays on the grasp's branches), else
+  // solved from the seeds.
   std::string lift(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, double height,
                    const Eigen::VectorXd& seed_q, kinematics::IkResult& out) {
+    constexpr double kBacks[] = {0.0, 0.05, 0.10};
+    for (const double back : kBacks)
+      if (follow(raised(left, height, -back), raised(right, height, -back), seed_q, "lift", out).empty()) return "";
     std::string first;
-    for (const double back : {0.0, 0.05, 0.10}) {
+    for (const double back : kBacks) {
       const std::string failure = (*this)(raised(left, height, -back), raised(right, height, -back), seed_q, "lift", out);
       if (failure.empty()) return "";
       if (first.empty()) first = failure;
@@ -119,13 +163,15 @@ class FreeIk {
   }
 
  private:
+  // A further test of an IK solution (empty: accepted, else why not).
+  using Accept = std::function<std::string(const Eigen::VectorXd&)>;
+
   std::string solveArm(const char* link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
-                       kinematics::IkResult& out) {
+                       kinematics::IkResult& out, const Accept& accept = nullptr) {
     std::string last;
     const std::vector<std::string> joints = kinematics::defaultArmJoints(model_, link);
     const std::vector<bool> moved = linksMovedBy(joints);
     const std::vector<Eigen::VectorXd> seeds = seedsNear(link, joints, target, seed_q);
-    std::vector<double> per_link;
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       kinematics::IkOptions ik = o_.ik;
       ik.seed = o_.ik.seed + static_cast<unsigned>(k);
@@ -134,16 +180,64 @@ class FreeIk {
         last = out.reason;
         continue;
       }
-      const int worst = clearance(out.q, moved, per_link);
-      if (worst < 0) return "";
-      const std::string& name = model_.links()[static_cast<std::size_t>(worst)].name;
-      const collision::DistanceResult closest = checker_->checker().minDistance();
-      const std::string other = closest.first == name ? closest.second : closest.second == name ? closest.first : "";
-      last = "in collision (" + name + (other.empty() ? "" : " with " + other) + ", " +
-             std::to_string(static_cast<int>(std::lround(-1000.0 * per_link[static_cast<std::size_t>(worst)]))) +
-             " mm deep)";
+      last = collisionOf(out.q, moved);
+      if (last.empty() && accept) last = accept(out.q);
+      if (last.empty()) return "";
     }
     return last;
+  }
+
+  // One hand from its pose at seed_q to `target` along the straight line (positions linear,
+  // orientations slerped) in steps of at most PickOptions::follow_step, each step's IK from the
+  // previous one without restarts, so that the arm stays on its branch; the end must be free of
+  // collisions. Empty on success.
+  std::string followArm(const char* link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
+                        kinematics::IkResult& out) {
+    const std::vector<std::string> joints = kinematics::defaultArmJoints(model_, link);
+    const Eigen::Isometry3d start = kinematics::linkPoses(model_, seed_q)[static_cast<std::size_t>(model_.linkIndex(link))];
+    const Eigen::Quaterniond q0(start.linear()), q1(target.linear());
+    const double distance = (target.translation() - start.translation()).norm();
+    const double angle = q0.angularDistance(q1);
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::max(distance / o_.follow_step[0], angle / o_.follow_step[1]))));
+    // The steps between only keep the arm on its branch: 5x the final tolerances.
+    constexpr double kBetweenSlack = 5.0;
+    kinematics::IkOptions between = o_.ik, last = o_.ik;
+    between.restarts = last.restarts = 0;
+    between.position_tolerance *= kBetweenSlack;
+    between.rotation_tolerance *= kBetweenSlack;
+    Eigen::VectorXd q = seed_q;
+    for (int i = 1; i <= steps; ++i) {
+      const kinematics::IkOptions& ik = i == steps ? last : between;
+      const double s = static_cast<double>(i) / steps;
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = q0.slerp(s, q1).toRotationMatrix();
+      T.translation() = (1.0 - s) * start.translation() + s * target.translation();
+      out = kinematics::solveArm(model_, link, joints, T, q, ik);
+      if (!out.ok())
+        return "no configuration at step " + std::to_string(i) + " of " + std::to_string(steps) + " (" + out.reason + ")";
+      q = out.q;
+    }
+    return collisionOf(q, linksMovedBy(joints));
+  }
+
+  // Why q is refused: its deepest collision among the links `moved`, named; empty when free.
+  std::string collisionOf(const Eigen::VectorXd& q, const std::vector<bool>& moved) {
+    std::vector<double> per_link;
+    const int worst = clearance(q, moved, per_link);
+    if (worst < 0) return "";
+    const std::string& name = model_.links()[static_cast<std::size_t>(worst)].name;
+    const collision::DistanceResult closest = checker_->checker().minDistance();
+    const std::string other = closest.first == name ? closest.second : closest.second == name ? closest.first : "";
+    return "in collision (" + name + (other.empty() ? "" : " with " + other) + ", " +
+           std::to_string(static_cast<int>(std::lround(-1000.0 * per_link[static_cast<std::size_t>(worst)]))) +
+           " mm deep)";
+  }
+
+  std::vector<int> armCoordinates(const char* link) const {
+    std::vector<int> c;
+    for (const auto& name : kinematics::defaultArmJoints(model_, link))
+      c.push_back(model_.joints()[static_cast<std::size_t>(model_.jointIndex(name))].q_index);
+    return c;
   }
 
   // The link of this arm deepest in a collision, or -1 when all its links are free; per_link
@@ -501,8 +595,7 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
     const shape::ControlPoses g = {T_root_base * turned.left_pregrasp, T_root_base * turned.left_grasp,
                                    T_root_base * turned.right_pregrasp, T_root_base * turned.right_grasp};
     kinematics::IkResult pre, grasp, lift;
-    std::string failure = solveFree(g.left_pregrasp, g.right_pregrasp, q_now, "pre-grasp", pre);
-    if (failure.empty()) failure = solveFree(g.left_grasp, g.right_grasp, pre.q, "grasp", grasp);
+    std::string failure = solveFree.approach(g, q_now, pre, grasp);
     if (failure.empty()) failure = solveFree.lift(g.left_grasp, g.right_grasp, o.lift_height, grasp.q, lift);
     if (failure.empty()) {
       out.failure.clear();

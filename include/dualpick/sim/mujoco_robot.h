@@ -78,6 +78,8 @@ class MujocoRobot final : public robot::RobotInterface {
     bool feedforward = false;
   };
   std::vector<int> handServos(robot::Arm arm) const;
+  std::string robotContacts() const;  // e.g. "contacts: arm1_7-drill"; "no robot contact"
+
   void applyControls();
   void stepOnce();
   SimKinect& kinect();

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <random>
 
 #include "dualpick/core/kinematics/forward_kinematics.h"
 #include "dualpick/core/objects/categories.h"
@@ -18,6 +21,10 @@ constexpr double kPoseTolerance = 1e-9;      // m / rad, exact geometry
 constexpr double kReachedPosition = 1.5e-3;  // m: the IK's 1 mm with rounding
 constexpr double kReachedRotation = 6e-3;    // rad: the IK's 5 mrad
 constexpr int kSeeds = 6;
+constexpr double kApproachOffLine = 0.02;    // m: the palm's distance from the approach's line
+constexpr std::array<double, 2> kTransferError = {0.04, 0.3};  // m, rad: largest per component
+constexpr int kPerturbations = 3;
+constexpr unsigned kPerturbationSeed = 11;
 
 Eigen::Isometry3d somePose() {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -62,13 +69,15 @@ TEST(GraspTargets, BarAxesLieBehindThePalmContactsByTheFittedOrNominalRadius) {
 // (drill_sim, session 9).
 class DrillReachTest : public ::testing::Test {
  protected:
-  void SetUp() override {
+  void SetUp() override { placeAt("drill_test_01", 0.25); }
+
+  void placeAt(const std::string& instance, double yaw) {
     const objects::Category& drill = objects::category("drill");
     const std::vector<objects::ObjectInstance> split = objects::generateSplit(drill, {}, objects::Split::kTest);
     const objects::ObjectInstance* o = nullptr;
     for (const auto& i : split)
-      if (i.name == "drill_test_01") o = &i;
-    ASSERT_NE(o, nullptr);
+      if (i.name == instance) o = &i;
+    ASSERT_NE(o, nullptr) << instance;
     const sim::SimOptions so;
     q_now_ = model_.zeroConfiguration();
     for (const auto& [name, value] : so.home) q_now_[model_.joints()[static_cast<std::size_t>(model_.jointIndex(name))].q_index] = value;
@@ -77,7 +86,7 @@ class DrillReachTest : public ::testing::Test {
     const Eigen::Vector3d b = T_world_base.translation();
     constexpr double kDeskHeight = 0.72;  // scenarios/worlds/desk_table.yaml
     Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
-    T_base_object.linear() = Eigen::AngleAxisd(0.25, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T_base_object.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     T_base_object.translation() = Eigen::Vector3d(0.90, 0.0, kDeskHeight) - b;
     auto& table = options_.detection.table;
     table.top_z = kDeskHeight - b.z();
@@ -119,6 +128,18 @@ class DrillReachTest : public ::testing::Test {
     return solved;
   }
 
+  // The palm poses (base frame) of both hands at arm configuration `arms` (plannedJoints order).
+  std::array<Eigen::Isometry3d, 2> palms(const Eigen::VectorXd& arms) const {
+    Eigen::VectorXd q = q_now_;
+    const auto& joints = plannedJoints();
+    for (std::size_t i = 0; i < joints.size(); ++i)
+      q[model_.joints()[static_cast<std::size_t>(model_.jointIndex(joints[i]))].q_index] = arms[static_cast<Eigen::Index>(i)];
+    const auto poses = kinematics::linkPoses(model_, q);
+    const Eigen::Isometry3d base_inv = poses[static_cast<std::size_t>(model_.linkIndex(options_.base_link))].inverse();
+    return {base_inv * poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kLeftHandLink))],
+            base_inv * poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kRightHandLink))]};
+  }
+
   const kinematics::RobotModel model_ = kinematics::RobotModel::fromUrdfFile(test::kRobotUrdf);
   PickOptions options_;
   Eigen::VectorXd q_now_;
@@ -130,6 +151,51 @@ TEST_F(DrillReachTest, TurningAboutTheBarsFindsConfigurationsTheGivenPosesLack) 
   fixed.bar_rolls = {0.0};
   EXPECT_EQ(solvedOver(fixed), 0);
   EXPECT_GE(solvedOver(options_), kSeeds - 1);
+}
+
+// The approach is executed as a straight line in joint space from the pre-grasp to the grasp
+// configuration: both must lie on one branch of each arm, so that the palm moves along the
+// line between the two poses. Before the grasp was followed from the pre-grasp, 4 of 18
+// drill_sim trials turned a joint by 3.5-4.3 rad on the way and the hand swung into the table.
+TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLine) {
+  int solved = 0, cases = 0;
+  std::mt19937 rng(kPerturbationSeed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto perturbed = [&](const Eigen::Isometry3d& T, const Eigen::Vector3d& dp, const Eigen::Vector3d& dr) {
+    Eigen::Isometry3d P = T;
+    P.translation() += dp;
+    P.linear() = Eigen::AngleAxisd(dr.norm(), dr.normalized()).toRotationMatrix() * T.linear();
+    return P;
+  };
+  for (const char* instance : {"drill_test_00", "drill_test_01", "drill_test_03"})
+    for (const double yaw : {0.25, 0.0, -0.25})
+      for (int k = 0; k < kPerturbations; ++k) {
+      placeAt(instance, yaw);
+      // As transferred: each hand's pre-grasp and grasp moved together by up to 2 cm / 0.1 rad.
+      auto& g = targets_.poses;
+      for (auto [pre, grasp] : {std::make_pair(&g.left_pregrasp, &g.left_grasp), std::make_pair(&g.right_pregrasp, &g.right_grasp)}) {
+        const Eigen::Vector3d dp = kTransferError[0] * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+        const Eigen::Vector3d dr = kTransferError[1] * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+        *pre = perturbed(*pre, dp, dr);
+        *grasp = perturbed(*grasp, dp, dr);
+      }
+      ++cases;
+      const GraspConfigurations c = solveGraspIk(model_, targets_, q_now_, options_);
+      if (!c.failure.empty()) continue;
+      ++solved;
+      const auto start = palms(c.q_pregrasp), end = palms(c.q_grasp);
+      for (const double s : {0.25, 0.5, 0.75}) {
+        const auto mid = palms((1.0 - s) * c.q_pregrasp + s * c.q_grasp);
+        for (std::size_t hand = 0; hand < 2; ++hand) {
+          const Eigen::Vector3d a = start[hand].translation(), b = end[hand].translation();
+          const Eigen::Vector3d p = mid[hand].translation();
+          const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+          EXPECT_LT((p - (a + t * (b - a))).norm(), kApproachOffLine)
+              << instance << " yaw " << yaw << " hand " << hand << " at " << s;
+        }
+      }
+    }
+  EXPECT_GE(solved, cases * 3 / 4);
 }
 
 }  // namespace

@@ -55,6 +55,9 @@ struct PickOptions {
   // default refused reachable cans at 0.2-0.3 mm (watering_can_sim, 2 of 18 cells).
   kinematics::IkOptions ik{1e-3, 5e-3};
   int ik_collision_retries = 20;       // IK solves from random configurations when one collides
+  // m, rad: the largest step of a hand along a straight motion (pre-grasp to grasp, the lift)
+  // whose IK follows the line from the configuration before.
+  std::array<double, 2> follow_step = {0.02, 0.1};
   // A hand holding a bar holds it as well turned about the bar's axis. When the transferred
   // poses have no collision-free configuration, the IK turns the hands (pre-grasp and grasp
   // together) by these angles about their bars, the pairs in order of the total turn; the
