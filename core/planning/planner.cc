@@ -85,6 +85,29 @@ void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes
   keyframes.swap(kept);
 }
 
+void smoothKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options,
+                     int passes, bool closure_projection, int projection_iterations) {
+  std::vector<TransitionCost> t;
+  auto segmentValid = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    costs.trajectory({a, b}, options.dense_checks_per_transition, t, options.max_check_step);
+    return t.front().valid();
+  };
+  pruneKeyframes(costs, keyframes, options);  // fewer keyframes to move
+  for (int pass = 0; pass < passes && keyframes.size() >= 3; ++pass) {
+    bool moved = false;
+    for (std::size_t i = 1; i + 1 < keyframes.size(); ++i) {
+      Eigen::VectorXd q = 0.5 * keyframes[i] + 0.25 * (keyframes[i - 1] + keyframes[i + 1]);
+      if (closure_projection) costs.projectClosure(q, projection_iterations);
+      q = q.cwiseMax(costs.lower()).cwiseMin(costs.upper());
+      if (!segmentValid(keyframes[i - 1], q) || !segmentValid(q, keyframes[i + 1])) continue;
+      keyframes[i] = q;
+      moved = true;
+    }
+    if (!moved) break;
+  }
+  pruneKeyframes(costs, keyframes, options);
+}
+
 robot::JointTrajectory timePlan(const std::vector<std::string>& joints, const std::vector<Eigen::VectorXd>& keyframes,
                                 const Eigen::VectorXd& velocity_limits, const PlanningOptions& options) {
   return robot::JointTrajectory::timeParametrised(joints, keyframes, velocity_limits, options.velocity_scale,

@@ -45,6 +45,7 @@ std::string invalidStompNewOptions(const StompNewOptions& o) {
     return "noise_stddev, closure_noise_stddev, min_noise_stddev must be > 0 and noise_decay in (0, 1]";
   if (!(o.sensitivity > 0.0)) return "sensitivity must be > 0";
   if (o.projection_iterations < 0) return "projection_iterations must be >= 0";
+  if (o.smoothing_passes < 0) return "smoothing_passes must be >= 0";
   return {};
 }
 
@@ -88,14 +89,21 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
 
   auto report = [&](const Evaluated& e, PlannerStatus status, std::string reason) {
     PathCheck check;
-    if (e.valid) {  // densely checked already
+    Keyframes keyframes = e.keyframes;
+    if (e.valid && options.smoothing_passes > 0) {
+      smoothKeyframes(costs, keyframes, common, options.smoothing_passes, project, options.projection_iterations);
+      check = checkPath(costs, keyframes, common);
+      if (!check.valid)  // every move and every dropped keyframe was checked: a bug if not
+        throw std::logic_error("solveStompNew: the smoothed trajectory fails its check: " +
+                               describeViolations(check.violations));
+    } else if (e.valid) {  // densely checked already
       check.transitions = e.transitions;
       check.cost = e.cost;
       check.valid = true;
     } else {
-      check = checkPath(costs, e.keyframes, common);
+      check = checkPath(costs, keyframes, common);
     }
-    finishPlan(result, problem, costs, common, e.keyframes, check, status, std::move(reason));
+    finishPlan(result, problem, costs, common, keyframes, check, status, std::move(reason));
     return finish(result.status, result.reason);
   };
   if (current.valid) return report(current, PlannerStatus::kSolved, "initial trajectory valid");

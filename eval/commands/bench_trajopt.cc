@@ -24,7 +24,7 @@ struct Row {
   bool closure = false;
   int runs = 0, valid = 0;
   double mean = 0, stddev = 0, median = 0, p95 = 0;
-  double max_t = 0, max_r = 0, path = 0;
+  double max_t = 0, max_r = 0, path = 0, motion = 0;  // path: joint-space length; motion: timed s
   std::string last_failure;
 };
 
@@ -50,6 +50,7 @@ Row runPlanner(const planning::PlannerEntry& entry, const planning::DualArmProbl
     row.max_t = std::max(row.max_t, r.max_closure_translation);
     row.max_r = std::max(row.max_r, r.max_closure_rotation);
     for (size_t k = 1; k < r.keyframes.size(); ++k) row.path += (r.keyframes[k] - r.keyframes[k - 1]).norm();
+    row.motion += r.trajectory.duration();
   }
   row.mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
   double var = 0;
@@ -57,7 +58,10 @@ Row runPlanner(const planning::PlannerEntry& entry, const planning::DualArmProbl
   row.stddev = std::sqrt(var / static_cast<double>(times.size()));
   row.median = percentile(times, 0.5);
   row.p95 = percentile(times, 0.95);
-  if (row.valid > 0) row.path /= row.valid;
+  if (row.valid > 0) {
+    row.path /= row.valid;
+    row.motion /= row.valid;
+  }
   return row;
 }
 
@@ -101,18 +105,20 @@ Runner setupBenchTrajopt(CLI::App& app) {
 
     nlohmann::json results = nlohmann::json::array();
     // The seed's Table I: planner, closure, success, runtime mean +- std; ours adds median, p95,
-    // the densely measured closure deviation and the median's ratio to stomp_new's.
-    std::printf("%-16s %-8s %8s %19s %10s %10s %11s %11s %9s\n", "planner", "closure", "success", "runtime s (mean±std)",
-                "median s", "p95 s", "max t_dev m", "max o_dev", "/stomp_new");
+    // the densely measured closure deviation, the median's ratio to stomp_new's, and the mean
+    // joint-space path length and timed duration of the valid answers.
+    std::printf("%-16s %-8s %8s %19s %10s %10s %11s %11s %9s %8s %8s\n", "planner", "closure", "success",
+                "runtime s (mean±std)", "median s", "p95 s", "max t_dev m", "max o_dev", "/stomp_new", "path rad",
+                "motion s");
     for (const auto& [problem_name, problem] : setup.problems) {
       double reference = std::nan("");
       for (const auto* entry : selected) {
         if (!entry->handles(problem)) continue;
         const Row row = runPlanner(*entry, problem, a->runs, a->time_limit);
         if (row.planner == "stomp_new") reference = row.median;
-        std::printf("%-16s %-8s %3d/%-4d %9.4f ± %-7.4f %10.4f %10.4f %11.1e %11.1e %9.2f\n", row.planner.c_str(),
-                    row.closure ? "yes" : "no", row.valid, row.runs, row.mean, row.stddev, row.median, row.p95, row.max_t,
-                    row.max_r, row.median / reference);
+        std::printf("%-16s %-8s %3d/%-4d %9.4f ± %-7.4f %10.4f %10.4f %11.1e %11.1e %9.2f %8.2f %8.2f\n",
+                    row.planner.c_str(), row.closure ? "yes" : "no", row.valid, row.runs, row.mean, row.stddev,
+                    row.median, row.p95, row.max_t, row.max_r, row.median / reference, row.path, row.motion);
         if (row.valid < row.runs) spdlog::warn("{}: a failed run said: {}", row.planner, row.last_failure);
         results.push_back({{"planner", row.planner},
                            {"closure", row.closure},
@@ -123,7 +129,8 @@ Runner setupBenchTrajopt(CLI::App& app) {
                                                                                   : nlohmann::json(nullptr)},
                            {"max_closure_translation_m", row.max_t},
                            {"max_closure_rotation_rad", row.max_r},
-                           {"path_length_rad", row.path}});
+                           {"path_length_rad", row.path},
+                           {"motion_s", row.motion}});
       }
     }
     if (!a->json.empty())

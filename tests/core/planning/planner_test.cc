@@ -66,6 +66,22 @@ TEST(Planner, PruneNeverJoinsAcrossAnInvalidStretch) {
   EXPECT_TRUE(checkPath(walled, k, o).valid);
 }
 
+// A zigzag about the straight path (joint 2 +-0.3 rad at alternate keyframes): smoothing
+// straightens it to the two ends (validity around obstacles: stomp_new_test).
+TEST(Planner, SmoothingStraightensAZigzag) {
+  const auto p = test::table1Problem(robot(), false);
+  DualArmCosts costs(p);
+  const PlanningOptions o;
+  auto zigzag = straightKeyframes(p, 9);
+  for (size_t i = 1; i + 1 < zigzag.size(); ++i) zigzag[i][1] += i % 2 ? 0.3 : -0.3;
+  ASSERT_TRUE(checkPath(costs, zigzag, o).valid);
+  auto k = zigzag;
+  smoothKeyframes(costs, k, o, 10, false, 0);
+  ASSERT_EQ(k.size(), 2u);
+  EXPECT_LT((k.front() - p.start).norm(), kExactTol);
+  EXPECT_LT((k.back() - p.goal).norm(), kExactTol);
+}
+
 TEST(Planner, AnInvalidPathIsNeverReportedSolved) {
   auto p = test::table1Problem(robot(), false);
   DualArmCosts costs(p);

@@ -70,7 +70,9 @@ TEST(StompNew, Table1WithoutClosureAlwaysValid) {
     if (!r.valid()) continue;
     ++solved;
     times.push_back(r.planning_time_s);
-    ASSERT_EQ(static_cast<int>(r.keyframes.size()), StompNewOptions{}.keyframes);
+    // Smoothed and pruned: the ends and at most the optimised keyframes between.
+    ASSERT_GE(r.keyframes.size(), 2u);
+    ASSERT_LE(static_cast<int>(r.keyframes.size()), StompNewOptions{}.keyframes);
     expectExecutable(p, r, o);
   }
   EXPECT_EQ(solved, kSeeds);
@@ -196,6 +198,38 @@ TEST(StompNew, AvoidsASphereOnTheStraightPath) {
     }
   }
   EXPECT_GE(solved, kObstacleSeeds * 9 / 10);
+}
+
+double jointPathLength(const std::vector<Eigen::VectorXd>& k) {
+  double length = 0.0;
+  for (size_t i = 1; i < k.size(); ++i) length += (k[i] - k[i - 1]).norm();
+  return length;
+}
+
+// The first valid rollout carries its noise; the smoothing sweeps shorten it, on every seed, and
+// it stays valid (the result's keyframes are checked again here).
+TEST(StompNew, SmoothingShortensTheFoundTrajectory) {
+  auto p = test::table1Problem(robot(), false);
+  const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
+  test::PalmSphere sphere(robot(), mid, 0.04);
+  p.obstacles = &sphere;
+  StompNewOptions raw;
+  raw.smoothing_passes = 0;
+  int compared = 0;
+  for (int seed = 1; seed <= 10; ++seed) {
+    PlanningOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult a = solveStompNew(p, o, raw), b = solveStompNew(p, o, {});
+    ASSERT_EQ(a.valid(), b.valid()) << "seed " << seed;  // the search is the same
+    if (!a.valid()) continue;
+    ++compared;
+    DualArmCosts costs(p, o.costs);
+    EXPECT_TRUE(checkPath(costs, b.keyframes, o).valid) << "seed " << seed;
+    EXPECT_LT(jointPathLength(b.keyframes), jointPathLength(a.keyframes)) << "seed " << seed;
+    EXPECT_LE(b.trajectory.duration(), a.trajectory.duration()) << "seed " << seed;
+    expectExecutable(p, b, o);
+  }
+  EXPECT_GE(compared, 8);
 }
 
 TEST(StompNew, TimeLimitGivesTimeout) {

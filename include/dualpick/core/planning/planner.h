@@ -82,6 +82,13 @@ PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& key
 // segments that were invalid before stay as they were.
 void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options);
 
+// Shortens a path: `passes` sweeps that move each interior keyframe halfway towards the midpoint
+// of its neighbours (then onto the closure manifold with projection_iterations Gauss-Newton
+// steps when closure_projection), each move kept only when both of its segments are valid by the
+// dense check; then pruneKeyframes. Segments that were invalid stay as they were. Deterministic.
+void smoothKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options,
+                     int passes, bool closure_projection, int projection_iterations);
+
 // Fills result from `keyframes` and their check (cost, closure maxima, timed trajectory) and sets
 // status and reason; a path that fails the check is never reported as kSolved (the status
 // becomes `failure_status` and the reason names the violated terms).

@@ -33,6 +33,11 @@ struct StompNewOptions {
   // checked densely (PlanningOptions) when that passes (< 0: always densely, the paper's way).
   int coarse_checks_per_transition = 2;
   int projection_iterations = 6;
+  // Our addition: the first valid trajectory still carries the rollout's noise (a reach from
+  // below the table: 18-59 rad of joint travel for 3.3-4.5 rad between its ends, 17-30 s at
+  // approach speed). This many smoothing sweeps and the pruning of keyframes (smoothKeyframes)
+  // follow; 0 returns it as found, the paper's way.
+  int smoothing_passes = 10;
 };
 // Empty when fine, else the offending field and value.
 std::string invalidStompNewOptions(const StompNewOptions& o);
