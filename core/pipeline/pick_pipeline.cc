@@ -95,27 +95,19 @@ class FreeIk {
   // Empty on success, else "<what>: <arm>: <last failure>".
   std::string operator()(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
                          const char* what, kinematics::IkResult& out) {
-    Eigen::VectorXd q = seed_q;
-    for (const auto& [link, target, side] : {std::make_tuple(kinematics::kLeftHandLink, &left, "left hand"),
-                                             std::make_tuple(kinematics::kRightHandLink, &right, "right hand")}) {
-      const std::string failure = solveArm(link, *target, q, out);
-      if (!failure.empty()) return std::string(what) + ": " + side + ": " + failure;
-      q = out.q;
-    }
-    return "";
+    return bothArms(left, right, seed_q, what, out, [this](const char* link, const Eigen::Isometry3d& target,
+                                                           const Eigen::VectorXd& q, kinematics::IkResult& r) {
+      return solveArm(link, target, q, r);
+    });
   }
 
-  // Both hands from their poses at seed_q straight to left/right (follow): empty on success.
+  // Both hands from their poses at seed_q straight to left/right (followArm): empty on success.
   std::string follow(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
                      const char* what, kinematics::IkResult& out) {
-    Eigen::VectorXd q = seed_q;
-    for (const auto& [link, target, side] : {std::make_tuple(kinematics::kLeftHandLink, &left, "left hand"),
-                                             std::make_tuple(kinematics::kRightHandLink, &right, "right hand")}) {
-      const std::string failure = followArm(link, *target, q, out);
-      if (!failure.empty()) return std::string(what) + ": " + side + ": " + failure;
-      q = out.q;
-    }
-    return "";
+    return bothArms(left, right, seed_q, what, out, [this](const char* link, const Eigen::Isometry3d& target,
+                                                           const Eigen::VectorXd& q, kinematics::IkResult& r) {
+      return followArm(link, target, q, r);
+    });
   }
 
   // Pre-grasps and grasps: each arm's pre-grasp from the seeds (as operator()), accepted only
@@ -165,6 +157,21 @@ class FreeIk {
  private:
   // A further test of an IK solution (empty: accepted, else why not).
   using Accept = std::function<std::string(const Eigen::VectorXd&)>;
+  using ArmSolve =
+      std::function<std::string(const char* link, const Eigen::Isometry3d&, const Eigen::VectorXd&, kinematics::IkResult&)>;
+
+  // The left arm, then the right with the left in place.
+  std::string bothArms(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
+                       const char* what, kinematics::IkResult& out, const ArmSolve& solve) {
+    Eigen::VectorXd q = seed_q;
+    for (const auto& [link, target, side] : {std::make_tuple(kinematics::kLeftHandLink, &left, "left hand"),
+                                             std::make_tuple(kinematics::kRightHandLink, &right, "right hand")}) {
+      const std::string failure = solve(link, *target, q, out);
+      if (!failure.empty()) return std::string(what) + ": " + side + ": " + failure;
+      q = out.q;
+    }
+    return "";
+  }
 
   std::string solveArm(const char* link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
                        kinematics::IkResult& out, const Accept& accept = nullptr) {
