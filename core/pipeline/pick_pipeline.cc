@@ -367,8 +367,13 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
   termination.time_limit_s = o.planning_time_limit_s;
   planning::PlanningOptions slow = o.planning;
   slow.velocity_scale = o.approach_speed;
+  // From where the arms are: a loaded arm may have settled a little off the pre-grasp (0.06-0.07
+  // rad on one joint, real_cans), beyond what a trajectory may start from.
+  const Eigen::VectorXd q_at = armsOf(model, fullConfiguration(model, robot.jointState()))
+                                   .cwiseMax(armsOf(model, model.lowerLimits()))
+                                   .cwiseMin(armsOf(model, model.upperLimits()));
   const robot::ExecutionResult in =
-      robot.execute(planning::timePlan(armJoints(), {r.q_pregrasp, r.q_grasp}, armVelocityLimits(model), slow));
+      robot.execute(planning::timePlan(armJoints(), {q_at, r.q_grasp}, armVelocityLimits(model), slow));
   // A guarded move: stopping on contact with the object (a tracking error) ends the approach;
   // the hands close from there.
   const bool approached = in.ok() || in.status == robot::ExecutionStatus::kTrackingError;

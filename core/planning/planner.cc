@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace dualpick::planning {
@@ -87,25 +88,42 @@ void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes
 
 void smoothKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options,
                      int passes, bool closure_projection, int projection_iterations) {
+  // A change is kept when the new segments are valid and come no nearer the obstacles than the
+  // old ones (their obstacle term, within d_safe, is not larger): a path pulled tight would
+  // graze the table where the model's geometry and the simulation's differ.
   std::vector<TransitionCost> t;
-  auto segmentValid = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    costs.trajectory({a, b}, options.dense_checks_per_transition, t, options.max_check_step);
-    return t.front().valid();
+  auto obstacleCost = [&](const std::vector<Eigen::VectorXd>& path) {
+    costs.trajectory(path, options.dense_checks_per_transition, t, options.max_check_step);
+    double c = 0.0;
+    for (const auto& tc : t) {
+      if (!tc.valid()) return std::numeric_limits<double>::infinity();
+      c += tc.obstacle;
+    }
+    return c;
   };
-  pruneKeyframes(costs, keyframes, options);  // fewer keyframes to move
-  for (int pass = 0; pass < passes && keyframes.size() >= 3; ++pass) {
-    bool moved = false;
-    for (std::size_t i = 1; i + 1 < keyframes.size(); ++i) {
-      Eigen::VectorXd q = 0.5 * keyframes[i] + 0.25 * (keyframes[i - 1] + keyframes[i + 1]);
+  auto& k = keyframes;
+  for (int pass = 0; pass < passes; ++pass) {
+    bool changed = false;
+    // Drop keyframes whose neighbours see each other.
+    for (std::size_t i = 1; i + 1 < k.size();) {
+      if (obstacleCost({k[i - 1], k[i + 1]}) <= obstacleCost({k[i - 1], k[i], k[i + 1]})) {
+        k.erase(k.begin() + static_cast<std::ptrdiff_t>(i));
+        changed = true;
+      } else {
+        ++i;
+      }
+    }
+    // Move the others halfway towards their neighbours' midpoint.
+    for (std::size_t i = 1; i + 1 < k.size(); ++i) {
+      Eigen::VectorXd q = 0.5 * k[i] + 0.25 * (k[i - 1] + k[i + 1]);
       if (closure_projection) costs.projectClosure(q, projection_iterations);
       q = q.cwiseMax(costs.lower()).cwiseMin(costs.upper());
-      if (!segmentValid(keyframes[i - 1], q) || !segmentValid(q, keyframes[i + 1])) continue;
-      keyframes[i] = q;
-      moved = true;
+      if (obstacleCost({k[i - 1], q, k[i + 1]}) > obstacleCost({k[i - 1], k[i], k[i + 1]})) continue;
+      k[i] = q;
+      changed = true;
     }
-    if (!moved) break;
+    if (!changed) break;
   }
-  pruneKeyframes(costs, keyframes, options);
 }
 
 robot::JointTrajectory timePlan(const std::vector<std::string>& joints, const std::vector<Eigen::VectorXd>& keyframes,

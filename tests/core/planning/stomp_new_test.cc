@@ -16,6 +16,7 @@ constexpr int kSeeds = 20;
 constexpr double kMinClosureSuccessRate = 0.95;
 constexpr double kLimitTol = 1e-9;         // rad
 constexpr double kVelocityTol = 1e-6;      // relative
+constexpr double kExactObstacleTol = 1e-12;  // the same terms summed in another order
 constexpr double kSampleDt = 0.002;        // s, dense sampling of the executed trajectory
 constexpr double kExecutedClosureSlack = 1.0;  // executed path == checked path: no extra slack
 
@@ -207,7 +208,7 @@ double jointPathLength(const std::vector<Eigen::VectorXd>& k) {
 }
 
 // The first valid rollout carries its noise; the smoothing sweeps shorten it, on every seed, and
-// it stays valid (the result's keyframes are checked again here).
+// it stays valid and clear of the obstacle (the result's keyframes are checked again here).
 TEST(StompNew, SmoothingShortensTheFoundTrajectory) {
   auto p = test::table1Problem(robot(), false);
   const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
@@ -224,8 +225,14 @@ TEST(StompNew, SmoothingShortensTheFoundTrajectory) {
     if (!a.valid()) continue;
     ++compared;
     DualArmCosts costs(p, o.costs);
-    EXPECT_TRUE(checkPath(costs, b.keyframes, o).valid) << "seed " << seed;
+    const PathCheck raw_check = checkPath(costs, a.keyframes, o), smooth_check = checkPath(costs, b.keyframes, o);
+    EXPECT_TRUE(smooth_check.valid) << "seed " << seed;
     EXPECT_LT(jointPathLength(b.keyframes), jointPathLength(a.keyframes)) << "seed " << seed;
+    // No nearer the sphere than the raw answer (the obstacle term counts distances below d_safe).
+    double raw_obstacle = 0.0, smooth_obstacle = 0.0;
+    for (const auto& t : raw_check.transitions) raw_obstacle += t.obstacle;
+    for (const auto& t : smooth_check.transitions) smooth_obstacle += t.obstacle;
+    EXPECT_LE(smooth_obstacle, raw_obstacle + kExactObstacleTol) << "seed " << seed;
     EXPECT_LE(b.trajectory.duration(), a.trajectory.duration()) << "seed " << seed;
     expectExecutable(p, b, o);
   }

@@ -82,10 +82,12 @@ PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& key
 // segments that were invalid before stay as they were.
 void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options);
 
-// Shortens a path: `passes` sweeps that move each interior keyframe halfway towards the midpoint
-// of its neighbours (then onto the closure manifold with projection_iterations Gauss-Newton
-// steps when closure_projection), each move kept only when both of its segments are valid by the
-// dense check; then pruneKeyframes. Segments that were invalid stay as they were. Deterministic.
+// Shortens a path in up to `passes` sweeps, each dropping the keyframes whose neighbours are
+// joined by a valid segment, then moving each remaining interior keyframe halfway towards its
+// neighbours' midpoint (then onto the closure manifold with projection_iterations Gauss-Newton
+// steps when closure_projection). A change is kept only when the segments it makes are valid by
+// the dense check and no nearer the obstacles (obstacle term) than those it replaces; invalid
+// segments stay as they were. Deterministic.
 void smoothKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options,
                      int passes, bool closure_projection, int projection_iterations);
 
