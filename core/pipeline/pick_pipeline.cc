@@ -135,19 +135,31 @@ class FreeIk {
     return "";
   }
 
-  // Both hands raised by `height` from left/right: straight up, else also drawn back towards the
-  // body (a lift far out at the edge of the reach, as the watering cans' top handle at x 0.95,
-  // often has no configuration straight above). Same translation for both: the closure holds.
-  // Followed from seed_q where it can be (the lift then stays on the grasp's branches), else
-  // solved from the seeds.
+  // Both hands raised by `height` from left/right, by the same translation (the closure holds):
+  // followed from seed_q (the lift then stays on the grasp's branches) straight up, else also
+  // drawn back towards the body (a lift far out at the edge of the reach, as the watering cans'
+  // top handle at x 0.95, often has no configuration straight above), forward or sideways, else
+  // 85 % as high (a drill's arms reach a shoulder or elbow limit on the way: 5 of 9 drill_sim
+  // cells had no straight lift; their plans from configurations on other branches failed the
+  // closure); else solved from the seeds at full height.
   std::string lift(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, double height,
                    const Eigen::VectorXd& seed_q, kinematics::IkResult& out) {
-    constexpr double kBacks[] = {0.0, 0.05, 0.10};
-    for (const double back : kBacks)
-      if (follow(raised(left, height, -back), raised(right, height, -back), seed_q, "lift", out).empty()) return "";
+    static const std::array<Eigen::Vector2d, 8> kShifts = {  // m, root x (forward) and y (left)
+        Eigen::Vector2d(0.0, 0.0),  Eigen::Vector2d(-0.05, 0.0),  Eigen::Vector2d(-0.10, 0.0), Eigen::Vector2d(0.05, 0.0),
+        Eigen::Vector2d(0.0, 0.05), Eigen::Vector2d(0.0, -0.05), Eigen::Vector2d(-0.05, 0.05), Eigen::Vector2d(-0.05, -0.05)};
+    const auto moved = [&](const Eigen::Isometry3d& T, double dz, const Eigen::Vector2d& d) {
+      Eigen::Isometry3d M = raised(T, dz, d.x());
+      M.translation().y() += d.y();
+      return M;
+    };
+    for (const double fraction : {1.0, 0.85})
+      for (const auto& d : kShifts)
+        if (follow(moved(left, fraction * height, d), moved(right, fraction * height, d), seed_q, "lift", out).empty())
+          return "";
     std::string first;
-    for (const double back : kBacks) {
-      const std::string failure = (*this)(raised(left, height, -back), raised(right, height, -back), seed_q, "lift", out);
+    for (std::size_t k = 0; k < 3; ++k) {  // straight up and drawn back
+      const std::string failure =
+          (*this)(moved(left, height, kShifts[k]), moved(right, height, kShifts[k]), seed_q, "lift", out);
       if (failure.empty()) return "";
       if (first.empty()) first = failure;
     }
@@ -220,8 +232,14 @@ class FreeIk {
       T.linear() = q0.slerp(s, q1).toRotationMatrix();
       T.translation() = (1.0 - s) * start.translation() + s * target.translation();
       out = kinematics::solveArm(model_, link, joints, T, q, ik);
-      if (!out.ok())
+      if (!out.ok()) {
+        std::string lim;
+        for (const auto& name : joints) {
+          const auto& j = model_.joints()[static_cast<std::size_t>(model_.jointIndex(name))];
+          if (q[j.q_index] < j.lower + 0.02 || q[j.q_index] > j.upper - 0.02) lim += " " + name;
+        }
         return "no configuration at step " + std::to_string(i) + " of " + std::to_string(steps) + " (" + out.reason + ")";
+      }
       q = out.q;
     }
     return collisionOf(q, linksMovedBy(joints));

@@ -157,7 +157,8 @@ TEST_F(DrillReachTest, TurningAboutTheBarsFindsConfigurationsTheGivenPosesLack) 
 // configuration: both must lie on one branch of each arm, so that the palm moves along the
 // line between the two poses. Before the grasp was followed from the pre-grasp, 4 of 18
 // drill_sim trials turned a joint by 3.5-4.3 rad on the way and the hand swung into the table.
-TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLine) {
+// The lift above the grasp keeps the closure: both palms translated alike.
+TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLineAndTheLiftTheClosure) {
   int solved = 0, cases = 0;
   std::mt19937 rng(kPerturbationSeed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -183,7 +184,13 @@ TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLine) {
       const GraspConfigurations c = solveGraspIk(model_, targets_, q_now_, options_);
       if (!c.failure.empty()) continue;
       ++solved;
-      const auto start = palms(c.q_pregrasp), end = palms(c.q_grasp);
+      const auto start = palms(c.q_pregrasp), end = palms(c.q_grasp), lifted = palms(c.q_lift);
+      // The lift: both palms moved by one translation, at least 85 % of lift_height up, turned not at all.
+      const Eigen::Vector3d up = lifted[0].translation() - end[0].translation();
+      EXPECT_LT((lifted[1].translation() - end[1].translation() - up).norm(), 2 * kReachedPosition) << instance << " yaw " << yaw;
+      EXPECT_GE(up.z(), 0.85 * options_.lift_height - 2 * kReachedPosition) << instance << " yaw " << yaw;
+      for (std::size_t hand = 0; hand < 2; ++hand)
+        EXPECT_LT(Eigen::AngleAxisd(lifted[hand].linear().transpose() * end[hand].linear()).angle(), 2 * kReachedRotation);
       for (const double s : {0.25, 0.5, 0.75}) {
         const auto mid = palms((1.0 - s) * c.q_pregrasp + s * c.q_grasp);
         for (std::size_t hand = 0; hand < 2; ++hand) {
