@@ -1,6 +1,7 @@
 #include "dualpick/core/objects/training_clouds.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -159,7 +160,9 @@ TEST(FullCloud, WateringCanCloudReachesBothHandlesAndStaysOnItsSurface) {
 }
 
 TEST(Pcd, RoundTripKeepsPointsAndWritesAtomically) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dualpick_pcd_test";
+  // Per process: two test runs on one machine must not share it.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("dualpick_pcd_test_" + std::to_string(static_cast<long>(::getpid())));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "cloud.pcd").string();
   std::vector<Eigen::Vector3d> pts;

@@ -1,6 +1,7 @@
 // saveShapeSpace / loadShapeSpace: full-precision round trip, and every kind of bad file gives a
 // std::runtime_error naming the file and the field.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/QR>
 #include <filesystem>
@@ -19,8 +20,12 @@ namespace {
 
 using nlohmann::json;
 
+// One folder per test and process: ctest -j runs this file's tests side by side, and a shared
+// folder let one test's good.json.tmp be renamed under another.
 std::string tempDir() {
-  const std::string dir = ::testing::TempDir() + "/shape_space_io_test";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string dir = ::testing::TempDir() + "/shape_space_io_test_" + test->name() + "_" +
+                          std::to_string(static_cast<long>(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -115,6 +120,7 @@ class ShapeSpaceIo : public ::testing::Test {
     saveShapeSpace(randomModel(), good_);
     doc_ = json::parse(readText(good_));
   }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
   // Writes a modified copy of the good file and returns its path.
   std::string variant(const std::string& name, const json& doc) {
     const std::string path = dir_ + "/" + name + ".json";
