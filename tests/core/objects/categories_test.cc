@@ -16,7 +16,7 @@
 namespace dualpick::objects {
 namespace {
 
-constexpr double kGraspReach = 0.12;      // m: palm origin to the grasped region's centre
+constexpr double kGraspReach = 0.14;      // m: palm origin to the grasped region's centre (the SVH seats a bar 12.5 cm out)
 constexpr double kSurfaceReach = 0.10;    // m: palm origin (the palm's base) to the object's surface
 constexpr double kContactTol = 0.01;      // m: the palm's bar contact point to the handle surface
 constexpr double kPregraspBackoff = 0.05; // m: the pre-grasp is at least this much farther from the surface
