@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -109,7 +110,14 @@ struct Case {
   std::string status;
   bool variant_correct = true;  // the registration chose the instance's own grasp variant
   std::string bars;             // what the bar refinement did per hand (registration only)
+  // Per hand (left, right): observed points within kSeenRadius of the true palm contact (a hand
+  // whose part the view does not show can only be placed by the shape space), and how far the
+  // predicted contact is from the true one.
+  std::array<int, 2> seen_points = {0, 0};
+  std::array<double, 2> contact_error_m = {0.0, 0.0};
 };
+
+constexpr double kSeenRadius = 0.02;  // m, about a bar's section plus the Kinect noise
 
 struct Observation {
   Eigen::MatrixXd full_base, partial_base;
@@ -131,6 +139,7 @@ struct Args {
   std::string scenario;  // views placed as this pick scenario places its objects
   std::string assets = DUALPICK_ASSETS_DIR;
   int real_views = 3;  // per real mesh (0: none)
+  std::string views_dir;  // when set: every partial view written there as PCD (base frame)
 };
 
 // Where the views are taken: the object's origin in the world, its yaws (cycled) and the world.
@@ -172,6 +181,13 @@ Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& ful
   return obs;
 }
 
+void writeView(const std::string& dir, const std::string& name, const Eigen::MatrixXd& points) {
+  std::filesystem::create_directories(dir);
+  std::vector<Eigen::Vector3d> list;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) list.emplace_back(points.row(i).transpose());
+  objects::writePcd((std::filesystem::path(dir) / (name + ".pcd")).string(), list);
+}
+
 void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance& o, const Observation& obs,
               double yaw_error, const std::string& prefix, bool baseline, const shape::RegistrationOptions& options,
               std::vector<Case>& out) {
@@ -192,6 +208,16 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
     std::tie(c.along_bar_m, c.across_bar_m) = alongAcrossErrors(r.grasp_base, truth);
     c.rotation_axes = rotationErrorAxes(r.grasp_base, truth);
     c.bars = barsSummary(r);
+    const std::array<std::pair<const Eigen::Isometry3d*, const Eigen::Isometry3d*>, 2> grasps = {
+        std::make_pair(&truth.left_grasp, &r.grasp_base.left_grasp),
+        std::make_pair(&truth.right_grasp, &r.grasp_base.right_grasp)};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const Eigen::Vector3d true_contact = *grasps[k].first * r.palm_contact[k];
+      c.seen_points[k] = static_cast<int>(
+          ((view.rowwise() - true_contact.transpose()).rowwise().squaredNorm().array() <= kSeenRadius * kSeenRadius)
+              .count());
+      c.contact_error_m[k] = (*grasps[k].second * r.palm_contact[k] - true_contact).norm();
+    }
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
     c.object_error_m = (r.T_base_object.translation() - obs.T_base_object.translation()).norm();
     c.object_error_rad = Eigen::AngleAxisd(r.T_base_object.linear().transpose() * obs.T_base_object.linear()).angle();
@@ -363,6 +389,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                  "default: x 0.9 on the 0.80 m table, yaws +0.25, 0, -0.25")
       ->check(CLI::ExistingFile);
   app.add_option("--assets", a->assets, "Real meshes: ASSETS/objects/... (rows skipped when absent)");
+  app.add_option("--views-dir", a->views_dir,
+                 "Write every partial view (base frame) to DIR/<instance>_<view>.pcd, to look at what the Kinect saw");
   app.add_option("--real-views", a->real_views, "Views per real mesh, yaws cycled (0: none)")->check(CLI::NonNegativeNumber);
   return [a]() {
     const auto& category = objects::category(a->category);
@@ -401,6 +429,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
         training.back()["held_out"].push_back(held[i].name);
         const double yaw = place.yaws[static_cast<std::size_t>(view_index) % place.yaws.size()];
         const Observation obs = observe(held[i], held_clouds[i], place, yaw, a->seed + static_cast<unsigned>(view_index));
+        if (!a->views_dir.empty()) writeView(a->views_dir, held[i].name + "_" + std::to_string(view_index), obs.partial_base);
         ++view_index;
         evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, a->registration, cases);
         const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
@@ -472,6 +501,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                         {"chamfer_m", c.chamfer_m}, {"grasp_only_error_m", c.grasp_error_m},
                         {"grasp_only_error_rad", c.grasp_error_rad}, {"grasp_along_bar_m", c.along_bar_m},
                         {"grasp_across_bar_m", c.across_bar_m}, {"bars", c.bars},
+                        {"seen_points_about_true_contact", {c.seen_points[0], c.seen_points[1]}},
+                        {"contact_error_m", {c.contact_error_m[0], c.contact_error_m[1]}},
                         {"grasp_rotation_error_about_palm_xyz_rad", {c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z()}}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
       writeJson(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
