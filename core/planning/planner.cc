@@ -152,4 +152,26 @@ void finishPlan(PlanResult& result, const DualArmProblem& problem, DualArmCosts&
   result.keyframes = std::move(keyframes);
 }
 
+// N keyframes along start, initial_path..., goal, evenly spaced by length in joint space (the
+// straight line when there is no initial path).
+std::vector<Eigen::VectorXd> initialKeyframes(const DualArmProblem& problem, int N) {
+  std::vector<Eigen::VectorXd> polyline = {problem.start};
+  polyline.insert(polyline.end(), problem.initial_path.begin(), problem.initial_path.end());
+  polyline.push_back(problem.goal);
+  std::vector<double> at = {0.0};  // cumulative length at each vertex
+  for (std::size_t k = 1; k < polyline.size(); ++k) at.push_back(at.back() + (polyline[k] - polyline[k - 1]).norm());
+  std::vector<Eigen::VectorXd> out(static_cast<std::size_t>(N));
+  std::size_t k = 1;
+  for (int i = 0; i < N; ++i) {
+    const double s = at.back() * static_cast<double>(i) / (N - 1);
+    while (k + 1 < polyline.size() && at[k] < s) ++k;
+    const double span = at[k] - at[k - 1];
+    const double f = span > 0.0 ? std::clamp((s - at[k - 1]) / span, 0.0, 1.0) : 1.0;
+    out[static_cast<std::size_t>(i)] = polyline[k - 1] + f * (polyline[k] - polyline[k - 1]);
+  }
+  out.front() = problem.start;
+  out.back() = problem.goal;
+  return out;
+}
+
 }  // namespace dualpick::planning

@@ -70,6 +70,11 @@ ProblemCheck validateProblem(const DualArmProblem& p) {
   if (auto r = outsideLimits(model, p.joints, p.start); !r.empty())
     return fail(ProblemIssue::kInvalidStart, "start: " + r);
   if (auto r = outsideLimits(model, p.joints, p.goal); !r.empty()) return fail(ProblemIssue::kInvalidGoal, "goal: " + r);
+  for (std::size_t i = 0; i < p.initial_path.size(); ++i)
+    if (p.initial_path[i].size() != n || !p.initial_path[i].allFinite())
+      return fail(ProblemIssue::kInvalidProblem, "initial_path[" + std::to_string(i) + "] has " +
+                                                     std::to_string(p.initial_path[i].size()) +
+                                                     " entries or non-finite ones, expected " + std::to_string(n) + " finite");
   return {};
 }
 

@@ -12,6 +12,9 @@ namespace {
 
 using Keyframes = std::vector<Eigen::VectorXd>;
 
+
+
+
 struct Evaluated {
   Keyframes keyframes;
   std::vector<TransitionCost> transitions;
@@ -76,11 +79,10 @@ PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& c
     for (int i = 1; i + 1 < N; ++i) costs.projectClosure(k[i], options.projection_iterations);
   };
 
-  // Initial trajectory: linear interpolation (projected onto the closure manifold when asked).
+  // Initial trajectory: linear interpolation, or the problem's initial path resampled evenly by
+  // its length in joint space (projected onto the closure manifold when asked).
   Evaluated current;
-  current.keyframes.resize(N);
-  for (int i = 0; i < N; ++i)
-    current.keyframes[i] = problem.start + (problem.goal - problem.start) * (static_cast<double>(i) / (N - 1));
+  current.keyframes = initialKeyframes(problem, N);
   projectInterior(current.keyframes);
   evaluate(costs, common, options, current);
   Evaluated best = current;

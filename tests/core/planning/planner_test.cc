@@ -68,6 +68,23 @@ TEST(Planner, PruneNeverJoinsAcrossAnInvalidStretch) {
 
 // A zigzag about the straight path (joint 2 +-0.3 rad at alternate keyframes): smoothing
 // straightens it to the two ends (validity around obstacles: stomp_new_test).
+TEST(Planner, InitialKeyframesFollowTheInitialPathEvenly) {
+  DualArmProblem p;
+  p.joints = {"a", "b"};
+  p.start = Eigen::Vector2d(0.0, 0.0);
+  p.goal = Eigen::Vector2d(2.0, 0.0);
+  // Without a path: the straight line.
+  const auto line = initialKeyframes(p, 5);
+  ASSERT_EQ(line.size(), 5u);
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR((line[i] - Eigen::Vector2d(0.5 * i, 0.0)).norm(), 0.0, 1e-12);
+  // Up 1, across 2, down 1: length 4, a keyframe every 1.
+  p.initial_path = {Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(2.0, 1.0)};
+  const auto bent = initialKeyframes(p, 5);
+  ASSERT_EQ(bent.size(), 5u);
+  const Eigen::Vector2d expected[] = {{0.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {2.0, 1.0}, {2.0, 0.0}};
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR((bent[i] - expected[i]).norm(), 0.0, 1e-12) << i;
+}
+
 TEST(Planner, SmoothingStraightensAZigzag) {
   const auto p = test::table1Problem(robot(), false);
   DualArmCosts costs(p);

@@ -201,6 +201,27 @@ TEST(StompNew, AvoidsASphereOnTheStraightPath) {
   EXPECT_GE(solved, kObstacleSeeds * 9 / 10);
 }
 
+// A valid path round the sphere given as the initial path: STOMP-New answers from it at its first
+// evaluation; the straight line it would start from otherwise runs through the sphere.
+TEST(StompNew, StartsFromTheProblemsInitialPath) {
+  auto p = test::table1Problem(robot(), false);
+  const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
+  test::PalmSphere sphere(robot(), mid, 0.04);
+  p.obstacles = &sphere;
+  PlanningOptions o;
+  o.seed = 1;
+  const PlanResult found = solveStompNew(p, o, {});
+  ASSERT_TRUE(found.valid()) << found.reason;
+  ASSERT_GT(found.iterations, 0) << "the straight line was already valid: no test";
+  p.initial_path.assign(found.keyframes.begin() + 1, found.keyframes.end() - 1);
+  const PlanResult r = solveStompNew(p, o, {});
+  ASSERT_TRUE(r.valid()) << r.reason;
+  EXPECT_EQ(r.iterations, 0) << r.reason;
+  expectExecutable(p, r, o);
+  p.initial_path.push_back(Eigen::VectorXd::Zero(3));
+  EXPECT_EQ(solveStompNew(p, o, {}).status, PlannerStatus::kInvalidProblem);
+}
+
 double jointPathLength(const std::vector<Eigen::VectorXd>& k) {
   double length = 0.0;
   for (size_t i = 1; i < k.size(); ++i) length += (k[i] - k[i - 1]).norm();

@@ -80,6 +80,10 @@ PathCheck checkPath(DualArmCosts& costs, const std::vector<Eigen::VectorXd>& key
 // dense check (greedy: from each kept keyframe, on while the segment to the next one is valid).
 // A rest-to-rest timing stops at every keyframe, so fewer keyframes give faster trajectories;
 // segments that were invalid before stay as they were.
+// N >= 2 keyframes from start to goal through problem.initial_path, evenly spaced by length in
+// joint space: the straight line when the problem has no initial path.
+std::vector<Eigen::VectorXd> initialKeyframes(const DualArmProblem& problem, int N);
+
 void pruneKeyframes(DualArmCosts& costs, std::vector<Eigen::VectorXd>& keyframes, const PlanningOptions& options);
 
 // Shortens a path in up to `passes` sweeps, each dropping the keyframes whose neighbours are

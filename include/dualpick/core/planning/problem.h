@@ -49,6 +49,11 @@ struct DualArmProblem {
   bool closure = false;
   std::vector<OrientationConstraint> orientation;
   ObstacleDistance* obstacles = nullptr;  // not owned; nullptr: obstacle-free (q_o = 0)
+  // Optional configurations (over `joints`) between start and goal, in order: a path known to
+  // be near valid (e.g. followed IK steps). STOMP-New starts from it, resampled to its keyframes,
+  // instead of the straight line; plain STOMP (the paper's initialisation) and the sampling
+  // planners ignore it.
+  std::vector<Eigen::VectorXd> initial_path;
 };
 
 // Structural checks only (model set, names known, sizes, finite values, start/goal inside the
