@@ -66,6 +66,7 @@ struct FrameDetail {
   double iou = 0.0, region_iou = 0.0, pose_m = -1.0, yaw_rad = -1.0, oracle_pose_m = -1.0, oracle_yaw_rad = -1.0;
   double view_residual_m = 0.0;
   double axes_pose_m = -1.0, axes_yaw_rad = -1.0;  // the principal-axes pose before the template fit
+  double seg_s = -1.0, cloud_s = -1.0, pose_s = -1.0;  // stage times; -1: the stage did not run
 };
 
 // The category's template (its shape space's canonical cloud, object frame) for the pose fit.
@@ -93,6 +94,7 @@ void runFrame(const perception::Segmenter& segmenter, const Templates& templates
   row.cpu_seg.push_back(threadCpuSeconds() - cpu0);
   row.t_seg.push_back(seconds(t0));
   FrameDetail detail;
+  detail.seg_s = row.t_seg.back();
   detail.instance = s.truth.instance;
   detail.category = category;
   if (!seg.ok()) throw std::runtime_error("bench perception: segmentation failed: " + seg.reason);
@@ -116,7 +118,7 @@ void runFrame(const perception::Segmenter& segmenter, const Templates& templates
       if (target < kFoundPurity * mask.pixels) return std::nullopt;
     }
     const perception::ObjectCloudResult cloud = perception::objectCloud(s.frame, mask, po.cloud);
-    if (timed) row.t_cloud.push_back(seconds(t));
+    if (timed) row.t_cloud.push_back(detail.cloud_s = seconds(t));
     if (!cloud.ok()) return std::nullopt;
     t = Clock::now();
     perception::PoseEstimationOptions frame_pose_options = pose_options;
@@ -129,7 +131,7 @@ void runFrame(const perception::Segmenter& segmenter, const Templates& templates
     }
     const perception::TemplateYawResult fit =
         perception::fitTemplateYaw(cloud.points_base, templates.at(category), p.T_base_object, po.template_yaw);
-    if (timed) row.t_pose.push_back(seconds(t));
+    if (timed) row.t_pose.push_back(detail.pose_s = seconds(t));
     if (!fit.ok()) return std::nullopt;
     p.T_base_object = fit.T_base_object;
     return p;
@@ -189,6 +191,9 @@ std::vector<Row> byCategory(const Row& r) {
     ++c.frames;
     c.iou[category].push_back(d.iou);
     c.region_iou[category].push_back(d.region_iou);
+    for (const auto& [time, list] : {std::make_pair(d.seg_s, &c.t_seg), std::make_pair(d.cloud_s, &c.t_cloud),
+                                     std::make_pair(d.pose_s, &c.t_pose)})
+      if (time >= 0.0) list->push_back(time);
     if (d.pose_m >= 0) {
       c.pose_m.push_back(d.pose_m), c.yaw_rad.push_back(d.yaw_rad), ++c.found;
       c.axes_pose_m.push_back(d.axes_pose_m), c.axes_yaw_rad.push_back(d.axes_yaw_rad);
