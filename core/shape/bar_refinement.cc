@@ -30,13 +30,15 @@ bool circleThrough(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
 }
 
 // Points just outside the circle (within `clearance` of it), where a bar's fingers go and a body
-// fitted by a small circle has its surface going on, and points inside it, where a solid bar has
-// none and a post or a bend seen across has its side.
-int clutterOf(const std::vector<Eigen::Vector2d>& pts, const Circle& c, double tolerance, double clearance) {
+// fitted by a small circle has its surface going on; with `inside`, also the points inside it,
+// where a solid bar has none and a post or a bend seen across has its side (the Kinect's noise
+// puts a few there: they only rank the samples, the acceptance counts the outside).
+int clutterOf(const std::vector<Eigen::Vector2d>& pts, const Circle& c, double tolerance, double clearance,
+              bool inside) {
   int clutter = 0;
   for (const Eigen::Vector2d& q : pts) {
     const double gap = (q - c.centre).norm() - c.radius;
-    clutter += (gap > tolerance && gap <= clearance) || gap < -tolerance ? 1 : 0;
+    clutter += (gap > tolerance && gap <= clearance) || (inside && gap < -tolerance) ? 1 : 0;
   }
   return clutter;
 }
@@ -253,7 +255,8 @@ Section fitSection(const Eigen::MatrixXd& observed_base, const Eigen::Vector3d& 
     if (i == j || j == k || i == k || !circleThrough(pts[i], pts[j], pts[k], c) || !acceptable(c)) continue;
     const std::size_t count = inliersOf(pts, c, o.inlier_distance).size();
     if (count < static_cast<std::size_t>(o.min_inliers)) continue;
-    const double score = static_cast<double>(count) - o.clutter_penalty * clutterOf(pts, c, o.inlier_distance, o.clearance);
+    const double score =
+        static_cast<double>(count) - o.clutter_penalty * clutterOf(pts, c, o.inlier_distance, o.clearance, true);
     if (best_count == 0 || score > best_score) {
       best_count = count;
       best_score = score;
@@ -273,7 +276,7 @@ Section fitSection(const Eigen::MatrixXd& observed_base, const Eigen::Vector3d& 
   out.circle = fitted;
   out.inliers = static_cast<int>(in.size());
   const double arc = arcCovered(pts, in, fitted);
-  const int clutter = clutterOf(pts, fitted, o.inlier_distance, o.clearance);
+  const int clutter = clutterOf(pts, fitted, o.inlier_distance, o.clearance, false);
   if (!acceptable(fitted) || out.inliers < o.min_inliers || arc < o.min_arc || clutter > o.max_clutter * out.inliers) {
     out.reason = "the fitted circle (radius " + std::to_string(fitted.radius) + " m, " + std::to_string(out.inliers) +
                  " inliers over " + std::to_string(arc) + " rad, " + std::to_string(clutter) +

@@ -25,7 +25,7 @@ namespace dualpick::shape {
 
 struct BarRefinementOptions {
   bool enabled = true;
-  double half_length = 0.01;     // m: the slab of points along the bar about the contact point
+  double half_length = 0.015;    // m: the slab of points along the bar about the contact point
   double search_radius = 0.05;   // m: points this far from the predicted bar axis count
   // m each way along the bar: where the slab at the prediction shows no bar, slabs half_length
   // apart up to this far along it are tried, nearest first (0: the prediction's slab only).
