@@ -178,11 +178,17 @@ TEST(StompNew, StartInsideObstacleIsRejected) {
   EXPECT_NE(r.reason.find("obstacle"), std::string::npos) << r.reason;
 }
 
+// Table I's left-hand lift without closure, a 4 cm sphere where the straight path's palm passes
+// halfway (owned by the fixture, which outlives the problem's pointer to it).
+struct SphereOnTheStraightPath {
+  DualArmProblem p = test::table1Problem(robot(), false);
+  test::PalmSphere sphere{robot(), test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04};
+  SphereOnTheStraightPath() { p.obstacles = &sphere; }
+};
+
 TEST(StompNew, AvoidsASphereOnTheStraightPath) {
-  auto p = test::table1Problem(robot(), false);
-  const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
-  test::PalmSphere sphere(robot(), mid, 0.04);
-  p.obstacles = &sphere;
+  SphereOnTheStraightPath fixture;
+  auto& p = fixture.p;
   int solved = 0;
   constexpr int kObstacleSeeds = 10;
   for (int seed = 1; seed <= kObstacleSeeds; ++seed) {
@@ -204,10 +210,8 @@ TEST(StompNew, AvoidsASphereOnTheStraightPath) {
 // A valid path round the sphere given as the initial path: STOMP-New answers from it at its first
 // evaluation; the straight line it would start from otherwise runs through the sphere.
 TEST(StompNew, StartsFromTheProblemsInitialPath) {
-  auto p = test::table1Problem(robot(), false);
-  const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
-  test::PalmSphere sphere(robot(), mid, 0.04);
-  p.obstacles = &sphere;
+  SphereOnTheStraightPath fixture;
+  auto& p = fixture.p;
   PlanningOptions o;
   o.seed = 1;
   const PlanResult found = solveStompNew(p, o, {});
@@ -231,10 +235,8 @@ double jointPathLength(const std::vector<Eigen::VectorXd>& k) {
 // The first valid rollout carries its noise; the smoothing sweeps shorten it, on every seed, and
 // it stays valid and clear of the obstacle (the result's keyframes are checked again here).
 TEST(StompNew, SmoothingShortensTheFoundTrajectory) {
-  auto p = test::table1Problem(robot(), false);
-  const Eigen::Vector3d mid = test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation();
-  test::PalmSphere sphere(robot(), mid, 0.04);
-  p.obstacles = &sphere;
+  SphereOnTheStraightPath fixture;
+  auto& p = fixture.p;
   StompNewOptions raw;
   raw.smoothing_passes = 0;
   int compared = 0;
