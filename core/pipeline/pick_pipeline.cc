@@ -102,12 +102,28 @@ class FreeIk {
   }
 
   // Both hands from their poses at seed_q straight to left/right (followArm): empty on success.
+  // path (optional): the configurations of the steps, both arms at the same step together (the
+  // hands moved by the same fraction of their way), the last one out.q.
   std::string follow(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
-                     const char* what, kinematics::IkResult& out) {
-    return bothArms(left, right, seed_q, what, out, [this](const char* link, const Eigen::Isometry3d& target,
-                                                           const Eigen::VectorXd& q, kinematics::IkResult& r) {
-      return followArm(link, target, q, r);
-    });
+                     const char* what, kinematics::IkResult& out, std::vector<Eigen::VectorXd>* path = nullptr) {
+    std::map<std::string, std::vector<Eigen::VectorXd>> steps;
+    const std::string failure = bothArms(left, right, seed_q, what, out,
+                                         [this, &steps, path](const char* link, const Eigen::Isometry3d& target,
+                                                              const Eigen::VectorXd& q, kinematics::IkResult& r) {
+                                           return followArm(link, target, q, r, path ? &steps[link] : nullptr);
+                                         });
+    if (!failure.empty() || !path) return failure;
+    const auto& l = steps[kinematics::kLeftHandLink];
+    const auto& r = steps[kinematics::kRightHandLink];
+    path->clear();
+    for (std::size_t i = 0; i < std::max(l.size(), r.size()); ++i) {
+      Eigen::VectorXd q = out.q;
+      for (const auto& [link, arm] : {std::make_pair(kinematics::kLeftHandLink, &l), std::make_pair(kinematics::kRightHandLink, &r)})
+        if (!arm->empty())
+          for (const int c : armCoordinates(link)) q[c] = (*arm)[std::min(i, arm->size() - 1)][c];
+      path->push_back(q);
+    }
+    return failure;
   }
 
   // Pre-grasps and grasps: each arm's pre-grasp from the seeds (as operator()), accepted only
@@ -142,8 +158,9 @@ class FreeIk {
   // 85 % as high (a drill's arms reach a shoulder or elbow limit on the way: 5 of 9 drill_sim
   // cells had no straight lift; their plans from configurations on other branches failed the
   // closure); else solved from the seeds at full height.
+  // path: the followed steps (follow's), empty when the lift was solved from the seeds.
   std::string lift(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, double height,
-                   const Eigen::VectorXd& seed_q, kinematics::IkResult& out) {
+                   const Eigen::VectorXd& seed_q, kinematics::IkResult& out, std::vector<Eigen::VectorXd>* path = nullptr) {
     static const std::array<Eigen::Vector2d, 8> kShifts = {  // m, root x (forward) and y (left)
         Eigen::Vector2d(0.0, 0.0),  Eigen::Vector2d(-0.05, 0.0),  Eigen::Vector2d(-0.10, 0.0), Eigen::Vector2d(0.05, 0.0),
         Eigen::Vector2d(0.0, 0.05), Eigen::Vector2d(0.0, -0.05), Eigen::Vector2d(-0.05, 0.05), Eigen::Vector2d(-0.05, -0.05)};
@@ -154,8 +171,9 @@ class FreeIk {
     };
     for (const double fraction : {1.0, 0.85})
       for (const auto& d : kShifts)
-        if (follow(moved(left, fraction * height, d), moved(right, fraction * height, d), seed_q, "lift", out).empty())
+        if (follow(moved(left, fraction * height, d), moved(right, fraction * height, d), seed_q, "lift", out, path).empty())
           return "";
+    if (path) path->clear();
     std::string first;
     for (std::size_t k = 0; k < 3; ++k) {  // straight up and drawn back
       const std::string failure =
@@ -211,7 +229,8 @@ class FreeIk {
   // previous one without restarts, so that the arm stays on its branch; the end must be free of
   // collisions. Empty on success.
   std::string followArm(const char* link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
-                        kinematics::IkResult& out) {
+                        kinematics::IkResult& out, std::vector<Eigen::VectorXd>* steps_out = nullptr) {
+    if (steps_out) steps_out->clear();
     const std::vector<std::string> joints = kinematics::defaultArmJoints(model_, link);
     const Eigen::Isometry3d start = kinematics::linkPoses(model_, seed_q)[static_cast<std::size_t>(model_.linkIndex(link))];
     const Eigen::Quaterniond q0(start.linear()), q1(target.linear());
@@ -241,6 +260,7 @@ class FreeIk {
         return "no configuration at step " + std::to_string(i) + " of " + std::to_string(steps) + " (" + out.reason + ")";
       }
       q = out.q;
+      if (steps_out) steps_out->push_back(q);
     }
     return collisionOf(q, linksMovedBy(joints));
   }
@@ -420,10 +440,11 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
   const Eigen::VectorXd q_held = fullConfiguration(model, robot.jointState());
   const auto held_poses = kinematics::linkPoses(model, q_held);
   kinematics::IkResult lift_held;
+  std::vector<Eigen::VectorXd> lift_path;
   const std::string lift_failure =
       solveFree.lift(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))],
                      held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height,
-                     q_held, lift_held);
+                     q_held, lift_held, &lift_path);
   if (!trial.record(Stage::kLift, t, lift_failure.empty(), "ik: " + lift_failure)) return;
   r.stages.pop_back();
   r.q_lift = armsOf(model, lift_held.q);
@@ -433,6 +454,9 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
                  .cwiseMax(armsOf(model, model.lowerLimits()))
                  .cwiseMin(armsOf(model, model.upperLimits()));
   up.goal = r.q_lift;
+  // The followed IK steps hold the closure all the way up; the straight line between start and
+  // goal in joint space need not (drill_test_01 at yaw +0.25: no valid lift in 5 s from it).
+  for (std::size_t i = 0; i + 1 < lift_path.size(); ++i) up.initial_path.push_back(armsOf(model, lift_path[i]));
   up.closure = true;
   up.obstacles = lift_obstacles.get();
   planning::PlanningOptions lift_options = o.planning;

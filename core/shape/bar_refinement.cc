@@ -29,6 +29,20 @@ bool circleThrough(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
   return true;
 }
 
+// Points just outside the circle (within `clearance` of it), where a bar's fingers go and a body
+// fitted by a small circle has its surface going on; with `inside`, also the points inside it,
+// where a solid bar has none and a post or a bend seen across has its side (the Kinect's noise
+// puts a few there: they only rank the samples, the acceptance counts the outside).
+int clutterOf(const std::vector<Eigen::Vector2d>& pts, const Circle& c, double tolerance, double clearance,
+              bool inside) {
+  int clutter = 0;
+  for (const Eigen::Vector2d& q : pts) {
+    const double gap = (q - c.centre).norm() - c.radius;
+    clutter += (gap > tolerance && gap <= clearance) || (inside && gap < -tolerance) ? 1 : 0;
+  }
+  return clutter;
+}
+
 std::vector<int> inliersOf(const std::vector<Eigen::Vector2d>& pts, const Circle& c, double tolerance) {
   std::vector<int> in;
   for (std::size_t i = 0; i < pts.size(); ++i)
@@ -196,6 +210,83 @@ bool fitBarDirection(const Eigen::MatrixXd& points, const Eigen::Vector3d& centr
   return true;
 }
 
+// The bar's section in the slab of half width half_length along `axis` about `p`: the points
+// within search_radius, in (n, fingers) coordinates about p, and the circle fitted to them.
+struct Section {
+  BarRefinementStatus status = BarRefinementStatus::kNoBar;
+  std::string reason;
+  Circle circle;
+  int points = 0, inliers = 0;
+};
+
+// The palm touched the predicted bar at the origin, its centre along +n: a circle of radius r
+// about c means the contact moves to c - (r, 0).
+Eigen::Vector2d shiftOf(const Circle& c) { return Eigen::Vector2d(c.centre.x() - c.radius, c.centre.y()); }
+
+Section fitSection(const Eigen::MatrixXd& observed_base, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                   const Eigen::Vector3d& axis, const Eigen::Vector3d& fingers, const BarRefinementOptions& o) {
+  Section out;
+  std::vector<Eigen::Vector2d> pts;
+  for (Eigen::Index i = 0; i < observed_base.rows(); ++i) {
+    const Eigen::Vector3d d = observed_base.row(i).transpose() - p;
+    if (std::abs(d.dot(axis)) > o.half_length) continue;
+    const Eigen::Vector2d q(d.dot(n), d.dot(fingers));
+    if (q.squaredNorm() <= o.search_radius * o.search_radius) pts.push_back(q);
+  }
+  out.points = static_cast<int>(pts.size());
+  if (out.points < o.min_inliers) {
+    out.status = BarRefinementStatus::kTooFewPoints;
+    out.reason = std::to_string(out.points) + " observed points about the bar (needs " + std::to_string(o.min_inliers) + ")";
+    return out;
+  }
+  auto acceptable = [&](const Circle& c) {
+    return c.radius >= o.min_radius && c.radius <= o.max_radius && shiftOf(c).norm() <= o.max_shift;
+  };
+  std::mt19937 rng(o.seed);
+  std::uniform_int_distribution<std::size_t> pick(0, pts.size() - 1);
+  // The sample's score: its inliers less its clutter, so a free bar beats a denser patch of the
+  // body next to it that a small circle also fits.
+  Circle best;
+  std::size_t best_count = 0;
+  double best_score = 0.0;
+  for (int it = 0; it < o.ransac_iterations; ++it) {
+    const std::size_t i = pick(rng), j = pick(rng), k = pick(rng);
+    Circle c;
+    if (i == j || j == k || i == k || !circleThrough(pts[i], pts[j], pts[k], c) || !acceptable(c)) continue;
+    const std::size_t count = inliersOf(pts, c, o.inlier_distance).size();
+    if (count < static_cast<std::size_t>(o.min_inliers)) continue;
+    const double score =
+        static_cast<double>(count) - o.clutter_penalty * clutterOf(pts, c, o.inlier_distance, o.clearance, true);
+    if (best_count == 0 || score > best_score) {
+      best_count = count;
+      best_score = score;
+      best = c;
+    }
+  }
+  if (best_count == 0) {
+    out.reason = "no circle of radius " + std::to_string(o.min_radius) + "-" + std::to_string(o.max_radius) +
+                 " m within " + std::to_string(o.max_shift) + " m holds " + std::to_string(o.min_inliers) + " of the " +
+                 std::to_string(out.points) + " points";
+    return out;
+  }
+  // The least squares may run off along a nearly straight arc; then the sample's circle stands.
+  Circle fitted = refine(pts, inliersOf(pts, best, o.inlier_distance), best);
+  if (!acceptable(fitted) || inliersOf(pts, fitted, o.inlier_distance).size() < best_count) fitted = best;
+  const std::vector<int> in = inliersOf(pts, fitted, o.inlier_distance);
+  out.circle = fitted;
+  out.inliers = static_cast<int>(in.size());
+  const double arc = arcCovered(pts, in, fitted);
+  const int clutter = clutterOf(pts, fitted, o.inlier_distance, o.clearance, false);
+  if (!acceptable(fitted) || out.inliers < o.min_inliers || arc < o.min_arc || clutter > o.max_clutter * out.inliers) {
+    out.reason = "the fitted circle (radius " + std::to_string(fitted.radius) + " m, " + std::to_string(out.inliers) +
+                 " inliers over " + std::to_string(arc) + " rad, " + std::to_string(clutter) +
+                 " points just outside) is not a free bar near the prediction";
+    return out;
+  }
+  out.status = BarRefinementStatus::kRefined;
+  return out;
+}
+
 void check(bool ok, const char* field, const std::string& what) {
   if (!ok) throw std::invalid_argument(std::string("refineBarGrasp: options.") + field + " " + what);
 }
@@ -237,10 +328,12 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
     return out;
   }
   check(o.half_length > 0.0 && o.search_radius > 0.0, "half_length and search_radius", "must be > 0");
+  check(o.slab_search >= 0.0, "slab_search", "must be >= 0");
   check(o.min_radius > 0.0 && o.max_radius > o.min_radius, "min_radius / max_radius", "must be 0 < min < max");
   check(o.inlier_distance > 0.0 && o.max_shift > 0.0, "inlier_distance and max_shift", "must be > 0");
   check(o.min_inliers >= 3 && o.ransac_iterations >= 1, "min_inliers / ransac_iterations", "must be >= 3 / >= 1");
-  check(o.clearance >= 0.0 && o.max_clutter >= 0.0, "clearance and max_clutter", "must be >= 0");
+  check(o.clearance >= 0.0 && o.max_clutter >= 0.0 && o.clutter_penalty >= 0.0, "clearance, max_clutter and clutter_penalty",
+        "must be >= 0");
   check(o.slice > 0.0 && o.max_extent >= o.slice && o.along_tolerance > 0.0 && o.along_search >= 0.0,
         "slice / max_extent / along_tolerance / along_search", "must be > 0, max_extent >= slice");
   check(o.slice_min_points >= 1 && o.slice_min_share > 0.0 && o.slice_min_share <= 1.0 && o.max_gap_slices >= 0,
@@ -251,77 +344,49 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
     throw std::invalid_argument("refineBarGrasp: bar_fraction must be in [0, 1] or NaN, got " + std::to_string(bar_fraction));
   if (observed_base.cols() != 3) throw std::invalid_argument("refineBarGrasp: observed cloud must have 3 columns");
 
-  // The slab about the predicted contact point, in (palm normal, fingers) coordinates.
   const Eigen::Vector3d p = grasp_base * palm_contact;
   const Eigen::Vector3d n = grasp_base.linear().col(0), axis = grasp_base.linear().col(1),
                         fingers = grasp_base.linear().col(2);
-  std::vector<Eigen::Vector2d> pts;
-  for (Eigen::Index i = 0; i < observed_base.rows(); ++i) {
-    const Eigen::Vector3d d = observed_base.row(i).transpose() - p;
-    if (std::abs(d.dot(axis)) > o.half_length) continue;
-    const Eigen::Vector2d q(d.dot(n), d.dot(fingers));
-    if (q.squaredNorm() <= o.search_radius * o.search_radius) pts.push_back(q);
+  // The slab at the prediction first, then the slabs beside it along the bar, nearest first: a
+  // contact predicted a centimetre or two along a short grip puts its slab on the bend or the
+  // arm that joins the grip to the body, where no section of the grip is seen.
+  std::vector<double> offsets = {0.0};
+  for (double d = o.half_length; d <= o.slab_search + 1e-9; d += o.half_length) {
+    offsets.push_back(d);
+    offsets.push_back(-d);
   }
-  out.points = static_cast<int>(pts.size());
-  if (out.points < o.min_inliers) {
-    out.status = BarRefinementStatus::kTooFewPoints;
-    out.reason = std::to_string(out.points) + " observed points about the bar (needs " + std::to_string(o.min_inliers) + ")";
-    return out;
-  }
-  // The palm touched the predicted bar at the origin, its centre along +n: a circle of radius r
-  // about c means the contact moves to c - (r, 0).
-  auto shiftOf = [](const Circle& c) { return Eigen::Vector2d(c.centre.x() - c.radius, c.centre.y()); };
-  auto acceptable = [&](const Circle& c) {
-    return c.radius >= o.min_radius && c.radius <= o.max_radius && shiftOf(c).norm() <= o.max_shift;
-  };
-  std::mt19937 rng(o.seed);
-  std::uniform_int_distribution<std::size_t> pick(0, pts.size() - 1);
-  Circle best;
-  std::size_t best_count = 0;
-  for (int it = 0; it < o.ransac_iterations; ++it) {
-    const std::size_t i = pick(rng), j = pick(rng), k = pick(rng);
-    Circle c;
-    if (i == j || j == k || i == k || !circleThrough(pts[i], pts[j], pts[k], c) || !acceptable(c)) continue;
-    const std::size_t count = inliersOf(pts, c, o.inlier_distance).size();
-    if (count > best_count) {
-      best_count = count;
-      best = c;
+  Section section;
+  double offset = 0.0;
+  for (const double d : offsets) {
+    const Section here = fitSection(observed_base, p + d * axis, n, axis, fingers, o);
+    if (d == 0.0) section = here;  // its reason stands when no slab has a bar
+    if (here.status == BarRefinementStatus::kRefined) {
+      section = here;
+      offset = d;
+      break;
     }
   }
-  if (best_count < static_cast<std::size_t>(o.min_inliers)) {
-    out.status = BarRefinementStatus::kNoBar;
-    out.reason = "no circle of radius " + std::to_string(o.min_radius) + "-" + std::to_string(o.max_radius) +
-                 " m within " + std::to_string(o.max_shift) + " m holds " + std::to_string(o.min_inliers) + " of the " +
-                 std::to_string(out.points) + " points";
+  out.points = section.points;
+  out.inliers = section.inliers;
+  out.radius = section.circle.radius;
+  if (section.status != BarRefinementStatus::kRefined) {
+    out.status = section.status;
+    out.reason = section.reason;
+    if (offsets.size() > 1) out.reason += " (nor a bar within " + std::to_string(o.slab_search) + " m along it)";
     return out;
   }
-  // The least squares may run off along a nearly straight arc; then the sample's circle stands.
-  Circle fitted = refine(pts, inliersOf(pts, best, o.inlier_distance), best);
-  if (!acceptable(fitted) || inliersOf(pts, fitted, o.inlier_distance).size() < best_count) fitted = best;
-  const std::vector<int> in = inliersOf(pts, fitted, o.inlier_distance);
-  out.inliers = static_cast<int>(in.size());
-  out.radius = fitted.radius;
-  const double arc = arcCovered(pts, in, fitted);
-  int clutter = 0;
-  for (const Eigen::Vector2d& q : pts) {
-    const double gap = (q - fitted.centre).norm() - fitted.radius;
-    clutter += gap > o.inlier_distance && gap <= o.clearance ? 1 : 0;
-  }
-  if (!acceptable(fitted) || out.inliers < o.min_inliers || arc < o.min_arc ||
-      clutter > o.max_clutter * out.inliers) {
-    out.status = BarRefinementStatus::kNoBar;
-    out.reason = "the fitted circle (radius " + std::to_string(fitted.radius) + " m, " + std::to_string(out.inliers) +
-                 " inliers over " + std::to_string(arc) + " rad, " + std::to_string(clutter) +
-                 " points just outside) is not a free bar near the prediction";
-    return out;
-  }
+  const Circle fitted = section.circle;
   const Eigen::Vector2d s = shiftOf(fitted);
   out.shift = s.x() * n + s.y() * fingers;
   out.status = BarRefinementStatus::kRefined;
   out.correction = Eigen::Translation3d(out.shift) * Eigen::Isometry3d::Identity();
   if (!o.along && !o.tilt) return out;
-  const Eigen::Vector3d bar_centre = p + fitted.centre.x() * n + fitted.centre.y() * fingers;
+  const Eigen::Vector3d bar_centre = p + offset * axis + fitted.centre.x() * n + fitted.centre.y() * fingers;
   const Span span = measureExtent(observed_base, bar_centre, axis, fitted.radius, o, out);
+  if (out.extent == BarExtentStatus::kFound || out.extent == BarExtentStatus::kTooShort) {
+    out.extent_low += offset;  // from the predicted contact, not the slab's centre
+    out.extent_high += offset;
+  }
   // Turned about the palm normal through the refined contact so that the palm's y lies along the
   // fitted bar as seen in the palm's plane: the hand keeps its approach (a bar that leans towards
   // the palm is held as the categories' grasps hold it, objects::barGrasp's projected axis).

@@ -1211,7 +1211,7 @@
   <joint name="j_kinect2" type="fixed">
     <parent link="torso_2"/>
     <child link="kinect2_link"/>
-    <origin xyz="0.175 0 0.07" rpy="0 0.7854 0"/>
+    <origin xyz="0.175 0 0.07" rpy="0 0.5934 0"/>
   </joint>
   <!-- optical convention: z along the view direction, x right, y down in the image -->
   <joint name="j_kinect2_optical" type="fixed">

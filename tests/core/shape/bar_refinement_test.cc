@@ -193,6 +193,28 @@ TEST(BarRefinement, TurnsTheHandOntoTheBarsDirection) {
   EXPECT_TRUE(r.correction.linear().isIdentity(1e-12));
 }
 
+TEST(BarRefinement, APredictionOnTheHandlesPostFindsTheGripBesideIt) {
+  // The contact predicted 5 mm past the grip's end, where the slab holds the post running to the
+  // body: the grip's section is found in a slab along the bar, and the hand moved across onto it
+  // (not along: the fraction is NaN). Without the search along, the post's slab has no bar.
+  int good = 0, without = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(400 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> across(-0.006, 0.006);
+    const Eigen::Vector3d error(across(rng), kGripHalf + 0.005, across(rng));
+    const Eigen::MatrixXd view = handleView(static_cast<unsigned>(seed));
+    const BarRefinement r = refineBarGrasp(view, predicted(error), kPalmContact);
+    const Eigen::Vector3d contact = predicted(error) * kPalmContact + r.shift;
+    good += r.refined() && std::hypot(contact.x(), contact.z()) < kContactTol ? 1 : 0;
+    EXPECT_NEAR(r.shift.y(), 0.0, 1e-12);
+    BarRefinementOptions here_only;
+    here_only.slab_search = 0.0;
+    without += refineBarGrasp(view, predicted(error), kPalmContact, here_only).refined() ? 1 : 0;
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+  EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);
+}
+
 TEST(BarRefinement, DisabledChangesNothing) {
   BarRefinementOptions o;
   o.enabled = false;

@@ -27,6 +27,9 @@ struct BarRefinementOptions {
   bool enabled = true;
   double half_length = 0.015;    // m: the slab of points along the bar about the contact point
   double search_radius = 0.05;   // m: points this far from the predicted bar axis count
+  // m each way along the bar: where the slab at the prediction shows no bar, slabs half_length
+  // apart up to this far along it are tried, nearest first (0: the prediction's slab only).
+  double slab_search = 0.03;
   double min_radius = 0.006;     // m: the fitted bar's radius range (the categories' bars are
   double max_radius = 0.021;     //    1-2 cm; a can body's 7-10 cm is not a bar)
   double inlier_distance = 0.003;  // m from the circle (the Kinect noise at 1 m is ~2 mm)
@@ -39,6 +42,7 @@ struct BarRefinementOptions {
   // surface going on there).
   double clearance = 0.012;      // m
   double max_clutter = 0.15;
+  double clutter_penalty = 1.0;  // RANSAC scores a circle by inliers - this x its clutter (0: inliers only)
   unsigned seed = 1;
   // Along the bar (the straight extent).
   bool along = true;
@@ -49,7 +53,7 @@ struct BarRefinementOptions {
   int slice_min_points = 4;         // fewer: the slice is empty (out of view)
   double slice_min_share = 0.85;    // of a slice's points on the cylinder, for the bar to go on
   int max_gap_slices = 1;           // empty slices the bar may cross (the view's holes)
-  double min_length = 0.03;         // m: a shorter straight piece is not a bar to slide along
+  double min_length = 0.015;        // m: a shorter straight piece is not a bar to slide along
   double max_along_shift = 0.05;    // m: a larger correction means another bar or a wrong end
   // The bar's direction: a cylinder fitted over the straight part seen about the contact turns
   // the hand about its palm normal so that the palm's y lies along the bar (in the palm's plane).
