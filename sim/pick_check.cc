@@ -3,6 +3,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace dualpick::sim {
@@ -44,7 +46,7 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
   PickCheck c;
   const Eigen::Isometry3d T_world_object = bodyPose(robot, body);
   c.lift_height = T_world_object.translation().z() - rest_z;
-  std::vector<bool> touched(instance.functional.size(), false);
+  c.nearest_hand_contact.assign(instance.functional.size(), std::numeric_limits<double>::infinity());
   for (int k = 0; k < d->ncon; ++k) {
     const mjContact& con = d->contact[k];
     const int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
@@ -56,11 +58,18 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
     if (!left && !right) continue;
     const Eigen::Vector3d p_object = T_world_object.inverse() * Eigen::Vector3d(con.pos[0], con.pos[1], con.pos[2]);
     for (std::size_t r = 0; r < instance.functional.size(); ++r)
-      if ((p_object - instance.functional[r].centre).norm() <= instance.functional[r].radius + options.region_margin)
-        touched[r] = true;
+      c.nearest_hand_contact[r] = std::min(c.nearest_hand_contact[r], instance.functional[r].distanceToCore(p_object));
   }
-  for (std::size_t r = 0; r < touched.size(); ++r)
-    if (touched[r]) c.regions_touched.push_back(instance.functional[r].name);
+  std::string missed;
+  for (std::size_t r = 0; r < instance.functional.size(); ++r) {
+    const objects::FunctionalRegion& region = instance.functional[r];
+    if (c.nearest_hand_contact[r] <= region.radius + options.region_margin) {
+      c.regions_touched.push_back(region.name);
+      continue;
+    }
+    missed += "; " + region.name + ": nearest hand contact " + std::to_string(c.nearest_hand_contact[r]) +
+              " m from its core (at most " + std::to_string(region.radius + options.region_margin) + ")";
+  }
   std::string why;
   if (c.lift_height < options.min_lift)
     why += "lifted " + std::to_string(c.lift_height) + " m < " + std::to_string(options.min_lift) + " m; ";
@@ -69,7 +78,7 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
   c.success = why.empty();
   c.functional_success = c.success && c.regions_touched.size() == instance.functional.size();
   if (c.success && !c.functional_success) why = "functional regions touched " + std::to_string(c.regions_touched.size()) +
-                                               " of " + std::to_string(instance.functional.size());
+                                               " of " + std::to_string(instance.functional.size()) + missed;
   c.reason = why;
   return c;
 }

@@ -101,9 +101,8 @@ ObjectInstance generateDrill(const GenerateOptions& options, Split split, int in
     const Eigen::Vector3d centre = body_back + Eigen::Vector3d(0.3 * p.at("body_back"), 0, 0);
     o.left = detail::barGrasp("body", false, centre, -Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ(), br);
   }
-  o.functional = {{"trigger", T_trigger.translation(), trigger_half.norm()},
-                  {"grip", grip_centre, 0.5 * gl}};
-  if (two_handed) o.functional.push_back({"side_handle", 0.5 * (side_a + side_b), 0.5 * (side_b - side_a).norm()});
+  o.functional = {{"trigger", T_trigger.translation(), trigger_half.norm(), {}}, {"grip", grip_centre, 0.5 * gl, {}}};
+  if (two_handed) o.functional.push_back({"side_handle", 0.5 * (side_a + side_b), 0.5 * (side_b - side_a).norm(), {}});
   return o;
 }
 

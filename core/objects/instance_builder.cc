@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "instance_builder.h"
 
 #include <cmath>
@@ -217,6 +218,17 @@ Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius, BarSeat seat
   // the lift (drill_sim true grasps 5/9 held, 8/9 with the seat at 0.125 m).
   if (!right_hand) return Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
   return seat == BarSeat::kPalm ? Eigen::Vector3d(bar_radius, 0.0, 0.08) : Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.125);
+}
+
+double FunctionalRegion::distanceToCore(const Eigen::Vector3d& p) const {
+  if (path.empty()) return (p - centre).norm();
+  double best = (p - path.front()).norm();
+  for (std::size_t k = 0; k + 1 < path.size(); ++k) {
+    const Eigen::Vector3d a = path[k], ab = path[k + 1] - a;
+    const double t = ab.squaredNorm() > 0.0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+    best = std::min(best, (p - (a + t * ab)).norm());
+  }
+  return best;
 }
 
 Eigen::Vector3d graspAnchor(const HandGrasp& grasp) { return grasp.T_object_grasp * grasp.palm_contact; }

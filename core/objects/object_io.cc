@@ -125,7 +125,14 @@ void writeInstance(const std::string& dir, const ObjectInstance& o) {
     parts.push_back({{"name", part.name}, {"points", points}});
   }
   json functional = json::array();
-  for (const auto& f : o.functional) functional.push_back({{"name", f.name}, {"centre", vec(f.centre)}, {"radius", f.radius}});
+  for (const auto& f : o.functional) {
+    json region = {{"name", f.name}, {"centre", vec(f.centre)}, {"radius", f.radius}};
+    if (!f.path.empty()) {
+      region["path"] = json::array();
+      for (const auto& p : f.path) region["path"].push_back(vec(p));
+    }
+    functional.push_back(region);
+  }
   json inertia = json::array();
   for (int r = 0; r < 3; ++r) inertia.push_back(vec(o.inertia.row(r).transpose()));
   const json j = {{"name", o.name},
@@ -194,6 +201,11 @@ ObjectInstance readInstance(const std::string& json_path) {
     region.name = r.text(f, "name", "functional.");
     region.centre = r.vector(r.at(f, "centre", "functional."), "functional.centre");
     region.radius = r.number(f, "radius", "functional.");
+    if (f.contains("path")) {  // optional: a tube about the polyline
+      const json& path = f.at("path");
+      if (!path.is_array() || path.size() < 2) r.fail("functional." + region.name + ".path", "needs at least 2 points");
+      for (const auto& p : path) region.path.push_back(r.vector(p, "functional." + region.name + ".path"));
+    }
     o.functional.push_back(region);
   }
   const std::string surface = r.text(j, "surface", "");

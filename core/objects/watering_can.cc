@@ -96,8 +96,9 @@ ObjectInstance generateWateringCan(const GenerateOptions& options, Split split, 
   const Eigen::Vector3d rear_centre = 0.5 * (rear[1] + rear[2]);
   o.right = detail::barGrasp("rear_handle", true, rear_centre, (rear[1] - rear[2]).normalized(),
                              Eigen::Vector3d::UnitX(), rr, BarSeat::kPalm);
-  o.functional = {{"top_handle", top_centre, 0.5 * (top[1] - top[2]).norm()},
-                  {"rear_handle", rear_centre, 0.5 * (rear[1] - rear[2]).norm()}};
+  // The handles whole, arms and all (the rear grip is 2-6 cm long; a hand that holds its arm
+  // still holds the handle).
+  o.functional = {{"top_handle", top_centre, rt, top}, {"rear_handle", rear_centre, rr, rear}};
   return o;
 }
 

@@ -207,9 +207,34 @@ TrialOutput runPlanTrial(const Scenario& s, const sim::SimOptions& sim_options, 
   return out;
 }
 
+// Per functional region, how far the nearest hand contact lies from its core (m; null: no
+// hand touches the object).
+nlohmann::json nearestContacts(const objects::ObjectInstance& o, const sim::PickCheck& check) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t r = 0; r < o.functional.size() && r < check.nearest_hand_contact.size(); ++r)
+    out[o.functional[r].name] = std::isfinite(check.nearest_hand_contact[r]) ? nlohmann::json(check.nearest_hand_contact[r])
+                                                                              : nlohmann::json(nullptr);
+  return out;
+}
+
+// What the bar refinement did per hand (left, right): its status, the shift it applied across and
+// along the bar, and why not where it did not.
+nlohmann::json barRefinementJson(const shape::RegistrationResult& reg) {
+  nlohmann::json hands = nlohmann::json::array();
+  for (const shape::BarRefinement* b : {&reg.left_bar, &reg.right_bar})
+    hands.push_back({{"status", shape::toString(b->status)},
+                     {"reason", b->reason},
+                     {"extent", shape::toString(b->extent)},
+                     {"shift_m", b->shift.norm()},
+                     {"along_shift_m", b->along_shift},
+                     {"tilt_rad", b->tilt}});
+  return hands;
+}
+
 TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
                      const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt,
-                     const std::string& video_path) {
+                     const std::string& video_path, const std::string& close_up = "",
+                     double close_up_azimuth = std::nan("")) {
   const auto wall_start = std::chrono::steady_clock::now();
   const unsigned seed = trialSeed(s.seed, trial);
   std::mt19937 rng(seed);
@@ -237,7 +262,15 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   models.shape_spaces[s.category] = &space;
   std::unique_ptr<TrialVideo> video;
   if (!video_path.empty()) {
-    video = std::make_unique<TrialVideo>(robot, video_path, Eigen::Vector3d(s.x, s.y, so.table.height + 0.15));
+    if (close_up.empty()) {
+      video = std::make_unique<TrialVideo>(robot, video_path, Eigen::Vector3d(s.x, s.y, so.table.height + 0.15));
+    } else {  // 0.45 m from that hand's true grasp, from its own side
+      const bool right = close_up == "right";
+      const shape::ControlPoses truth = trueControlPoses(o, T_base_object);
+      const Eigen::Isometry3d& g = right ? truth.right_grasp : truth.left_grasp;
+      video = std::make_unique<TrialVideo>(robot, video_path, robot.T_world_base() * g.translation(), 0.45,
+                                           std::isnan(close_up_azimuth) ? (right ? 90.0 : -90.0) : close_up_azimuth);
+    }
     request.on_stage = [&video](pipeline::Stage stage) { video->setLabel(pipeline::toString(stage)); };
   }
   const pipeline::PickResult r = pipeline::runPick(robot, models, request, pick);
@@ -258,11 +291,20 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
   const bool registered = r.registration.ok();
   // How far the transferred grasps lie from the true ones (left, right; -1 when not registered
   // or the object is a real mesh, which has no true grasps).
+  // grasp_error_in_hand_m: the same error in the true grasp's palm frame (x palm normal, y along
+  // the bar, z along the fingers), which tells a hand off along its bar from one off across it.
   std::array<double, 2> grasp_error_m = {-1.0, -1.0};
+  nlohmann::json grasp_error_in_hand_m = nullptr;
   if (registered && s.meshes.empty()) {
     const shape::ControlPoses truth = trueControlPoses(o, T_base_object);
-    grasp_error_m = {(r.registration.grasp_base.left_grasp.translation() - truth.left_grasp.translation()).norm(),
-                     (r.registration.grasp_base.right_grasp.translation() - truth.right_grasp.translation()).norm()};
+    const auto& g = r.registration.grasp_base;
+    auto inHand = [](const Eigen::Isometry3d& planned, const Eigen::Isometry3d& true_grasp) {
+      const Eigen::Vector3d e = true_grasp.linear().transpose() * (planned.translation() - true_grasp.translation());
+      return std::vector<double>{e.x(), e.y(), e.z()};
+    };
+    grasp_error_m = {(g.left_grasp.translation() - truth.left_grasp.translation()).norm(),
+                     (g.right_grasp.translation() - truth.right_grasp.translation()).norm()};
+    grasp_error_in_hand_m = {inHand(g.left_grasp, truth.left_grasp), inHand(g.right_grasp, truth.right_grasp)};
   }
   TrialOutput out;
   out.success = r.completed && check.success;
@@ -278,6 +320,8 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"functional_success", r.completed && check.functional_success},
                 {"failed_stage", failed},
                 {"reason", reason},
+                {"functional_reason", check.success && !check.functional_success ? check.reason : ""},
+                {"functional_nearest_m", nearestContacts(o, check)},
                 {"stages", stagesJson(r)},
                 {"times_s", r.times_s},
                 {"lift_height_m", check.lift_height},
@@ -286,6 +330,8 @@ TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, cons
                 {"regions_touched", check.regions_touched},
                 {"grasp_roll_rad", r.grasp_roll},
                 {"grasp_error_m", grasp_error_m},
+                {"grasp_error_in_hand_m", grasp_error_in_hand_m},
+                {"bar_refinement", registered ? barRefinementJson(r.registration) : nlohmann::json(nullptr)},
                 {"grasp_variant", r.registration.grasp_variant},
                 {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
@@ -486,19 +532,28 @@ Runner setupVideo(CLI::App& app) {
     std::string scenario, out;
     int trial = 0;
     long long seed = -1;
+    std::string close_up;
+    double azimuth = std::nan("");
   };
   auto a = std::make_shared<Args>();
   app.add_option("scenario", a->scenario, "Scenario YAML (scenarios/)")->required()->check(CLI::ExistingFile);
   app.add_option("--trial", a->trial, "The trial to film, numbered as in dualpick run's trials.jsonl")->required();
   app.add_option("-o,--out", a->out, "mp4 to write")->required();
   app.add_option("--seed", a->seed, "Override the scenario's seed (as dualpick run --seed)");
+  app.add_option("--close-up", a->close_up, "left | right: look at that hand's true grasp from 0.45 m (generated objects)")
+      ->check(CLI::IsMember({"left", "right"}));
+  app.add_option("--azimuth", a->azimuth, "deg: the close-up's camera azimuth (MuJoCo's; default 90 right, -90 left)");
   return [a]() {
     const LoadedScenario loaded(a->scenario, a->seed);
     if (!loaded.pick() && !loaded.s.plan.execute)
       throw std::runtime_error("scenario '" + a->scenario + "': task plan without plan.execute has no scene to film");
+    if (!std::isnan(a->azimuth) && a->close_up.empty()) throw std::runtime_error("--azimuth: only with --close-up");
+    if (!a->close_up.empty() && (!loaded.pick() || !loaded.s.meshes.empty()))
+      throw std::runtime_error("scenario '" + a->scenario + "': --close-up needs a pick scenario on generated objects (their true grasps)");
     const auto [cell, attempt] = loaded.trial(a->trial, a->scenario);
     const TrialOutput t =
-        loaded.pick() ? runTrial(loaded.s, loaded.sim_options, loaded.model, loaded.space, *cell, a->trial, attempt, a->out)
+        loaded.pick() ? runTrial(loaded.s, loaded.sim_options, loaded.model, loaded.space, *cell, a->trial, attempt, a->out,
+                                 a->close_up, a->azimuth)
                       : runPlanTrial(loaded.s, loaded.sim_options, loaded.plan, *cell, a->trial, attempt, a->out);
     // The line dualpick run writes to trials.jsonl for this trial.
     std::printf("%s\n", toJson(trialFromJson(t.record, "trial " + std::to_string(a->trial))).dump().c_str());

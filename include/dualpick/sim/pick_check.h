@@ -24,6 +24,10 @@ struct PickCheck {
   double lift_height = 0.0;      // m, object origin above its resting height
   bool left_contact = false, right_contact = false;
   std::vector<std::string> regions_touched;
+  // Per functional region (instance.functional's order): the distance of the nearest hand
+  // contact with the object from the region's core (FunctionalRegion::distanceToCore; m,
+  // infinity when no hand touches the object).
+  std::vector<double> nearest_hand_contact;
 };
 
 // `body`: the object's body name (objectMjcf's); `rest_z`: its origin's world height at rest.

@@ -149,6 +149,13 @@ TEST_P(CategoryTest, SameSeedGivesByteIdenticalFilesAndOtherSeedsDiffer) {
   EXPECT_LT((back.right.T_object_grasp.matrix() - first.right.T_object_grasp.matrix()).norm(), 1e-9);
   EXPECT_LT((back.right.palm_contact - first.right.palm_contact).norm(), 1e-12);
   EXPECT_LT((back.left.palm_contact - first.left.palm_contact).norm(), 1e-12);
+  ASSERT_EQ(back.functional.size(), first.functional.size());
+  for (std::size_t r = 0; r < first.functional.size(); ++r) {
+    EXPECT_EQ(back.functional[r].name, first.functional[r].name);
+    ASSERT_EQ(back.functional[r].path.size(), first.functional[r].path.size()) << first.functional[r].name;
+    for (std::size_t k = 0; k < first.functional[r].path.size(); ++k)
+      EXPECT_LT((back.functional[r].path[k] - first.functional[r].path[k]).norm(), 1e-12);
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -168,6 +175,27 @@ TEST(Categories, RegistryNamesAndErrors) {
   EXPECT_THROW(splitFromString("validation"), std::invalid_argument);
   // Each entry names a canonical choice training knows.
   for (const Category& c : categories()) EXPECT_NO_THROW(shape::canonicalChoiceFromString(c.shape_space_canonical)) << c.name;
+}
+
+// A can's handles are tubes about their polylines, arms included: the middle of an arm is on the
+// handle, a point of the body beside the handle is not; a drill's trigger is a ball.
+TEST(FunctionalRegions, HandlesAreTubesAboutTheirWholePolyline) {
+  constexpr double kTol = 1e-12;
+  const ObjectInstance can = category("watering_can").generate(GenerateOptions{}, Split::kTest, 2);
+  for (const FunctionalRegion& r : can.functional) {
+    SCOPED_TRACE(r.name);
+    ASSERT_EQ(r.path.size(), 4u);
+    const Eigen::Vector3d arm_middle = 0.5 * (r.path[0] + r.path[1]);
+    EXPECT_NEAR(r.distanceToCore(arm_middle), 0.0, kTol);
+    EXPECT_NEAR(r.distanceToCore(arm_middle + 0.05 * Eigen::Vector3d::UnitY()), 0.05, kTol);  // the polyline lies in y = 0
+    EXPECT_GT(r.distanceToCore(r.path[0]), -kTol);
+  }
+  FunctionalRegion ball{"trigger", Eigen::Vector3d(0.1, 0.0, 0.0), 0.01, {}};
+  EXPECT_NEAR(ball.distanceToCore(Eigen::Vector3d(0.1, 0.03, 0.04)), 0.05, kTol);
+  // Past the polyline's ends the distance is to the end point.
+  FunctionalRegion bar{"bar", Eigen::Vector3d::Zero(), 0.01, {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX()}};
+  EXPECT_NEAR(bar.distanceToCore(Eigen::Vector3d(1.3, 0.4, 0.0)), 0.5, kTol);
+  EXPECT_NEAR(bar.distanceToCore(Eigen::Vector3d(0.5, 0.0, -0.2)), 0.2, kTol);
 }
 
 TEST(ObjectIo, MalformedFileNamesTheField) {

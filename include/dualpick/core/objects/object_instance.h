@@ -49,11 +49,16 @@ Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius, BarSeat seat
 // T_object_grasp; on the grasped part's surface.
 Eigen::Vector3d graspAnchor(const HandGrasp& grasp);
 
-// A region that a functional grasp must touch (the drill's trigger, a can's handle).
+// A region that a functional grasp must touch (the drill's trigger, a can's handle): the ball of
+// `radius` about `centre`, or, where `path` is given, the tube of `radius` about that polyline
+// (a handle with its arms: a hand holding the arm of a can's rear handle is on the handle).
 struct FunctionalRegion {
   std::string name;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // object frame
   double radius = 0.0;                               // m
+  std::vector<Eigen::Vector3d> path;                 // object frame; empty: a ball
+  // m from p (object frame) to the region's core: `centre`, or the nearest point of `path`.
+  double distanceToCore(const Eigen::Vector3d& p) const;
 };
 
 struct ObjectInstance {
