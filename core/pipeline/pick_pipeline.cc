@@ -252,12 +252,13 @@ class FreeIk {
       T.translation() = (1.0 - s) * start.translation() + s * target.translation();
       out = kinematics::solveArm(model_, link, joints, T, q, ik);
       if (!out.ok()) {
-        std::string lim;
+        std::string limits;
         for (const auto& name : joints) {
           const auto& j = model_.joints()[static_cast<std::size_t>(model_.jointIndex(name))];
-          if (q[j.q_index] < j.lower + 0.02 || q[j.q_index] > j.upper - 0.02) lim += " " + name;
+          if (q[j.q_index] < j.lower + 0.02 || q[j.q_index] > j.upper - 0.02) limits += " " + name;
         }
-        return "no configuration at step " + std::to_string(i) + " of " + std::to_string(steps) + " (" + out.reason + ")";
+        return "no configuration at step " + std::to_string(i) + " of " + std::to_string(steps) + " (" + out.reason +
+               (limits.empty() ? "" : "; at a limit:" + limits) + ")";
       }
       q = out.q;
       if (steps_out) steps_out->push_back(q);

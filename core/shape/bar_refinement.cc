@@ -224,12 +224,13 @@ struct Section {
 Eigen::Vector2d shiftOf(const Circle& c) { return Eigen::Vector2d(c.centre.x() - c.radius, c.centre.y()); }
 
 Section fitSection(const Eigen::MatrixXd& observed_base, const Eigen::Vector3d& p, const Eigen::Vector3d& n,
-                   const Eigen::Vector3d& axis, const Eigen::Vector3d& fingers, const BarRefinementOptions& o) {
+                   const Eigen::Vector3d& axis, const Eigen::Vector3d& fingers, double half_length,
+                   const BarRefinementOptions& o) {
   Section out;
   std::vector<Eigen::Vector2d> pts;
   for (Eigen::Index i = 0; i < observed_base.rows(); ++i) {
     const Eigen::Vector3d d = observed_base.row(i).transpose() - p;
-    if (std::abs(d.dot(axis)) > o.half_length) continue;
+    if (std::abs(d.dot(axis)) > half_length) continue;
     const Eigen::Vector2d q(d.dot(n), d.dot(fingers));
     if (q.squaredNorm() <= o.search_radius * o.search_radius) pts.push_back(q);
   }
@@ -329,6 +330,8 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   }
   check(o.half_length > 0.0 && o.search_radius > 0.0, "half_length and search_radius", "must be > 0");
   check(o.slab_search >= 0.0, "slab_search", "must be >= 0");
+  check(o.fallback_half_length >= 0.0 && o.fallback_half_length < o.half_length, "fallback_half_length",
+        "must be >= 0 and < half_length");
   check(o.min_radius > 0.0 && o.max_radius > o.min_radius, "min_radius / max_radius", "must be 0 < min < max");
   check(o.inlier_distance > 0.0 && o.max_shift > 0.0, "inlier_distance and max_shift", "must be > 0");
   check(o.min_inliers >= 3 && o.ransac_iterations >= 1, "min_inliers / ransac_iterations", "must be >= 3 / >= 1");
@@ -350,16 +353,23 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   // The slab at the prediction first, then the slabs beside it along the bar, nearest first: a
   // contact predicted a centimetre or two along a short grip puts its slab on the bend or the
   // arm that joins the grip to the body, where no section of the grip is seen.
-  std::vector<double> offsets = {0.0};
-  for (double d = o.half_length; d <= o.slab_search + 1e-9; d += o.half_length) {
-    offsets.push_back(d);
-    offsets.push_back(-d);
+  // Then the same with the narrower slabs: a grip shorter than the slab (a can's 2-3 cm rear
+  // grip between its arms) shows its arms in every slab of the first width.
+  std::vector<std::pair<double, double>> slabs;  // (offset, half width)
+  for (const double half : {o.half_length, o.fallback_half_length}) {
+    if (!(half > 0.0)) continue;  // no fallback
+    slabs.emplace_back(0.0, half);
+    for (double d = half; d <= o.slab_search + 1e-9; d += half) {
+      slabs.emplace_back(d, half);
+      slabs.emplace_back(-d, half);
+    }
   }
   Section section;
   double offset = 0.0;
-  for (const double d : offsets) {
-    const Section here = fitSection(observed_base, p + d * axis, n, axis, fingers, o);
-    if (d == 0.0) section = here;  // its reason stands when no slab has a bar
+  for (std::size_t k = 0; k < slabs.size(); ++k) {
+    const auto [d, half] = slabs[k];
+    const Section here = fitSection(observed_base, p + d * axis, n, axis, fingers, half, o);
+    if (k == 0) section = here;  // its reason stands when no slab has a bar
     if (here.status == BarRefinementStatus::kRefined) {
       section = here;
       offset = d;
@@ -372,7 +382,7 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   if (section.status != BarRefinementStatus::kRefined) {
     out.status = section.status;
     out.reason = section.reason;
-    if (offsets.size() > 1) out.reason += " (nor a bar within " + std::to_string(o.slab_search) + " m along it)";
+    if (slabs.size() > 1) out.reason += " (nor a bar within " + std::to_string(o.slab_search) + " m along it)";
     return out;
   }
   const Circle fitted = section.circle;

@@ -92,19 +92,21 @@ TEST(BarRefinement, ABarOutOfViewOrTooFarIsNotRefined) {
 constexpr double kGripHalf = 0.04;
 constexpr double kAlongTol = 0.004;  // m: each end is found to a slice (5 mm)
 
-Eigen::MatrixXd handleView(unsigned seed, int n = 600) {
+// grip_half, post_radius, post_points: a shorter grip, thinner or denser posts (a can's rear loop).
+Eigen::MatrixXd handleView(unsigned seed, int n = 600, double grip_half = kGripHalf, double post_radius = kBarRadius,
+                           int post_points = 200) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> along(-kGripHalf, kGripHalf), angle(-1.2, 1.2), out(0.0, 0.06), phi(-M_PI, M_PI);
+  std::uniform_real_distribution<double> along(-grip_half, grip_half), angle(-1.2, 1.2), out(0.0, 0.06), phi(-M_PI, M_PI);
   std::normal_distribution<double> noise(0.0, kNoise);
   std::vector<Eigen::Vector3d> pts;
   for (int i = 0; i < n; ++i) {
     const double a = M_PI + angle(rng);
     pts.emplace_back(kBarRadius + kBarRadius * std::cos(a) + noise(rng), along(rng), kBarRadius * std::sin(a) + noise(rng));
   }
-  for (const double end : {-kGripHalf, kGripHalf})
-    for (int i = 0; i < n / 3; ++i) {
+  for (const double end : {-grip_half, grip_half})
+    for (int i = 0; i < post_points; ++i) {
       const double f = phi(rng);
-      pts.emplace_back(kBarRadius + out(rng), end + kBarRadius * std::cos(f) + noise(rng), kBarRadius * std::sin(f) + noise(rng));
+      pts.emplace_back(kBarRadius + out(rng), end + post_radius * std::cos(f) + noise(rng), post_radius * std::sin(f) + noise(rng));
     }
   Eigen::MatrixXd m(static_cast<Eigen::Index>(pts.size()), 3);
   for (std::size_t i = 0; i < pts.size(); ++i) m.row(static_cast<Eigen::Index>(i)) = pts[i].transpose();
@@ -210,6 +212,29 @@ TEST(BarRefinement, APredictionOnTheHandlesPostFindsTheGripBesideIt) {
     BarRefinementOptions here_only;
     here_only.slab_search = 0.0;
     without += refineBarGrasp(view, predicted(error), kPalmContact, here_only).refined() ? 1 : 0;
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+  EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);
+}
+
+TEST(BarRefinement, AGripShorterThanTheSlabIsFoundInTheNarrowerSlabs) {
+  // A 4 cm grip between posts 7 mm thick, 2.6 cm clear between them: every slab 3 cm wide holds
+  // a post, the 2 cm one at the grip's middle does not. Without the narrower slabs the grip is
+  // not refined.
+  constexpr double kShortHalf = 0.02, kPostRadius = 0.007;
+  constexpr int kPostPoints = 1200;
+  int good = 0, without = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(500 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> across(-0.006, 0.006), along(-0.002, 0.002);
+    const Eigen::Vector3d error(across(rng), along(rng), across(rng));
+    const Eigen::MatrixXd view = handleView(static_cast<unsigned>(seed), 450, kShortHalf, kPostRadius, kPostPoints);
+    const BarRefinement r = refineBarGrasp(view, predicted(error), kPalmContact);
+    const Eigen::Vector3d contact = predicted(error) * kPalmContact + r.shift;
+    good += r.refined() && std::hypot(contact.x(), contact.z()) < kContactTol ? 1 : 0;
+    BarRefinementOptions wide_only;
+    wide_only.fallback_half_length = 0.0;
+    without += refineBarGrasp(view, predicted(error), kPalmContact, wide_only).refined() ? 1 : 0;
   }
   EXPECT_GE(good, kMinSuccessRate * kSeeds);
   EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);

@@ -30,6 +30,9 @@ struct BarRefinementOptions {
   // m each way along the bar: where the slab at the prediction shows no bar, slabs half_length
   // apart up to this far along it are tried, nearest first (0: the prediction's slab only).
   double slab_search = 0.03;
+  // m: where no slab of half_length shows a bar, slabs this half wide are tried the same way
+  // (0: none); a grip shorter than the wide slab shows its arms in every one of them.
+  double fallback_half_length = 0.01;
   double min_radius = 0.006;     // m: the fitted bar's radius range (the categories' bars are
   double max_radius = 0.021;     //    1-2 cm; a can body's 7-10 cm is not a bar)
   double inlier_distance = 0.003;  // m from the circle (the Kinect noise at 1 m is ~2 mm)
