@@ -195,6 +195,22 @@ TEST(BarRefinement, TurnsTheHandOntoTheBarsDirection) {
   EXPECT_TRUE(r.correction.linear().isIdentity(1e-12));
 }
 
+// A feature's ablation on one view: the default options' refinement, whether it put the palm
+// onto the true contact (across the bar), and whether the options without the feature refine.
+struct Ablation {
+  BarRefinement with;
+  bool onto_contact = false, without_refined = false;
+};
+Ablation refineWithAndWithout(const Eigen::MatrixXd& view, const Eigen::Vector3d& error,
+                              const BarRefinementOptions& without) {
+  Ablation a;
+  a.with = refineBarGrasp(view, predicted(error), kPalmContact);
+  const Eigen::Vector3d contact = predicted(error) * kPalmContact + a.with.shift;
+  a.onto_contact = a.with.refined() && std::hypot(contact.x(), contact.z()) < kContactTol;
+  a.without_refined = refineBarGrasp(view, predicted(error), kPalmContact, without).refined();
+  return a;
+}
+
 TEST(BarRefinement, APredictionOnTheHandlesPostFindsTheGripBesideIt) {
   // The contact predicted 5 mm past the grip's end, where the slab holds the post running to the
   // body: the grip's section is found in a slab along the bar, and the hand moved across onto it
@@ -205,13 +221,12 @@ TEST(BarRefinement, APredictionOnTheHandlesPostFindsTheGripBesideIt) {
     std::uniform_real_distribution<double> across(-0.006, 0.006);
     const Eigen::Vector3d error(across(rng), kGripHalf + 0.005, across(rng));
     const Eigen::MatrixXd view = handleView(static_cast<unsigned>(seed));
-    const BarRefinement r = refineBarGrasp(view, predicted(error), kPalmContact);
-    const Eigen::Vector3d contact = predicted(error) * kPalmContact + r.shift;
-    good += r.refined() && std::hypot(contact.x(), contact.z()) < kContactTol ? 1 : 0;
-    EXPECT_NEAR(r.shift.y(), 0.0, 1e-12);
     BarRefinementOptions here_only;
     here_only.slab_search = 0.0;
-    without += refineBarGrasp(view, predicted(error), kPalmContact, here_only).refined() ? 1 : 0;
+    const Ablation a = refineWithAndWithout(view, error, here_only);
+    good += a.onto_contact ? 1 : 0;
+    without += a.without_refined ? 1 : 0;
+    EXPECT_NEAR(a.with.shift.y(), 0.0, 1e-12);
   }
   EXPECT_GE(good, kMinSuccessRate * kSeeds);
   EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);
@@ -229,12 +244,11 @@ TEST(BarRefinement, AGripShorterThanTheSlabIsFoundInTheNarrowerSlabs) {
     std::uniform_real_distribution<double> across(-0.006, 0.006), along(-0.002, 0.002);
     const Eigen::Vector3d error(across(rng), along(rng), across(rng));
     const Eigen::MatrixXd view = handleView(static_cast<unsigned>(seed), 450, kShortHalf, kPostRadius, kPostPoints);
-    const BarRefinement r = refineBarGrasp(view, predicted(error), kPalmContact);
-    const Eigen::Vector3d contact = predicted(error) * kPalmContact + r.shift;
-    good += r.refined() && std::hypot(contact.x(), contact.z()) < kContactTol ? 1 : 0;
     BarRefinementOptions wide_only;
     wide_only.fallback_half_length = 0.0;
-    without += refineBarGrasp(view, predicted(error), kPalmContact, wide_only).refined() ? 1 : 0;
+    const Ablation a = refineWithAndWithout(view, error, wide_only);
+    good += a.onto_contact ? 1 : 0;
+    without += a.without_refined ? 1 : 0;
   }
   EXPECT_GE(good, kMinSuccessRate * kSeeds);
   EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);
