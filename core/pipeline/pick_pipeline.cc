@@ -53,13 +53,6 @@ Eigen::VectorXd armVelocityLimits(const kinematics::RobotModel& model) {
   return v;
 }
 
-// Moved by dz up and dx forward (the root frame: x forward, z up).
-Eigen::Isometry3d raised(Eigen::Isometry3d T, double dz, double dx = 0.0) {
-  T.translation().z() += dz;
-  T.translation().x() += dx;
-  return T;
-}
-
 // Self-collision, the table and (optionally) the reconstructed object.
 std::unique_ptr<planning::CheckerDistance> obstacles(const kinematics::RobotModel& model, const PickOptions& o,
                                                      const Eigen::Isometry3d& T_root_base,
@@ -83,6 +76,51 @@ std::unique_ptr<planning::CheckerDistance> obstacles(const kinematics::RobotMode
   return std::make_unique<planning::CheckerDistance>(collision::CollisionChecker(model, env, co));
 }
 
+// A hand's way, from s = 0 (where it is) to s = 1.
+using HandPath = std::function<Eigen::Isometry3d(double s)>;
+
+// A rigid motion of the world carrying both hands (so their relative pose, the closure, holds
+// throughout): by s * shift and turned by s * rotation (axis times angle) about `centre`.
+struct PairMotion {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
+
+  Eigen::Isometry3d at(double s) const {
+    Eigen::Isometry3d M = Eigen::Isometry3d::Identity();
+    const double angle = s * rotation.norm();
+    if (angle > 0.0) M.linear() = Eigen::AngleAxisd(angle, rotation.normalized()).toRotationMatrix();
+    M.translation() = centre + s * shift - M.linear() * centre;
+    return M;
+  }
+};
+
+// One way up for the lift (FreeIk::lift): besides the rise, a shift in the root frame (x forward,
+// y left) and a turn (axis times angle, root frame) about the hands' middle.
+struct LiftWay {
+  double dx = 0.0, dy = 0.0;  // m
+  Eigen::Vector3d rotation = Eigen::Vector3d::Zero();
+};
+
+// In the order tried: straight up; drawn back towards the body (a lift far out at the edge of
+// the reach, as the watering cans' top handle at x 0.95, often has no configuration straight
+// above), forward or sideways; turned about the vertical; tilted about x or y (drill_test_01's
+// right forearm and drill_test_00's left wrist reach their roll limits on every way up without
+// a turn: 6 of 27 drill_sim first attempts failed so, 1 of 36 with the turns).
+const std::vector<LiftWay>& liftWays() {
+  static const std::vector<LiftWay> ways = [] {
+    std::vector<LiftWay> w = {{0.0, 0.0},  {-0.05, 0.0},  {-0.10, 0.0},  {0.05, 0.0},
+                              {0.0, 0.05}, {0.0, -0.05}, {-0.05, 0.05}, {-0.05, -0.05}};
+    for (const double dx : {0.0, -0.05})
+      for (const double yaw : {0.2, -0.2}) w.push_back({dx, 0.0, Eigen::Vector3d(0.0, 0.0, yaw)});
+    for (const double yaw : {0.1, -0.1, 0.35, -0.35}) w.push_back({0.0, 0.0, Eigen::Vector3d(0.0, 0.0, yaw)});
+    for (const double tilt : {0.15, -0.15}) w.push_back({0.0, 0.0, Eigen::Vector3d(tilt, 0.0, 0.0)});
+    for (const double tilt : {0.15, -0.15}) w.push_back({0.0, 0.0, Eigen::Vector3d(0.0, tilt, 0.0)});
+    return w;
+  }();
+  return ways;
+}
+
 // IK whose solutions are free of collisions (self and table; the object is allowed at the
 // grasp). One arm after the other (the left first, the right with the left in place), each
 // from the given configuration first, then from seeded random ones: an arm's retries do not
@@ -101,16 +139,24 @@ class FreeIk {
     });
   }
 
-  // Both hands from their poses at seed_q straight to left/right (followArm): empty on success.
+  // Both hands carried from their poses at seed_q by the rigid motion `motion` (s = 0 to 1; the
+  // closure holds at every step), each followed as followArm does: empty on success.
   // path (optional): the configurations of the steps, both arms at the same step together (the
   // hands moved by the same fraction of their way), the last one out.q.
-  std::string follow(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
-                     const char* what, kinematics::IkResult& out, std::vector<Eigen::VectorXd>* path = nullptr) {
+  std::string follow(const PairMotion& motion, const Eigen::VectorXd& seed_q, const char* what, kinematics::IkResult& out,
+                     std::vector<Eigen::VectorXd>* path = nullptr) {
+    const auto poses = kinematics::linkPoses(model_, seed_q);
+    const auto carried = [&](const char* link) {
+      const Eigen::Isometry3d start = poses[static_cast<std::size_t>(model_.linkIndex(link))];
+      return HandPath([&motion, start](double s) { return motion.at(s) * start; });
+    };
     std::map<std::string, std::vector<Eigen::VectorXd>> steps;
-    const std::string failure = bothArms(left, right, seed_q, what, out,
-                                         [this, &steps, path](const char* link, const Eigen::Isometry3d& target,
-                                                              const Eigen::VectorXd& q, kinematics::IkResult& r) {
-                                           return followArm(link, target, q, r, path ? &steps[link] : nullptr);
+    const std::string failure = bothArms(motion.at(1.0) * poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kLeftHandLink))],
+                                         motion.at(1.0) * poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kRightHandLink))],
+                                         seed_q, what, out,
+                                         [&](const char* link, const Eigen::Isometry3d&, const Eigen::VectorXd& q,
+                                             kinematics::IkResult& r) {
+                                           return followPath(link, carried(link), q, r, path ? &steps[link] : nullptr);
                                          });
     if (!failure.empty() || !path) return failure;
     const auto& l = steps[kinematics::kLeftHandLink];
@@ -151,33 +197,32 @@ class FreeIk {
     return "";
   }
 
-  // Both hands raised by `height` from left/right, by the same translation (the closure holds):
-  // followed from seed_q (the lift then stays on the grasp's branches) straight up, else also
-  // drawn back towards the body (a lift far out at the edge of the reach, as the watering cans'
-  // top handle at x 0.95, often has no configuration straight above), forward or sideways, else
-  // 85 % as high (a drill's arms reach a shoulder or elbow limit on the way: 5 of 9 drill_sim
-  // cells had no straight lift; their plans from configurations on other branches failed the
-  // closure); else solved from the seeds at full height.
+  // Both hands raised by `height` from their poses at seed_q, carried together (the closure
+  // holds), followed from seed_q so that the lift stays on the grasp's branches. The ways up
+  // (liftWays) in order, each at full height, then at 85 % (a drill's arms reach a shoulder or
+  // elbow limit on the way); else solved from the seeds at full height (a plan from a
+  // configuration on another branch rarely keeps the closure).
   // path: the followed steps (follow's), empty when the lift was solved from the seeds.
-  std::string lift(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, double height,
-                   const Eigen::VectorXd& seed_q, kinematics::IkResult& out, std::vector<Eigen::VectorXd>* path = nullptr) {
-    static const std::array<Eigen::Vector2d, 8> kShifts = {  // m, root x (forward) and y (left)
-        Eigen::Vector2d(0.0, 0.0),  Eigen::Vector2d(-0.05, 0.0),  Eigen::Vector2d(-0.10, 0.0), Eigen::Vector2d(0.05, 0.0),
-        Eigen::Vector2d(0.0, 0.05), Eigen::Vector2d(0.0, -0.05), Eigen::Vector2d(-0.05, 0.05), Eigen::Vector2d(-0.05, -0.05)};
-    const auto moved = [&](const Eigen::Isometry3d& T, double dz, const Eigen::Vector2d& d) {
-      Eigen::Isometry3d M = raised(T, dz, d.x());
-      M.translation().y() += d.y();
-      return M;
+  std::string lift(double height, const Eigen::VectorXd& seed_q, kinematics::IkResult& out,
+                   std::vector<Eigen::VectorXd>* path = nullptr) {
+    const auto poses = kinematics::linkPoses(model_, seed_q);
+    const Eigen::Isometry3d& left = poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kLeftHandLink))];
+    const Eigen::Isometry3d& right = poses[static_cast<std::size_t>(model_.linkIndex(kinematics::kRightHandLink))];
+    const auto motion = [&](double dz, const LiftWay& w) {
+      PairMotion m;
+      m.centre = 0.5 * (left.translation() + right.translation());
+      m.shift = Eigen::Vector3d(w.dx, w.dy, dz);
+      m.rotation = w.rotation;
+      return m;
     };
     for (const double fraction : {1.0, 0.85})
-      for (const auto& d : kShifts)
-        if (follow(moved(left, fraction * height, d), moved(right, fraction * height, d), seed_q, "lift", out, path).empty())
-          return "";
+      for (const LiftWay& w : liftWays())
+        if (follow(motion(fraction * height, w), seed_q, "lift", out, path).empty()) return "";
     if (path) path->clear();
     std::string first;
     for (std::size_t k = 0; k < 3; ++k) {  // straight up and drawn back
-      const std::string failure =
-          (*this)(moved(left, height, kShifts[k]), moved(right, height, kShifts[k]), seed_q, "lift", out);
+      const PairMotion m = motion(height, liftWays()[k]);
+      const std::string failure = (*this)(m.at(1.0) * left, m.at(1.0) * right, seed_q, "lift", out);
       if (failure.empty()) return "";
       if (first.empty()) first = failure;
     }
@@ -225,17 +270,30 @@ class FreeIk {
   }
 
   // One hand from its pose at seed_q to `target` along the straight line (positions linear,
-  // orientations slerped) in steps of at most PickOptions::follow_step, each step's IK from the
-  // previous one without restarts, so that the arm stays on its branch; the end must be free of
-  // collisions. Empty on success.
+  // orientations slerped), as followPath. Empty on success.
   std::string followArm(const char* link, const Eigen::Isometry3d& target, const Eigen::VectorXd& seed_q,
                         kinematics::IkResult& out, std::vector<Eigen::VectorXd>* steps_out = nullptr) {
-    if (steps_out) steps_out->clear();
-    const std::vector<std::string> joints = kinematics::defaultArmJoints(model_, link);
     const Eigen::Isometry3d start = kinematics::linkPoses(model_, seed_q)[static_cast<std::size_t>(model_.linkIndex(link))];
     const Eigen::Quaterniond q0(start.linear()), q1(target.linear());
+    return followPath(link, [&](double s) {
+      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+      T.linear() = q0.slerp(s, q1).toRotationMatrix();
+      T.translation() = (1.0 - s) * start.translation() + s * target.translation();
+      return T;
+    }, seed_q, out, steps_out);
+  }
+
+  // One hand from its pose at seed_q along `way` (way(0) is that pose) in steps of at most
+  // PickOptions::follow_step between way(0) and way(1), each step's IK from the previous one
+  // without restarts, so that the arm stays on its branch; the end must be free of collisions.
+  // Empty on success.
+  std::string followPath(const char* link, const HandPath& way, const Eigen::VectorXd& seed_q, kinematics::IkResult& out,
+                         std::vector<Eigen::VectorXd>* steps_out = nullptr) {
+    if (steps_out) steps_out->clear();
+    const std::vector<std::string> joints = kinematics::defaultArmJoints(model_, link);
+    const Eigen::Isometry3d start = way(0.0), target = way(1.0);
     const double distance = (target.translation() - start.translation()).norm();
-    const double angle = q0.angularDistance(q1);
+    const double angle = Eigen::Quaterniond(start.linear()).angularDistance(Eigen::Quaterniond(target.linear()));
     const int steps = std::max(1, static_cast<int>(std::ceil(std::max(distance / o_.follow_step[0], angle / o_.follow_step[1]))));
     // The steps between only keep the arm on its branch: 5x the final tolerances.
     constexpr double kBetweenSlack = 5.0;
@@ -246,11 +304,7 @@ class FreeIk {
     Eigen::VectorXd q = seed_q;
     for (int i = 1; i <= steps; ++i) {
       const kinematics::IkOptions& ik = i == steps ? last : between;
-      const double s = static_cast<double>(i) / steps;
-      Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-      T.linear() = q0.slerp(s, q1).toRotationMatrix();
-      T.translation() = (1.0 - s) * start.translation() + s * target.translation();
-      out = kinematics::solveArm(model_, link, joints, T, q, ik);
+      out = kinematics::solveArm(model_, link, joints, way(static_cast<double>(i) / steps), q, ik);
       if (!out.ok()) {
         std::string limits;
         for (const auto& name : joints) {
@@ -439,13 +493,10 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
   // From where the hands are now (they stopped on the object, not at the planned grasp): both
   // raised by lift_height (FreeIk::lift), so the closure holds exactly between start and goal.
   const Eigen::VectorXd q_held = fullConfiguration(model, robot.jointState());
-  const auto held_poses = kinematics::linkPoses(model, q_held);
   kinematics::IkResult lift_held;
   std::vector<Eigen::VectorXd> lift_path;
   const std::string lift_failure =
-      solveFree.lift(held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kLeftHandLink))],
-                     held_poses[static_cast<std::size_t>(model.linkIndex(kinematics::kRightHandLink))], o.lift_height,
-                     q_held, lift_held, &lift_path);
+      solveFree.lift(o.lift_height, q_held, lift_held, &lift_path);
   if (!trial.record(Stage::kLift, t, lift_failure.empty(), "ik: " + lift_failure)) return;
   r.stages.pop_back();
   r.q_lift = armsOf(model, lift_held.q);
@@ -651,7 +702,7 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
                                    T_root_base * turned.right_pregrasp, T_root_base * turned.right_grasp};
     kinematics::IkResult pre, grasp, lift;
     std::string failure = solveFree.approach(g, q_now, pre, grasp);
-    if (failure.empty()) failure = solveFree.lift(g.left_grasp, g.right_grasp, o.lift_height, grasp.q, lift);
+    if (failure.empty()) failure = solveFree.lift(o.lift_height, grasp.q, lift);
     if (failure.empty()) {
       out.failure.clear();
       out.q_pregrasp = armsOf(model, pre.q);

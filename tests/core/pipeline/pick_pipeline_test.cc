@@ -24,6 +24,10 @@ constexpr int kSeeds = 6;
 constexpr double kApproachOffLine = 0.02;    // m: the palm's distance from the approach's line
 constexpr std::array<double, 2> kTransferError = {0.04, 0.3};  // m, rad: largest per component
 constexpr int kPerturbations = 3;
+constexpr double kSteepestLiftTurn = 0.35;  // rad: the largest turn among the lift's ways up
+constexpr double kHandSpan = 0.4;           // m: at most between the palms; a turn's error moves the other palm by this lever
+// m: the palms' relative position after the lift, each palm reached to the IK's tolerances.
+constexpr double kClosureKept = 2 * kReachedPosition + kHandSpan * kReachedRotation;
 constexpr unsigned kPerturbationSeed = 11;
 
 Eigen::Isometry3d somePose() {
@@ -159,7 +163,7 @@ TEST_F(DrillReachTest, TurningAboutTheBarsFindsConfigurationsTheGivenPosesLack) 
 // drill_sim trials turned a joint by 3.5-4.3 rad on the way and the hand swung into the table.
 // The lift above the grasp keeps the closure: both palms translated alike.
 TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLineAndTheLiftTheClosure) {
-  int solved = 0, cases = 0;
+  int solved = 0, cases = 0, turned = 0;
   std::mt19937 rng(kPerturbationSeed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const auto perturbed = [&](const Eigen::Isometry3d& T, const Eigen::Vector3d& dp, const Eigen::Vector3d& dr) {
@@ -185,12 +189,18 @@ TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLineAndTheLiftTheClosure) {
       if (!c.failure.empty()) continue;
       ++solved;
       const auto start = palms(c.q_pregrasp), end = palms(c.q_grasp), lifted = palms(c.q_lift);
-      // The lift: both palms moved by one translation, at least 85 % of lift_height up, turned not at all.
-      const Eigen::Vector3d up = lifted[0].translation() - end[0].translation();
-      EXPECT_LT((lifted[1].translation() - end[1].translation() - up).norm(), 2 * kReachedPosition) << instance << " yaw " << yaw;
-      EXPECT_GE(up.z(), 0.85 * options_.lift_height - 2 * kReachedPosition) << instance << " yaw " << yaw;
-      for (std::size_t hand = 0; hand < 2; ++hand)
-        EXPECT_LT(Eigen::AngleAxisd(lifted[hand].linear().transpose() * end[hand].linear()).angle(), 2 * kReachedRotation);
+      // The lift: both palms carried by one rigid motion (the closure: their relative pose is
+      // kept), at least 85 % of lift_height up, turned by at most the steepest way up.
+      const Eigen::Isometry3d before = end[0].inverse() * end[1], after = lifted[0].inverse() * lifted[1];
+      EXPECT_LT((after.translation() - before.translation()).norm(), kClosureKept) << instance << " yaw " << yaw;
+      EXPECT_LT(Eigen::AngleAxisd(after.linear().transpose() * before.linear()).angle(), 2 * kReachedRotation)
+          << instance << " yaw " << yaw;
+      const Eigen::Vector3d middle_up = 0.5 * (lifted[0].translation() + lifted[1].translation() - end[0].translation() -
+                                               end[1].translation());
+      EXPECT_GE(middle_up.z(), 0.85 * options_.lift_height - 2 * kReachedPosition) << instance << " yaw " << yaw;
+      const double turn = Eigen::AngleAxisd(lifted[0].linear() * end[0].linear().transpose()).angle();
+      EXPECT_LT(turn, kSteepestLiftTurn + 2 * kReachedRotation) << instance << " yaw " << yaw;
+      if (turn > 10 * kReachedRotation) ++turned;
       for (const double s : {0.25, 0.5, 0.75}) {
         const auto mid = palms((1.0 - s) * c.q_pregrasp + s * c.q_grasp);
         for (std::size_t hand = 0; hand < 2; ++hand) {
@@ -203,6 +213,8 @@ TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLineAndTheLiftTheClosure) {
       }
     }
   EXPECT_GE(solved, cases * 2 / 3);  // up to 4 cm / 0.3 rad off, some cells have no configuration
+  // The turned ways up are among those checked (2 of 19 lifts here; none before they existed).
+  EXPECT_GE(turned, 1);
 }
 
 }  // namespace
