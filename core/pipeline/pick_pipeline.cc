@@ -13,6 +13,7 @@
 
 #include "dualpick/core/collision/collision_checker.h"
 #include "dualpick/core/kinematics/forward_kinematics.h"
+#include "dualpick/core/objects/categories.h"
 #include "dualpick/core/planning/checker_distance.h"
 
 namespace dualpick::pipeline {
@@ -613,7 +614,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const robot::JointState state = robot.jointState();
   const Eigen::VectorXd q_now = fullConfiguration(model, state);
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
-  r.registration = shape::registerView(shape_model, d.points_base, T_initial, o.registration);
+  r.registration = shape::registerView(shape_model, d.points_base, T_initial, forCategory(o.registration, request.category));
   const double grasp_registration_s = since(t);
   if (!trial.record(Stage::kGrasp, t, r.registration.ok(), r.registration.reason)) return r;
   const GraspTargets targets =
@@ -718,6 +719,13 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
 }
 
 const std::vector<std::string>& plannedJoints() { return armJoints(); }
+
+shape::RegistrationOptions forCategory(shape::RegistrationOptions options, const std::string& category) {
+  const auto& wide = objects::category(category).bar_wide_search;
+  options.bars.wide_search_radius = wide[0];
+  options.bars.wide_max_shift = wide[1];
+  return options;
+}
 
 void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& model, const PickOptions& o,
                   PickResult& r, const std::function<void(Stage)>& on_stage) {

@@ -334,6 +334,8 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
         "must be >= 0 and < half_length");
   check(o.min_radius > 0.0 && o.max_radius > o.min_radius, "min_radius / max_radius", "must be 0 < min < max");
   check(o.inlier_distance > 0.0 && o.max_shift > 0.0, "inlier_distance and max_shift", "must be > 0");
+  check(o.wide_search_radius == 0.0 || (o.wide_search_radius > o.search_radius && o.wide_max_shift > o.max_shift),
+        "wide_search_radius / wide_max_shift", "must be 0 (no wider search) or above search_radius / max_shift");
   check(o.min_inliers >= 3 && o.ransac_iterations >= 1, "min_inliers / ransac_iterations", "must be >= 3 / >= 1");
   check(o.clearance >= 0.0 && o.max_clutter >= 0.0 && o.clutter_penalty >= 0.0, "clearance, max_clutter and clutter_penalty",
         "must be >= 0");
@@ -364,16 +366,27 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
       slabs.emplace_back(-d, half);
     }
   }
+  // Then all again, farther out.
+  BarRefinementOptions wider = o;
+  wider.search_radius = o.wide_search_radius;
+  wider.max_shift = o.wide_max_shift;
+  const BarRefinementOptions& wide = wider;
+  const bool widen = o.wide_search_radius > 0.0;
   Section section;
   double offset = 0.0;
-  for (std::size_t k = 0; k < slabs.size(); ++k) {
-    const auto [d, half] = slabs[k];
-    const Section here = fitSection(observed_base, p + d * axis, n, axis, fingers, half, o);
-    if (k == 0) section = here;  // its reason stands when no slab has a bar
-    if (here.status == BarRefinementStatus::kRefined) {
-      section = here;
-      offset = d;
-      break;
+  bool found = false;
+  for (const BarRefinementOptions* pass : {&o, &wide}) {
+    if (found || (pass == &wide && !widen)) break;
+    for (std::size_t k = 0; k < slabs.size(); ++k) {
+      const auto [d, half] = slabs[k];
+      const Section here = fitSection(observed_base, p + d * axis, n, axis, fingers, half, *pass);
+      if (k == 0 && pass == &o) section = here;  // its reason stands when no slab has a bar
+      if (here.status == BarRefinementStatus::kRefined) {
+        section = here;
+        offset = d;
+        found = true;
+        break;
+      }
     }
   }
   out.points = section.points;
@@ -383,6 +396,7 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
     out.status = section.status;
     out.reason = section.reason;
     if (slabs.size() > 1) out.reason += " (nor a bar within " + std::to_string(o.slab_search) + " m along it)";
+    if (widen) out.reason += " (nor within " + std::to_string(o.wide_max_shift) + " m of it)";
     return out;
   }
   const Circle fitted = section.circle;

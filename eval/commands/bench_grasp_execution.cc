@@ -63,7 +63,7 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
     Eigen::Isometry3d prior = w.T_base_object;
     prior.linear() = Eigen::AngleAxisd(std::uniform_real_distribution<double>(-s.yaw_noise, s.yaw_noise)(rng),
                                        Eigen::Vector3d::UnitZ()).toRotationMatrix() * prior.linear();
-    const shape::RegistrationResult reg = shape::registerView(*space, d.points_base, prior, w.pick.registration);
+    const shape::RegistrationResult reg = shape::registerView(*space, d.points_base, prior, pipeline::forCategory(w.pick.registration, s.category));
     if (!reg.ok()) return finish("grasp", reg.reason);
     spdlog::debug("{}: registered as grasp variant '{}', latent [{}]", o.name, reg.grasp_variant,
                   fmt::join(reg.latent.data(), reg.latent.data() + reg.latent.size(), ", "));

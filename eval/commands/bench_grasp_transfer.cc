@@ -21,6 +21,7 @@
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/shape/gaussian_kernel.h"
+#include "dualpick/core/pipeline/pick_pipeline.h"
 #include "dualpick/core/shape/registration.h"
 #include "dualpick/core/shape/shape_space.h"
 #include "dualpick/sim/partial_cloud.h"
@@ -394,6 +395,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--real-views", a->real_views, "Views per real mesh, yaws cycled (0: none)")->check(CLI::NonNegativeNumber);
   return [a]() {
     const auto& category = objects::category(a->category);
+    a->registration = pipeline::forCategory(a->registration, a->category);
     objects::GenerateOptions gen;
     gen.train_count = a->train_count > 0 ? a->train_count : category.shape_space_instances;
     const auto train = objects::generateSplit(category, gen, objects::Split::kTrain);

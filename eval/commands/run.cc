@@ -226,6 +226,8 @@ nlohmann::json barRefinementJson(const shape::RegistrationResult& reg) {
                      {"reason", b->reason},
                      {"extent", shape::toString(b->extent)},
                      {"shift_m", b->shift.norm()},
+                     {"radius_m", b->radius},
+                     {"inliers", b->inliers},
                      {"along_shift_m", b->along_shift},
                      {"tilt_rad", b->tilt}});
   return hands;

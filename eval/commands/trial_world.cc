@@ -9,12 +9,12 @@
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/pick_check.h"
+#include "dualpick/sim/sim_options.h"
 
 namespace dualpick::eval {
 
 std::string shapeSpacePath(const Scenario& s) {
-  return s.shape_space.empty() ? std::string(DUALPICK_SOURCE_DIR) + "/models/shape_spaces/" + s.category + ".json"
-                               : s.shape_space;
+  return s.shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + s.category + ".json" : s.shape_space;
 }
 
 std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const std::string& path) {

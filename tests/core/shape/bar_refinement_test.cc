@@ -195,16 +195,17 @@ TEST(BarRefinement, TurnsTheHandOntoTheBarsDirection) {
   EXPECT_TRUE(r.correction.linear().isIdentity(1e-12));
 }
 
-// A feature's ablation on one view: the default options' refinement, whether it put the palm
-// onto the true contact (across the bar), and whether the options without the feature refine.
+// A feature's ablation on one view: the refinement with `with` (the default options unless
+// given), whether it put the palm onto the true contact (across the bar), and whether the
+// options without the feature refine.
 struct Ablation {
   BarRefinement with;
   bool onto_contact = false, without_refined = false;
 };
 Ablation refineWithAndWithout(const Eigen::MatrixXd& view, const Eigen::Vector3d& error,
-                              const BarRefinementOptions& without) {
+                              const BarRefinementOptions& without, const BarRefinementOptions& with = {}) {
   Ablation a;
-  a.with = refineBarGrasp(view, predicted(error), kPalmContact);
+  a.with = refineBarGrasp(view, predicted(error), kPalmContact, with);
   const Eigen::Vector3d contact = predicted(error) * kPalmContact + a.with.shift;
   a.onto_contact = a.with.refined() && std::hypot(contact.x(), contact.z()) < kContactTol;
   a.without_refined = refineBarGrasp(view, predicted(error), kPalmContact, without).refined();
@@ -254,6 +255,27 @@ TEST(BarRefinement, AGripShorterThanTheSlabIsFoundInTheNarrowerSlabs) {
   EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);
 }
 
+TEST(BarRefinement, ABarFarFromThePredictionIsFoundByTheWiderSearch) {
+  // The bar 5.5 cm off along the fingers (a can's top handle as watering_can_test_03's shape
+  // space predicts it at some yaws), nothing else near: found with the watering cans' wider
+  // search, not without it.
+  constexpr double kFarOff = 0.055;
+  BarRefinementOptions wider;
+  wider.wide_search_radius = 0.08;
+  wider.wide_max_shift = 0.065;
+  int good = 0, without = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(600 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> across(-0.006, 0.006);
+    const Eigen::Vector3d error(across(rng), across(rng), kFarOff + across(rng));
+    const Ablation a = refineWithAndWithout(barView(static_cast<unsigned>(seed), 2.4, 300, false), error, {}, wider);
+    good += a.onto_contact ? 1 : 0;
+    without += a.without_refined ? 1 : 0;
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+  EXPECT_LE(without, (1.0 - kMinSuccessRate) * kSeeds);
+}
+
 TEST(BarRefinement, DisabledChangesNothing) {
   BarRefinementOptions o;
   o.enabled = false;
@@ -263,13 +285,18 @@ TEST(BarRefinement, DisabledChangesNothing) {
 }
 
 TEST(BarRefinement, BadOptionsNameTheField) {
-  BarRefinementOptions o;
-  o.max_radius = o.min_radius;
-  try {
-    refineBarGrasp(barView(1), predicted(Eigen::Vector3d::Zero()), kPalmContact, o);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("max_radius"), std::string::npos) << e.what();
+  BarRefinementOptions radii;
+  radii.max_radius = radii.min_radius;
+  BarRefinementOptions narrower;  // a "wider" search inside the usual one
+  narrower.wide_search_radius = 0.5 * narrower.search_radius;
+  narrower.wide_max_shift = 2.0 * narrower.max_shift;
+  for (const auto& [o, field] : {std::make_pair(radii, "max_radius"), std::make_pair(narrower, "wide_search_radius")}) {
+    try {
+      refineBarGrasp(barView(1), predicted(Eigen::Vector3d::Zero()), kPalmContact, o);
+      ADD_FAILURE() << "no error for " << field;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
   }
 }
 

@@ -40,6 +40,11 @@ struct BarRefinementOptions {
   double min_arc = 1.2;          // rad: the inliers must cover this much of the circle
   int ransac_iterations = 300;
   double max_shift = 0.03;       // m: a circle farther from the prediction is another part
+  // m: where no slab shows a bar within search_radius and max_shift, the slabs are searched again
+  // this far out (0: not). A category sets them (objects::Category::bar_wide_search): what lies
+  // that far from a bar differs.
+  double wide_search_radius = 0.0;
+  double wide_max_shift = 0.0;
   // A bar has room around it for the fingers: at most this fraction of the inliers may lie
   // within `clearance` outside the circle (a patch of a body fitted by a small circle has its
   // surface going on there).
