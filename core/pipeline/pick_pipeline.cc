@@ -618,7 +618,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const double grasp_registration_s = since(t);
   if (!trial.record(Stage::kGrasp, t, r.registration.ok(), r.registration.reason)) return r;
   const GraspTargets targets =
-      request.oracle_grasps ? *request.oracle_grasps : graspTargets(r.registration, o.nominal_bar_radius);
+      pressed(request.oracle_grasps ? *request.oracle_grasps : graspTargets(r.registration, o.nominal_bar_radius), o.press);
 
   // IK: both pre-grasps near the current configuration, the grasps from there, the lift above.
   t = trial.start(Stage::kIk);
@@ -665,6 +665,16 @@ GraspTargets graspTargets(const shape::RegistrationResult& reg, double nominal_b
     const shape::BarRefinement& bar = hand == 0 ? reg.left_bar : reg.right_bar;
     const double radius = bar.refined() ? bar.radius : nominal_bar_radius;
     t.bar_axis_point[hand] = reg.palm_contact[hand] + radius * Eigen::Vector3d::UnitX();
+  }
+  return t;
+}
+
+GraspTargets pressed(GraspTargets t, const std::array<double, 2>& press) {
+  for (std::size_t hand = 0; hand < 2; ++hand) {
+    const int along = hand == 0 ? 2 : 0;
+    Eigen::Isometry3d& grasp = hand == 0 ? t.poses.left_grasp : t.poses.right_grasp;
+    grasp.translation() += press[hand] * grasp.linear().col(along);
+    t.bar_axis_point[hand][along] -= press[hand];
   }
   return t;
 }
@@ -721,9 +731,7 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
 const std::vector<std::string>& plannedJoints() { return armJoints(); }
 
 shape::RegistrationOptions forCategory(shape::RegistrationOptions options, const std::string& category) {
-  const auto& wide = objects::category(category).bar_wide_search;
-  options.bars.wide_search_radius = wide[0];
-  options.bars.wide_max_shift = wide[1];
+  options.wide_bar_search = objects::category(category).bar_wide_search;
   return options;
 }
 

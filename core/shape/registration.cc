@@ -255,12 +255,18 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   const AnchoredGrasp anchored = model.canonicalGrasp(best.x, variant);  // its anchor_in_hand: the palm contacts
   const auto& fraction = model.grasp_regressions[static_cast<std::size_t>(variant)].bar_fraction;
   result.palm_contact = {anchored.anchor_in_hand[1], anchored.anchor_in_hand[3]};
-  for (auto [bar, pre, grasp, contact, along] :
+  for (auto [bar, pre, grasp, contact, along, hand] :
        {std::make_tuple(&result.left_bar, &result.grasp_base.left_pregrasp, &result.grasp_base.left_grasp,
-                        anchored.anchor_in_hand[1], fraction[0]),
+                        anchored.anchor_in_hand[1], fraction[0], 0),
         std::make_tuple(&result.right_bar, &result.grasp_base.right_pregrasp, &result.grasp_base.right_grasp,
-                        anchored.anchor_in_hand[3], fraction[1])}) {
-    *bar = refineBarGrasp(observed_base, *grasp, contact, options.bars, along);
+                        anchored.anchor_in_hand[3], fraction[1], 1)}) {
+    BarRefinementOptions bars = options.bars;
+    const auto& wide = options.wide_bar_search[static_cast<std::size_t>(hand)];
+    if (wide[0] > 0.0) {
+      bars.wide_search_radius = wide[0];
+      bars.wide_max_shift = wide[1];
+    }
+    *bar = refineBarGrasp(observed_base, *grasp, contact, bars, along);
     *pre = bar->correction * *pre;
     *grasp = bar->correction * *grasp;
   }

@@ -80,7 +80,8 @@ CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kine
                 grasps.left_grasp.linear()(2, 2), grasps.right_grasp.translation().x(), grasps.right_grasp.translation().y(),
                 grasps.right_grasp.translation().z(), grasps.right_grasp.linear()(0, 2), grasps.right_grasp.linear()(1, 2),
                 grasps.right_grasp.linear()(2, 2));
-  const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, robot.robotPositions(), w.pick);
+  const pipeline::GraspConfigurations ik =
+      pipeline::solveGraspIk(model, pipeline::pressed(targets, w.pick.press), robot.robotPositions(), w.pick);
   if (!ik.failure.empty()) return finish("ik", ik.failure);
   // --from-grasp (diagnostics): the hands are placed at the grasps, into whatever is there.
   const Eigen::VectorXd& start = from_grasp ? ik.q_grasp : ik.q_pregrasp;

@@ -128,7 +128,7 @@ Scenario loadScenario(const std::string& path) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
                             "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
-                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius"});
+                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -145,6 +145,15 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "ik_collision_retries", "pick", o.ik_collision_retries);
     r.get(p, "bar_rolls", "pick", o.bar_rolls);
     r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
+    if (p["press"]) {
+      std::vector<double> press;
+      r.get(p, "press", "pick", press);
+      if (press.size() != 2) r.fail("pick.press", "must list two lengths (left, right hand), has " + std::to_string(press.size()));
+      for (std::size_t hand = 0; hand < std::min<std::size_t>(press.size(), 2); ++hand) {
+        if (!(press[hand] >= 0.0 && press[hand] <= 0.03)) r.fail("pick.press", "lengths must be within [0, 0.03] m");
+        o.press[hand] = press[hand];
+      }
+    }
     try {
       (void)pipeline::detector(o.detector);
       (void)planning::planner(o.planner);

@@ -55,6 +55,24 @@ TEST(TurnedAboutBar, KeepsTheBarAxisAndTurnsAboutIt) {
   EXPECT_LT((turnedAboutBar(pregrasp, grasp, axis_point, 0.0).matrix() - pregrasp.matrix()).norm(), kPoseTolerance);
 }
 
+TEST(GraspTargets, PressedMovesEachGraspAlongItsApproachAndKeepsTheBarAxis) {
+  GraspTargets t;
+  const Eigen::Isometry3d grasp = somePose();
+  t.poses = {grasp, grasp, grasp, grasp};
+  t.bar_axis_point = {Eigen::Vector3d(-0.005, 0.0, 0.035), Eigen::Vector3d(0.03, 0.0, 0.125)};
+  const std::array<double, 2> press = {0.004, 0.01};
+  const GraspTargets p = pressed(t, press);
+  // The HERI (left) on along its fingers (z), the SVH (right) along its palm normal (x).
+  EXPECT_LT((p.poses.left_grasp.translation() - grasp.translation() - press[0] * grasp.linear().col(2)).norm(), kPoseTolerance);
+  EXPECT_LT((p.poses.right_grasp.translation() - grasp.translation() - press[1] * grasp.linear().col(0)).norm(), kPoseTolerance);
+  EXPECT_LT((p.poses.left_grasp.linear() - grasp.linear()).norm(), kPoseTolerance);
+  // The pre-grasps stay; the bars' axes stay where they were in the world.
+  EXPECT_LT((p.poses.left_pregrasp.matrix() - grasp.matrix()).norm(), kPoseTolerance);
+  EXPECT_LT((p.poses.right_pregrasp.matrix() - grasp.matrix()).norm(), kPoseTolerance);
+  EXPECT_LT((p.poses.left_grasp * p.bar_axis_point[0] - grasp * t.bar_axis_point[0]).norm(), kPoseTolerance);
+  EXPECT_LT((p.poses.right_grasp * p.bar_axis_point[1] - grasp * t.bar_axis_point[1]).norm(), kPoseTolerance);
+}
+
 TEST(GraspTargets, BarAxesLieBehindThePalmContactsByTheFittedOrNominalRadius) {
   shape::RegistrationResult reg;
   reg.status = shape::RegistrationStatus::kConverged;

@@ -34,14 +34,16 @@ struct Category {
   // views, against 79 %); watering cans "symmetric_chamfer", 42 % against 25 % with coverage
   // (models/shape_spaces/README.md).
   const char* shape_space_canonical = "symmetric_chamfer";
-  // m: the bar refinement's wider search (shape::BarRefinementOptions::wide_search_radius and
-  // wide_max_shift) where the usual one finds no bar near the shape space's prediction; {0, 0}:
-  // none. Watering cans {0.08, 0.065}: their handles have free space about them, and
-  // watering_can_test_03's top handle is predicted 5-6 cm off at some yaws (watering_can_sim's
-  // one failed first attempt). Drills none: their grip is hidden under the body in most views,
-  // and 5-6 cm from it the wider search took the battery's or the body's rounded edges for it
-  // (drill_sim first attempts 35/36 without it, 13/36 with it).
-  std::array<double, 2> bar_wide_search = {0.0, 0.0};
+  // m, per hand (left, right): the bar refinement's wider search (shape::BarRefinementOptions::
+  // wide_search_radius and wide_max_shift) where the usual one finds no bar near the shape
+  // space's prediction; {0, 0}: none. Watering cans' left hand (the top handle) {0.08, 0.065}: it
+  // has free space about it, and watering_can_test_03's is predicted 5-6 cm off at some yaws
+  // (watering_can_sim's one failed first attempt). Their rear handles none: beside the body the
+  // wider search moved watering_can_test_05's SVH grasp 4.2 cm onto the wrong place. Drills none:
+  // their grip is hidden under the body in most views, and 5-6 cm from it the wider search took
+  // the battery's or the body's rounded edges for it (drill_sim first attempts 35/36 without it,
+  // 13/36 with it).
+  std::array<std::array<double, 2>, 2> bar_wide_search = {{{0.0, 0.0}, {0.0, 0.0}}};
 };
 
 const std::vector<Category>& categories();

@@ -68,6 +68,12 @@ struct PickOptions {
   // m: the radius assumed for a bar the registration did not fit (its axis lies this far behind
   // the palm contact along the palm normal; the categories' bars are 1-2 cm).
   double nominal_bar_radius = 0.015;
+  // m per hand (left, right): the approach goes on this far past the transferred grasp along the
+  // hand's approach (the HERI's fingers, the SVH's palm normal; the bar's axis point moves back
+  // with it). Why: an SVH grasp whose bar is not refined stops 9-14 mm short of a can's rear
+  // handle along the palm normal in the views where it closes on nothing (ci_cans, three seeds);
+  // pushing on a bar held right moves the object along the other hand's bar.
+  std::array<double, 2> press = {0.0, 0.01};
   std::string planner = "stomp_new";   // registry name (planners.h)
   planning::PlanningOptions planning;
   planning::PlannerConfig planner_config;
@@ -94,6 +100,10 @@ struct GraspTargets {
 // The targets of a registration: its control poses; the bar axes behind its palm contacts by the
 // fitted radius where the bar was refined, else by nominal_bar_radius.
 GraspTargets graspTargets(const shape::RegistrationResult& registration, double nominal_bar_radius);
+// The grasps moved on by press[hand] (left, right) along each hand's approach (the HERI's
+// fingers, the SVH's palm normal: objects::barGrasp), their bar axis points back by as much
+// (PickOptions::press).
+GraspTargets pressed(GraspTargets targets, const std::array<double, 2>& press);
 
 // What the loop is told about the trial beyond the frame.
 struct PickRequest {

@@ -54,6 +54,9 @@ struct RegistrationOptions {
   // view shows there, and along it to the model's bar_fraction where the view shows both of the
   // bar's ends (bar_refinement.h; every observed point, not the subsample).
   BarRefinementOptions bars;
+  // Per hand (left, right): bars.wide_search_radius and wide_max_shift for that hand's bar (a
+  // category's, objects::Category::bar_wide_search; {0, 0}: bars' own).
+  std::array<std::array<double, 2>, 2> wide_bar_search = {{{0.0, 0.0}, {0.0, 0.0}}};
 };
 
 enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
