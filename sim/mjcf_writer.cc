@@ -69,7 +69,8 @@ class Writer {
          << "  <compiler angle=\"radian\" inertiafromgeom=\"auto\" boundmass=\"0\" boundinertia=\"0\"/>\n"
          << "  <option timestep=\"" << num(o_.physics.timestep) << "\" integrator=\"" << integrator()
          << "\" gravity=\"0 0 " << num(o_.physics.gravity_z) << "\" impratio=\"" << num(o_.physics.impratio)
-         << "\" cone=\"" << o_.physics.cone << "\"/>\n"
+         << "\" cone=\"" << o_.physics.cone << "\" solver=\"" << solver() << "\" iterations=\""
+         << o_.physics.iterations << "\" tolerance=\"" << num(o_.physics.tolerance) << "\"/>\n"
          // The pick trials use at most 103 constraint rows and 20 contacts (measured on ci_cans,
          // drill_sim, bar_lift). njmax sizes mjData's dense nefc^2 arrays: at 2000 they took 0.15 s
          // of every trial's mj_makeData; an overflow throws (MujocoRobot::stepOnce).
@@ -112,6 +113,12 @@ class Writer {
   }
 
  private:
+  const char* solver() const {
+    if (o_.physics.solver == "cg") return "CG";
+    if (o_.physics.solver == "pgs") return "PGS";
+    return "Newton";
+  }
+
   const char* integrator() const {
     if (o_.physics.integrator == "euler") return "Euler";
     if (o_.physics.integrator == "rk4") return "RK4";

@@ -36,6 +36,14 @@ OffscreenContext::~OffscreenContext() {
   }
 }
 
+std::shared_ptr<OffscreenContext> OffscreenContext::thisThread() {
+  constexpr int kSide = 16;  // the default frame buffer is never drawn to (see the header)
+  thread_local std::shared_ptr<OffscreenContext> context;
+  if (!context) context = std::make_shared<OffscreenContext>(kSide, kSide);
+  context->makeCurrent();
+  return context;
+}
+
 void OffscreenContext::makeCurrent() {
   if (OSMesaGetCurrentContext() == impl_->context) return;
   if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))

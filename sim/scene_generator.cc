@@ -163,7 +163,7 @@ std::vector<std::uint8_t> geomClasses(const mjModel* m, std::uint8_t target_labe
 perception::LabelImage renderLabels(const mjModel* model, const mjData* data, const robot::CameraIntrinsics& in,
                                     std::uint8_t target_label) {
   const int W = in.width, H = in.height;
-  OffscreenContext gl(W, H);
+  const std::shared_ptr<OffscreenContext> gl = OffscreenContext::thisThread();
   // Multisampling would blend id colours at edges: a shallow copy without it for the context.
   mjModel no_msaa = *model;
   no_msaa.vis.quality.offsamples = 0;

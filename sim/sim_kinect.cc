@@ -66,7 +66,7 @@ SimKinect::SimKinect(const mjModel* model, SimKinectOptions options)
                                 ") must contain the depth range [" + num(in.min_depth) + ", " + num(in.max_depth) +
                                 "] m");
 
-  gl_ = std::make_unique<OffscreenContext>(in.width, in.height);
+  gl_ = OffscreenContext::thisThread();
   sensor_ = std::make_unique<RenderContext>(model_, in.width, in.height, 10000, RenderBuffer::sensor());
   if (!options_.show_sites) hideSites(sensor_->option());
   sensor_->scene().flags[mjRND_SKYBOX] = 0;  // the sky is not a surface the sensor sees

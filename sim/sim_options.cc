@@ -43,6 +43,9 @@ SimOptions loadSimOptions(const std::string& path) {
     p.read("gravity_z", o.physics.gravity_z);
     p.read("impratio", o.physics.impratio);
     p.read("cone", o.physics.cone);
+    p.read("solver", o.physics.solver);
+    p.read("iterations", o.physics.iterations);
+    p.read("tolerance", o.physics.tolerance);
   });
   f.section("actuators", [&](Fields& a) {
     a.section("torso", [&](Fields& s) { readServo(s, o.actuators.torso); });
@@ -126,6 +129,11 @@ SimOptions loadSimOptions(const std::string& path) {
     f.fail("physics.integrator", "must be euler, implicit or rk4 (got '" + o.physics.integrator + "')");
   if (o.physics.cone != "pyramidal" && o.physics.cone != "elliptic")
     f.fail("physics.cone", "must be pyramidal or elliptic (got '" + o.physics.cone + "')");
+  if (o.physics.solver != "newton" && o.physics.solver != "cg" && o.physics.solver != "pgs")
+    f.fail("physics.solver", "must be newton, cg or pgs (got '" + o.physics.solver + "')");
+  if (o.physics.iterations < 1) f.fail("physics.iterations", "must be >= 1 (got " + std::to_string(o.physics.iterations) + ")");
+  if (!(o.physics.tolerance >= 0.0))
+    f.fail("physics.tolerance", "must be >= 0 (got " + std::to_string(o.physics.tolerance) + ")");
   if (o.contacts.condim != 1 && o.contacts.condim != 3 && o.contacts.condim != 4 && o.contacts.condim != 6)
     f.fail("contacts.condim", "must be 1, 3, 4 or 6");
   if (o.contacts.finger_condim != 1 && o.contacts.finger_condim != 3 && o.contacts.finger_condim != 4 &&

@@ -22,6 +22,7 @@ dualpick_test(sim_options_test sim/sim_options_test.cc dualpick::sim)
 dualpick_test(mjcf_writer_test sim/mjcf_writer_test.cc dualpick::sim)
 dualpick_test(joint_trajectory_test robot/joint_trajectory_test.cc dualpick::core)
 dualpick_test(sim_kinect_test sim/sim_kinect_test.cc dualpick::sim)
+dualpick_test(offscreen_context_test sim/offscreen_context_test.cc dualpick::sim PkgConfig::OSMESA)
 dualpick_test(kinect_noise_test sim/kinect_noise_test.cc dualpick::sim)
 dualpick_test(image_io_test sim/image_io_test.cc dualpick::sim)
 

@@ -82,7 +82,10 @@ std::string barsSummary(const shape::RegistrationResult& r) {
   std::string out;
   for (const auto& [hand, b] : {std::make_pair("left", &r.left_bar), std::make_pair("right", &r.right_bar)}) {
     out += std::string(out.empty() ? "" : "; ") + hand + ": " + shape::toString(b->status);
-    if (b->refined()) out += std::string(", along ") + shape::toString(b->extent) + (b->movedAlong() ? " (moved)" : "");
+    if (b->refined()) {
+      out += std::string(", along ") + shape::toString(b->extent) + (b->movedAlong() ? " (moved)" : "");
+      if (!b->extent_reason.empty()) out += " (" + b->extent_reason + ")";
+    }
     if (!b->refined() && b->status != shape::BarRefinementStatus::kDisabled) out += " (" + b->reason + ")";
   }
   return out;

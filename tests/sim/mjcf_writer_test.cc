@@ -75,6 +75,18 @@ TEST(MjcfWriter, CompilesWithEveryLinkABodyAndTheRightElements) {
   EXPECT_DOUBLE_EQ(m->actuator_forcerange[2 * a_r + 1], 55.0);
 }
 
+TEST(MjcfWriter, TheSolverOptionsReachTheModel) {
+  const auto robot = kinematics::RobotModel::fromUrdfString(kUrdf, "mini");
+  SimOptions o = miniOptions();
+  o.physics.solver = "cg";
+  o.physics.iterations = 25;
+  o.physics.tolerance = 1e-6;
+  const ModelPtr m = loadModelFromXmlString(writeMjcf(robot, RobotLayout::make(robot, o), o), "mini");
+  EXPECT_EQ(m->opt.solver, mjSOL_CG);
+  EXPECT_EQ(m->opt.iterations, 25);
+  EXPECT_DOUBLE_EQ(m->opt.tolerance, 1e-6);
+}
+
 TEST(MjcfWriter, ExcludesShoulderAgainstBody) {
   const auto robot = kinematics::RobotModel::fromUrdfString(kUrdf, "mini");
   const SimOptions o = miniOptions();

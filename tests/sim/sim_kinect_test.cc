@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "dualpick/sim/mujoco_handles.h"
 
@@ -99,6 +100,22 @@ TEST(SimKinect, PlaneRendersAtItsDistanceExactlyWithoutNoise) {
     // Depth is along the optical axis, so it is d at every pixel, corners included.
     for (size_t i = 0; i < r.frame.depth.size(); ++i) ASSERT_NEAR(r.frame.depth[i], d, kExactDepthTol) << "d " << d << " pixel " << i;
   }
+}
+
+// A thread's worlds share its OpenGL context (OffscreenContext::thisThread): a frame must not
+// depend on what the context rendered before.
+TEST(SimKinect, AFrameIsTheSameInAFreshContextAndAfterAnotherWorld) {
+  const std::string first = scene(planeAt(1.2, 20.0) + "<geom type=\"sphere\" material=\"red\" size=\"0.1\" pos=\"0.1 0 -1\"/>");
+  const std::string other = scene(planeAt(0.9) + "<geom type=\"box\" material=\"red\" size=\"0.2 0.1 0.1\" pos=\"0 0 -0.7\"/>");
+  RgbdFrame fresh, again;
+  std::thread([&] {  // a new thread: its context has rendered nothing yet
+    fresh = renderScene(first, noiseFree()).frame;
+    renderScene(other, noiseFree());
+    again = renderScene(first, noiseFree()).frame;
+  }).join();
+  ASSERT_FALSE(fresh.depth.empty());
+  EXPECT_TRUE(fresh.depth == again.depth);
+  EXPECT_TRUE(fresh.rgb == again.rgb);
 }
 
 TEST(SimKinect, PlaneRendersWithinTheNoiseModel) {

@@ -50,6 +50,9 @@ TEST_F(SimOptionsTest, WrongTypeAndBadValuesAreNamed) {
   EXPECT_NE(errorOf("physics:\n  timestep: fast\n").find("physics.timestep"), std::string::npos);
   EXPECT_NE(errorOf("physics:\n  timestep: -1\n").find("physics.timestep"), std::string::npos);
   EXPECT_NE(errorOf("physics:\n  integrator: verlet\n").find("physics.integrator"), std::string::npos);
+  EXPECT_NE(errorOf("physics:\n  solver: jacobi\n").find("physics.solver"), std::string::npos);
+  EXPECT_NE(errorOf("physics:\n  iterations: 0\n").find("physics.iterations"), std::string::npos);
+  EXPECT_NE(errorOf("physics:\n  tolerance: -1e-6\n").find("physics.tolerance"), std::string::npos);
   EXPECT_NE(errorOf("hands:\n  left:\n    power: {}\n").find("open"), std::string::npos);
 }
 

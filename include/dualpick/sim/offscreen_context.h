@@ -12,10 +12,17 @@ namespace dualpick::sim {
 
 // An OSMesa context (RGBA, 24-bit depth, 8-bit stencil) rendering into its own pixel buffer of
 // width x height. Made current on construction. Throws std::runtime_error when OSMesa fails and
-// std::invalid_argument for a non-positive size.
+// std::invalid_argument for a non-positive size. MuJoCo renders into its own off-screen buffer
+// (mjFB_OFFSCREEN), so that size need not be the images'.
 class OffscreenContext {
  public:
   OffscreenContext(int width, int height);
+  // The calling thread's context, made on its first call and kept until the thread ends (and
+  // while a holder keeps it). Software GL compiles its shaders and builds its state per context:
+  // in a new context mjr_makeContext and the first frame of a pick world took 0.25-0.45 s, in
+  // one that rendered before 0.08-0.12 s, and a batch's worker builds a world per trial.
+  // Made current before it is returned.
+  static std::shared_ptr<OffscreenContext> thisThread();
   ~OffscreenContext();
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;

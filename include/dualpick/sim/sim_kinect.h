@@ -1,6 +1,7 @@
 // Simulated Kinect v2: registered colour + depth from an MJCF camera, rendered headless with
-// OSMesa, with the Fankhauser et al. noise model. A SimKinect owns its OpenGL context and random
-// engine; use one object from one thread at a time (one context per thread). Not copyable.
+// OSMesa, with the Fankhauser et al. noise model. A SimKinect renders in the OpenGL context of
+// the thread that made it (OffscreenContext::thisThread) and owns its random engine: use it from
+// that thread only. Not copyable.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -79,7 +80,7 @@ class SimKinect {
   SimKinectOptions options_;
   int camera_id_ = -1;
   std::mt19937_64 rng_;
-  std::unique_ptr<OffscreenContext> gl_;
+  std::shared_ptr<OffscreenContext> gl_;  // the thread's (OffscreenContext::thisThread)
   std::unique_ptr<RenderContext> sensor_;
   std::unique_ptr<RenderContext> video_;
   std::vector<float> raw_depth_;

@@ -20,6 +20,11 @@ struct PhysicsOptions {
   double gravity_z = -9.81;
   double impratio = 5.0;           // > 1 makes frictional contacts stiffer (helps grasps)
   std::string cone = "elliptic";
+  // The constraint solver (MuJoCo's defaults): "newton" | "cg" | "pgs", at most `iterations`
+  // per step, stopping when the cost improves by less than `tolerance` (relative).
+  std::string solver = "newton";
+  int iterations = 100;
+  double tolerance = 1e-8;
 };
 
 // Impedance servo of one group of joints: force = kp (q_ref - q) + kv (qd_ref - qd) + feed-forward,
