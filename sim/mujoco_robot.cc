@@ -20,14 +20,35 @@ int armIndex(Arm arm) { return arm == Arm::kLeft ? 0 : 1; }
 const char* armName(Arm arm) { return arm == Arm::kLeft ? "left" : "right"; }
 }  // namespace
 
+std::shared_ptr<const CompiledWorld> CompiledWorld::compile(const SimOptions& options, const std::string& extra_worldbody,
+                                                           const std::string& extra_assets) {
+  auto robot = kinematics::RobotModel::fromUrdfFile(resolveModelPath(options.urdf));
+  auto layout = RobotLayout::make(robot, options);
+  std::string mjcf = writeMjcf(robot, layout, options, extra_worldbody, extra_assets);
+  ModelPtr model = loadModelFromXmlString(mjcf, "generated from " + robot.source());
+  return std::make_shared<const CompiledWorld>(
+      CompiledWorld{options, std::move(robot), std::move(layout), std::move(mjcf), std::move(model)});
+}
+
+namespace {
+SimOptions withNoise(SimOptions options, const KinectNoiseOptions& noise) {
+  options.kinect_noise = noise;
+  return options;
+}
+}  // namespace
+
 MujocoRobot::MujocoRobot(const SimOptions& options, const std::string& extra_worldbody,
                          const std::string& extra_assets)
-    : options_(options),
-      robot_(kinematics::RobotModel::fromUrdfFile(resolveModelPath(options.urdf))),
-      layout_(RobotLayout::make(robot_, options_)),
-      mjcf_(writeMjcf(robot_, layout_, options_, extra_worldbody, extra_assets)),
-      model_(loadModelFromXmlString(mjcf_, "generated from " + robot_.source())),
+    : MujocoRobot(CompiledWorld::compile(options, extra_worldbody, extra_assets), options.kinect_noise) {}
+
+MujocoRobot::MujocoRobot(std::shared_ptr<const CompiledWorld> world, const KinectNoiseOptions& kinect_noise)
+    : world_(std::move(world)),
+      options_(withNoise(world_->options, kinect_noise)),
+      robot_(world_->robot),
+      layout_(world_->layout),
+      model_(mj_copyModel(nullptr, world_->model.get())),
       data_(makeData(model_.get())) {
+  if (!model_) throw std::runtime_error("MuJoCo: mj_copyModel failed (out of memory?)");
   const mjModel* m = model_.get();
   base_body_ = requireId(m, mjOBJ_BODY, robot_.links()[robot_.joints()[0].child_link].name);
 
@@ -73,6 +94,24 @@ MujocoRobot::MujocoRobot(const SimOptions& options, const std::string& extra_wor
 }
 
 MujocoRobot::~MujocoRobot() = default;
+
+void MujocoRobot::placeFreeBody(const std::string& body, const Eigen::Isometry3d& T_world_body) {
+  const mjModel* m = model_.get();
+  const int b = mj_name2id(m, mjOBJ_BODY, body.c_str());
+  if (b < 0) throw std::invalid_argument("placeFreeBody: no body '" + body + "'");
+  const int j = m->body_jntadr[b];
+  if (m->body_jntnum[b] != 1 || m->jnt_type[j] != mjJNT_FREE)
+    throw std::invalid_argument("placeFreeBody: body '" + body + "' has no free joint");
+  mjtNum* qpos = data_->qpos + m->jnt_qposadr[j];
+  const Eigen::Quaterniond q(T_world_body.linear());
+  for (int k = 0; k < 3; ++k) qpos[k] = T_world_body.translation()[k];
+  qpos[3] = q.w();
+  qpos[4] = q.x();
+  qpos[5] = q.y();
+  qpos[6] = q.z();
+  for (int k = 0; k < 6; ++k) data_->qvel[m->jnt_dofadr[j] + k] = 0.0;
+  mj_forward(m, data_.get());
+}
 
 void MujocoRobot::reset() {
   mjModel* m = model_.get();

@@ -29,12 +29,13 @@ struct CellOutcome {
   double lift = 0.0, sim_s = 0.0, wall_s = 0.0;
 };
 
-CellOutcome executeCell(const Scenario& s, const sim::SimOptions& so, const kinematics::RobotModel& model,
+CellOutcome executeCell(WorldCache& worlds, const kinematics::RobotModel& model,
                         const shape::ShapeSpaceModel* space, const objects::ObjectInstance& o, double yaw,
                         unsigned seed, const std::string& video_path, bool from_grasp,
                         const std::string& close_up) {
   const auto wall = std::chrono::steady_clock::now();
-  TrialWorld w = makeTrialWorld(s, so, o, yaw, seed);
+  const Scenario& s = worlds.scenario();
+  TrialWorld w = makeTrialWorld(worlds, o, yaw, seed);
   sim::MujocoRobot& robot = *w.robot;
   CellOutcome out;
   auto finish = [&](std::string stage, std::string reason) {
@@ -142,6 +143,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
     const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(so.urdf));
     const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));
     const auto instances = scenarioInstances(s, a->scenario);
+    WorldCache worlds(s, so);
     std::map<std::string, int> successes;
     int n = 0;
     for (const auto& o : instances)
@@ -157,7 +159,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
             video = a->videos + "/" + o.name + "_" + std::to_string(cell) + "_" + kind + ".mp4";
           }
           const CellOutcome c =
-              executeCell(s, so, model, std::string(kind) == "true" ? nullptr : &space, o, yaw, seed, video, a->from_grasp, a->close_up);
+              executeCell(worlds, model, std::string(kind) == "true" ? nullptr : &space, o, yaw, seed, video, a->from_grasp, a->close_up);
           successes[kind] += c.success ? 1 : 0;
           spdlog::info("{} yaw {:+.2f} {:>11} grasps: {} lift {:.3f} m, {:.1f} s simulated in {:.1f} s{}{}", o.name, yaw,
                        kind, c.success ? "success" : "failed at " + c.stage, c.lift, c.sim_s, c.wall_s,

@@ -233,17 +233,18 @@ nlohmann::json barRefinementJson(const shape::RegistrationResult& reg) {
   return hands;
 }
 
-TrialOutput runTrial(const Scenario& s, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
+TrialOutput runTrial(WorldCache& worlds, const kinematics::RobotModel& model,
                      const shape::ShapeSpaceModel& space, const Cell& cell, int trial, int attempt,
                      const std::string& video_path, const std::string& close_up = "",
                      double close_up_azimuth = std::nan("")) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const Scenario& s = worlds.scenario();
   const unsigned seed = trialSeed(s.seed, trial);
   std::mt19937 rng(seed);
   const objects::ObjectInstance& o = *cell.instance;
   const double yaw = s.yaws[static_cast<std::size_t>(cell.orientation)];
 
-  TrialWorld world = makeTrialWorld(s, sim_options, o, yaw, seed);
+  TrialWorld world = makeTrialWorld(worlds, o, yaw, seed);
   sim::MujocoRobot& robot = *world.robot;
   const sim::SimOptions& so = robot.options();
   const Eigen::Isometry3d& T_base_object = world.T_base_object;
@@ -445,10 +446,11 @@ Runner setupRun(CLI::App& app) {
       throw std::runtime_error("scenario '" + a->scenario + "': task plan runs on no robot: not with --backend " + a->backend);
     if (!loaded.pick() && !s.plan.execute && a->video)
       throw std::runtime_error("scenario '" + a->scenario + "': --video: task plan without plan.execute has no scene to film");
+    WorldCache worlds(s, sim_options);
     auto trialOf = [&](const Cell& cell, int trial, int attempt, const std::string& video) {
       if (!loaded.pick()) return runPlanTrial(s, sim_options, loaded.plan, cell, trial, attempt, video);
       return real ? runRobotTrial(s, *real, sim_options, T_world_base, model, space, cell, trial, attempt)
-                  : runTrial(s, sim_options, model, space, cell, trial, attempt, video);
+                  : runTrial(worlds, model, space, cell, trial, attempt, video);
     };
     const std::vector<Cell>& cells = loaded.cells;
 
@@ -553,8 +555,9 @@ Runner setupVideo(CLI::App& app) {
     if (!a->close_up.empty() && (!loaded.pick() || !loaded.s.meshes.empty()))
       throw std::runtime_error("scenario '" + a->scenario + "': --close-up needs a pick scenario on generated objects (their true grasps)");
     const auto [cell, attempt] = loaded.trial(a->trial, a->scenario);
+    WorldCache worlds(loaded.s, loaded.sim_options);
     const TrialOutput t =
-        loaded.pick() ? runTrial(loaded.s, loaded.sim_options, loaded.model, loaded.space, *cell, a->trial, attempt, a->out,
+        loaded.pick() ? runTrial(worlds, loaded.model, loaded.space, *cell, a->trial, attempt, a->out,
                                  a->close_up, a->azimuth)
                       : runPlanTrial(loaded.s, loaded.sim_options, loaded.plan, *cell, a->trial, attempt, a->out);
     // The line dualpick run writes to trials.jsonl for this trial.

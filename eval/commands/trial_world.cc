@@ -61,22 +61,41 @@ pipeline::PickOptions pickOptionsFor(const Scenario& s, const sim::SimOptions& s
   return pick;
 }
 
-TrialWorld makeTrialWorld(const Scenario& s, const sim::SimOptions& sim_options, const objects::ObjectInstance& o,
-                          double yaw, unsigned seed) {
-  sim::SimOptions so = sim_options;
-  so.kinect_noise.seed = seed;
+namespace {
+// The object's pose in the world: on the table at the scenario's (x, y), turned by yaw_offset + yaw.
+Eigen::Isometry3d objectPose(const Scenario& s, const sim::SimOptions& so, const objects::ObjectInstance& o, double yaw) {
   Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
   T_world_object.linear() = Eigen::AngleAxisd(s.yaw_offset + yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   T_world_object.translation() = Eigen::Vector3d(s.x, s.y, so.table.height - sim::lowestCollisionPoint(o));
-  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kTargetBody, T_world_object);
+  return T_world_object;
+}
+}  // namespace
+
+std::shared_ptr<const sim::CompiledWorld> WorldCache::world(const objects::ObjectInstance& o) {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (const auto it = worlds_.find(o.name); it != worlds_.end()) return it->second;
+  }
+  // Compiled outside the lock; two threads compiling one instance make the same world.
+  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kTargetBody, objectPose(scenario_, sim_options_, o, 0.0));
+  auto compiled = sim::CompiledWorld::compile(sim_options_, mjcf.body, mjcf.assets);
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return worlds_.emplace(o.name, std::move(compiled)).first->second;
+}
+
+TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& o, double yaw, unsigned seed) {
+  const Scenario& s = worlds.scenario();
+  sim::KinectNoiseOptions noise = worlds.simOptions().kinect_noise;
+  noise.seed = seed;
   TrialWorld w;
-  w.robot = std::make_unique<sim::MujocoRobot>(so, mjcf.body, mjcf.assets);
+  w.robot = std::make_unique<sim::MujocoRobot>(worlds.world(o), noise);
+  w.robot->placeFreeBody(kTargetBody, objectPose(s, w.robot->options(), o, yaw));
   w.robot->step(static_cast<int>(std::lround(s.settle_time / w.robot->model()->opt.timestep)));
   const Eigen::Isometry3d T_world_base = w.robot->T_world_base();
   w.T_base_object = T_world_base.inverse() * sim::bodyPose(*w.robot, kTargetBody);
   w.rest_z = sim::bodyPose(*w.robot, kTargetBody).translation().z();
 
-  w.pick = pickOptionsFor(s, so, T_world_base, seed);
+  w.pick = pickOptionsFor(s, w.robot->options(), T_world_base, seed);
   return w;
 }
 

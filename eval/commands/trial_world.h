@@ -4,7 +4,9 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -39,9 +41,25 @@ std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& scenario,
 pipeline::PickOptions pickOptionsFor(const Scenario& scenario, const sim::SimOptions& sim_options,
                                      const Eigen::Isometry3d& T_world_base, unsigned seed);
 
+// A batch's worlds, one per instance, compiled on first use with the object at the scenario's
+// (x, y) and yaw_offset, and placed per trial: every trial of an instance is the same whichever
+// trial (or thread) compiled its world. For one scenario and sim options. Thread-safe.
+class WorldCache {
+ public:
+  WorldCache(const Scenario& scenario, const sim::SimOptions& sim_options) : scenario_(scenario), sim_options_(sim_options) {}
+  std::shared_ptr<const sim::CompiledWorld> world(const objects::ObjectInstance& instance);
+  const Scenario& scenario() const { return scenario_; }
+  const sim::SimOptions& simOptions() const { return sim_options_; }
+
+ private:
+  const Scenario& scenario_;
+  const sim::SimOptions& sim_options_;
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const sim::CompiledWorld>> worlds_;  // by instance name
+};
+
 // The world of `instance` at the scenario's (x, y) and yaw_offset + yaw, after settle_time.
-TrialWorld makeTrialWorld(const Scenario& scenario, const sim::SimOptions& sim_options,
-                          const objects::ObjectInstance& instance, double yaw, unsigned seed);
+TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& instance, double yaw, unsigned seed);
 
 // An mp4 of a trial from a scene camera beside the table, 30 fps of simulated time, each frame
 // labelled (the running stage). Detaches from the robot when destroyed; finish() writes it.

@@ -291,6 +291,36 @@ INSTANTIATE_TEST_SUITE_P(
                    "type=\"box\" size=\"0.02 0.02 0.04\"", Eigen::Vector3d(-0.005, 0.0, 0.035), 1.5}),
     [](const ::testing::TestParamInfo<HeldObject>& p) { return std::string(p.param.arm == robot::Arm::kLeft ? "HeriLeft" : "SvhRight"); });
 
+// A world compiled once serves many robots: each has its own model (hand force limits are set
+// in it) and places its free object where its trial wants it.
+TEST(CompiledWorldTest, RobotsOfOneWorldAreIndependentAndPlaceTheirObjects) {
+  if (!std::filesystem::exists(test::kRobotUrdf)) GTEST_SKIP();
+  const std::string box = "<body name=\"box\" pos=\"0.9 0 1.0\"><freejoint/><geom type=\"box\" size=\"0.03 0.03 0.03\" mass=\"0.2\"/></body>";
+  const auto world = CompiledWorld::compile(SimOptions{}, box);
+  KinectNoiseOptions noise;
+  MujocoRobot a(world, noise), b(world, noise);
+  EXPECT_NE(a.model(), b.model());
+  EXPECT_NE(a.model(), world->model.get());
+  EXPECT_EQ(a.model()->nq, world->model->nq);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(0.95, -0.1, 1.1);
+  a.placeFreeBody("box", T);
+  const int id = mj_name2id(a.model(), mjOBJ_BODY, "box");
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.data()->xpos[3 * id + k], T.translation()[k], kPositionTol);
+  EXPECT_NEAR(b.data()->xpos[3 * id], 0.9, kPositionTol);  // the other robot's box did not move
+  ASSERT_NE(a.closeHand(robot::Arm::kLeft, "power", 0.5).status, robot::HandStatus::kRejected);
+  int changed_in_a = 0, changed_in_b = 0;
+  for (int k = 0; k < 2 * world->model->nu; ++k) {
+    changed_in_a += a.model()->actuator_forcerange[k] != world->model->actuator_forcerange[k] ? 1 : 0;
+    changed_in_b += b.model()->actuator_forcerange[k] != world->model->actuator_forcerange[k] ? 1 : 0;
+  }
+  EXPECT_GT(changed_in_a, 0);  // a's finger limits were set...
+  EXPECT_EQ(changed_in_b, 0);  // ...in a's model only
+  EXPECT_THROW(a.placeFreeBody("pelvis", T), std::invalid_argument);
+  EXPECT_THROW(a.placeFreeBody("no_such_body", T), std::invalid_argument);
+}
+
 TEST(MujocoRobotBadInput, MissingUrdfNamesTheFile) {
   SimOptions o;
   o.urdf = "/nonexistent/robot.urdf";

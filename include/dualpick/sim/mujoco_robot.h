@@ -20,12 +20,29 @@ namespace dualpick::sim {
 class SimKinect;
 struct ViewCamera;
 
+// A world compiled once (its MJCF written and parsed, its meshes' hulls built), for any number
+// of robots: each copies the model (MujocoRobot sets force limits in its copy). A pick world took
+// 0.10-0.14 s of every trial to write and compile, a copy 4 ms. Immutable; share freely.
+struct CompiledWorld {
+  SimOptions options;
+  kinematics::RobotModel robot;
+  RobotLayout layout;
+  std::string mjcf;
+  ModelPtr model;
+  // The world of options.urdf (relative to the models directory) plus `extra_worldbody` MJCF
+  // (objects) and `extra_assets`. Throws std::runtime_error naming the bad file or option.
+  static std::shared_ptr<const CompiledWorld> compile(const SimOptions& options, const std::string& extra_worldbody = "",
+                                                      const std::string& extra_assets = "");
+};
+
 class MujocoRobot final : public robot::RobotInterface {
  public:
   // Builds the world from options.urdf (relative to the models directory) plus
   // `extra_worldbody` MJCF (objects). Throws std::runtime_error naming the bad file or option.
   explicit MujocoRobot(const SimOptions& options, const std::string& extra_worldbody = "",
                        const std::string& extra_assets = "");
+  // A robot in a copy of `world`, its Kinect's noise (seed included) set to `kinect_noise`.
+  MujocoRobot(std::shared_ptr<const CompiledWorld> world, const KinectNoiseOptions& kinect_noise);
   ~MujocoRobot() override;
   MujocoRobot(const MujocoRobot&) = delete;
   MujocoRobot& operator=(const MujocoRobot&) = delete;
@@ -55,7 +72,10 @@ class MujocoRobot final : public robot::RobotInterface {
   const kinematics::RobotModel& robotModel() const { return robot_; }
   const RobotLayout& layout() const { return layout_; }
   const SimOptions& options() const { return options_; }
-  const std::string& mjcf() const { return mjcf_; }
+  const std::string& mjcf() const { return world_->mjcf; }
+  // Puts the body of a free joint at T_world_body, at rest (a world compiled once, its objects
+  // placed per trial); throws std::invalid_argument naming a body that has no free joint.
+  void placeFreeBody(const std::string& body, const Eigen::Isometry3d& T_world_body);
   // Base (pelvis) frame in the world: the frame of every pose the interface reports.
   Eigen::Isometry3d T_world_base() const;
   // All robot coordinates (RobotModel order, mimic joints included): input to core kinematics.
@@ -85,10 +105,10 @@ class MujocoRobot final : public robot::RobotInterface {
   SimKinect& kinect();
   robot::HandResult moveHand(robot::Arm arm, const std::map<std::string, double>& fractions, double force_limit);
 
+  std::shared_ptr<const CompiledWorld> world_;
   SimOptions options_;
   kinematics::RobotModel robot_;
   RobotLayout layout_;
-  std::string mjcf_;
   ModelPtr model_;
   DataPtr data_;
   std::vector<Servo> servos_;
