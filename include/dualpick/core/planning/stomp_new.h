@@ -22,8 +22,12 @@ struct StompNewOptions {
   double min_noise_stddev = 0.01; // rad
   // Our addition: restart from the initial trajectory with the full noise when the cost has not
   // improved for this many iterations (0: never), so a decayed search does not stall in a local
-  // minimum (reach: 46/50 without, the failures stuck at 0.01 rad noise).
-  int stall_iterations = 20;
+  // minimum (reach: 46/50 without, the failures stuck at 0.01 rad noise). 8, not 20: the pick
+  // trials' slow reaches (ci_cans, 3 of 24 at 65-86 iterations) then take at most 0.6-0.9 s
+  // instead of 1.5-3.3 s, the mean plan 0.26 s instead of 0.39-0.47 s; bench trajopt reach 100/100
+  // either way (mean 0.16 s against 0.18 s, p95 0.37 s against 0.54 s); restarting from the best
+  // trajectory instead of the initial one timed out more (ci_cans 43/48 against 46/48).
+  int stall_iterations = 8;
   double sensitivity = 10.0;      // h of exp(-h (S - min) / (max - min))
   // Our addition to the paper's sampler (false gives the paper's plain STOMP-New): with the
   // closure constraint, project the initial and every updated keyframe onto the closure manifold
