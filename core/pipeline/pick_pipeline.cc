@@ -731,7 +731,9 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
 const std::vector<std::string>& plannedJoints() { return armJoints(); }
 
 shape::RegistrationOptions forCategory(shape::RegistrationOptions options, const std::string& category) {
-  options.wide_bar_search = objects::category(category).bar_wide_search;
+  const objects::Category& c = objects::category(category);
+  options.wide_bar_search = c.bar_wide_search;
+  options.bar_max_radius = c.bar_max_radius;
   return options;
 }
 

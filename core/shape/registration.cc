@@ -266,6 +266,7 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
       bars.wide_search_radius = wide[0];
       bars.wide_max_shift = wide[1];
     }
+    if (const double r = options.bar_max_radius[static_cast<std::size_t>(hand)]; r > 0.0) bars.max_radius = r;
     *bar = refineBarGrasp(observed_base, *grasp, contact, bars, along);
     *pre = bar->correction * *pre;
     *grasp = bar->correction * *grasp;

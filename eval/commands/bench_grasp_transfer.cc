@@ -83,6 +83,7 @@ std::string barsSummary(const shape::RegistrationResult& r) {
   for (const auto& [hand, b] : {std::make_pair("left", &r.left_bar), std::make_pair("right", &r.right_bar)}) {
     out += std::string(out.empty() ? "" : "; ") + hand + ": " + shape::toString(b->status);
     if (b->refined()) {
+      out += " (radius " + std::to_string(b->radius) + " m)";
       out += std::string(", along ") + shape::toString(b->extent) + (b->movedAlong() ? " (moved)" : "");
       if (!b->extent_reason.empty()) out += " (" + b->extent_reason + ")";
     }
@@ -119,6 +120,9 @@ struct Case {
   // predicted contact is from the true one.
   std::array<int, 2> seen_points = {0, 0};
   std::array<double, 2> contact_error_m = {0.0, 0.0};
+  // Per hand: the grasp's position error in the true grasp frame (x palm normal, y along the
+  // bar, z fingers), m.
+  std::array<Eigen::Vector3d, 2> grasp_error_in_hand_m = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
 constexpr double kSeenRadius = 0.02;  // m, about a bar's section plus the Kinect noise
@@ -221,6 +225,8 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
           ((view.rowwise() - true_contact.transpose()).rowwise().squaredNorm().array() <= kSeenRadius * kSeenRadius)
               .count());
       c.contact_error_m[k] = (*grasps[k].second * r.palm_contact[k] - true_contact).norm();
+      c.grasp_error_in_hand_m[k] =
+          grasps[k].first->linear().transpose() * (grasps[k].second->translation() - grasps[k].first->translation());
     }
     c.chamfer_m = chamfer(r.shape_base, obs.full_base);
     c.object_error_m = (r.T_base_object.translation() - obs.T_base_object.translation()).norm();
@@ -508,6 +514,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                         {"grasp_across_bar_m", c.across_bar_m}, {"bars", c.bars},
                         {"seen_points_about_true_contact", {c.seen_points[0], c.seen_points[1]}},
                         {"contact_error_m", {c.contact_error_m[0], c.contact_error_m[1]}},
+                        {"grasp_error_in_hand_m", {{c.grasp_error_in_hand_m[0].x(), c.grasp_error_in_hand_m[0].y(), c.grasp_error_in_hand_m[0].z()},
+                                                   {c.grasp_error_in_hand_m[1].x(), c.grasp_error_in_hand_m[1].y(), c.grasp_error_in_hand_m[1].z()}}},
                         {"grasp_rotation_error_about_palm_xyz_rad", {c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z()}}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
       writeJson(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},

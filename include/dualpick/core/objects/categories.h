@@ -44,6 +44,13 @@ struct Category {
   // the battery's or the body's rounded edges for it (drill_sim first attempts 35/36 without it,
   // 13/36 with it).
   std::array<std::array<double, 2>, 2> bar_wide_search = {{{0.0, 0.0}, {0.0, 0.0}}};
+  // m, per hand (left, right): the largest bar radius the refinement fits
+  // (shape::BarRefinementOptions::max_radius); 0: the refinement's own (21 mm). Watering cans'
+  // handles are 10-14 mm thick: on a partial view a fit up to 21 mm took the visible arc for a
+  // thicker bar (watering_can_test_05's rear handle 18.6 mm) and moved the palm back by the
+  // difference; with 16 mm the cans' cross-validation is within 1 cm / 0.1 rad for 12 of 12
+  // partial views, against 10 of 12. Drills: the refinement's own (grips 16-20 mm).
+  std::array<double, 2> bar_max_radius = {0.0, 0.0};
 };
 
 const std::vector<Category>& categories();

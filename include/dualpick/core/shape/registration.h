@@ -57,6 +57,9 @@ struct RegistrationOptions {
   // Per hand (left, right): bars.wide_search_radius and wide_max_shift for that hand's bar (a
   // category's, objects::Category::bar_wide_search; {0, 0}: bars' own).
   std::array<std::array<double, 2>, 2> wide_bar_search = {{{0.0, 0.0}, {0.0, 0.0}}};
+  // Per hand (left, right): bars.max_radius for that hand's bar (a category's,
+  // objects::Category::bar_max_radius; 0: bars' own).
+  std::array<double, 2> bar_max_radius = {0.0, 0.0};
 };
 
 enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
