@@ -733,7 +733,8 @@ const std::vector<std::string>& plannedJoints() { return armJoints(); }
 shape::RegistrationOptions forCategory(shape::RegistrationOptions options, const std::string& category) {
   const objects::Category& c = objects::category(category);
   options.wide_bar_search = c.bar_wide_search;
-  options.bar_max_radius = c.bar_max_radius;
+  options.bar_radius = c.bar_radius;
+  options.bar_end_anchor = c.bar_end_anchor;
   return options;
 }
 

@@ -92,11 +92,18 @@ double arcCovered(const std::vector<Eigen::Vector2d>& pts, const std::vector<int
 // Returns the span of bar slices seen about the contact (m along the axis), found or not.
 struct Span {
   double low = 0.0, high = 0.0;
+  bool low_end = false, high_end = false;  // that end seen (another part beyond it)
+  // m, where that end's other part begins, to better than a slice: the kEdgeRank-th point off the
+  // cylinder from the last bar slice outwards (the slices quantise the ends to 5 mm, as large as
+  // the field's errors a seen end corrects).
+  double low_edge = 0.0, high_edge = 0.0;
 };
+constexpr std::size_t kEdgeRank = 3;  // a point or two of noise off the cylinder do not end it
 Span measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
                    double radius, const BarRefinementOptions& o, BarRefinement& out) {
   const int half = static_cast<int>(std::ceil(o.max_extent / o.slice));
   std::vector<int> on(static_cast<std::size_t>(2 * half), 0), all(static_cast<std::size_t>(2 * half), 0);
+  std::vector<double> off;  // axial coordinates of the points near the axis but off the cylinder
   const double reach = radius + o.along_search;
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
     const Eigen::Vector3d d = points.row(i).transpose() - centre;
@@ -106,7 +113,9 @@ Span measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre,
     if (rho > reach) continue;
     const auto k = static_cast<std::size_t>(static_cast<int>(std::floor(s / o.slice)) + half);
     ++all[k];
-    on[k] += std::abs(rho - radius) <= o.along_tolerance ? 1 : 0;
+    const bool is_on = std::abs(rho - radius) <= o.along_tolerance;
+    on[k] += is_on ? 1 : 0;
+    if (!is_on) off.push_back(s);
   }
   enum class Slice { kBar, kOther, kEmpty };
   auto kind = [&](int k) {  // k: slice index from -half to half - 1
@@ -116,12 +125,27 @@ Span measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre,
   };
   // Walks from slice `from` in steps of `step`; the last bar slice before another part, or the
   // reason it is not seen.
-  auto walk = [&](int from, int step, int& last, std::string& why) {
+  // The other part's first points beyond the last bar slice `last`, up to the end of slice `other`.
+  auto edge = [&](int last, int other, int step) {
+    const double a = step > 0 ? last * o.slice : other * o.slice;
+    const double b = step > 0 ? (other + 1) * o.slice : (last + 1) * o.slice;
+    std::vector<double> in;
+    for (const double s : off)
+      if (s >= a && s < b) in.push_back(step > 0 ? s : -s);
+    if (in.empty()) return step > 0 ? other * o.slice : (other + 1) * o.slice;
+    const std::size_t rank = std::min(kEdgeRank, in.size()) - 1;
+    std::nth_element(in.begin(), in.begin() + static_cast<std::ptrdiff_t>(rank), in.end());
+    return step > 0 ? in[rank] : -in[rank];
+  };
+  auto walk = [&](int from, int step, int& last, std::string& why, double& end) {
     last = from;
     int gap = 0;
     for (int k = from + step; k >= -half && k < half; k += step) {
       const Slice c = kind(k);
-      if (c == Slice::kOther) return true;
+      if (c == Slice::kOther) {
+        end = edge(last, k, step);
+        return true;
+      }
       if (c == Slice::kBar) {
         last = k;
         gap = 0;
@@ -141,9 +165,10 @@ Span measureExtent(const Eigen::MatrixXd& points, const Eigen::Vector3d& centre,
   const int start = kind(0) == Slice::kBar ? 0 : -1;
   int hi = 0, lo = 0;
   std::string why;
-  const bool hi_found = walk(start, 1, hi, why);
-  const bool lo_found = walk(start, -1, lo, why);
-  const Span span{lo * o.slice, (hi + 1) * o.slice};
+  double hi_edge = 0.0, lo_edge = 0.0;
+  const bool hi_found = walk(start, 1, hi, why, hi_edge);
+  const bool lo_found = walk(start, -1, lo, why, lo_edge);
+  const Span span{lo * o.slice, (hi + 1) * o.slice, lo_found, hi_found, lo_edge, hi_edge};
   if (!hi_found || !lo_found) {
     out.extent = BarExtentStatus::kOpen;
     out.extent_reason = why;
@@ -308,6 +333,7 @@ const char* toString(BarExtentStatus status) {
   switch (status) {
     case BarExtentStatus::kNotRun: return "not run";
     case BarExtentStatus::kFound: return "found";
+    case BarExtentStatus::kOneEnd: return "one end";
     case BarExtentStatus::kOpen: return "open";
     case BarExtentStatus::kTooShort: return "too short";
     case BarExtentStatus::kTooFar: return "too far";
@@ -322,7 +348,7 @@ double BarRefinement::contactFraction() const {
 
 BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::Isometry3d& grasp_base,
                              const Eigen::Vector3d& palm_contact, const BarRefinementOptions& o,
-                             double bar_fraction) {
+                             double bar_fraction, const Eigen::MatrixXd* reconstruction_base) {
   BarRefinement out;
   if (!o.enabled) {
     out.reason = "disabled";
@@ -345,9 +371,12 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
         "slice_min_points / slice_min_share / max_gap_slices", "must be >= 1 / in (0, 1] / >= 0");
   check(o.min_length >= 0.0 && o.max_along_shift >= 0.0, "min_length and max_along_shift", "must be >= 0");
   check(o.min_axis_length >= 0.0 && o.max_tilt >= 0.0, "min_axis_length and max_tilt", "must be >= 0");
+  check(o.max_end_shift >= 0.0 && o.max_end_radius >= 0.0, "max_end_shift and max_end_radius", "must be >= 0");
   if (!(std::isnan(bar_fraction) || (bar_fraction >= 0.0 && bar_fraction <= 1.0)))
     throw std::invalid_argument("refineBarGrasp: bar_fraction must be in [0, 1] or NaN, got " + std::to_string(bar_fraction));
   if (observed_base.cols() != 3) throw std::invalid_argument("refineBarGrasp: observed cloud must have 3 columns");
+  if (reconstruction_base && reconstruction_base->cols() != 3)
+    throw std::invalid_argument("refineBarGrasp: reconstruction must have 3 columns");
 
   const Eigen::Vector3d p = grasp_base * palm_contact;
   const Eigen::Vector3d n = grasp_base.linear().col(0), axis = grasp_base.linear().col(1),
@@ -373,7 +402,7 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
   const BarRefinementOptions& wide = wider;
   const bool widen = o.wide_search_radius > 0.0;
   Section section;
-  double offset = 0.0;
+  double offset = 0.0, slab_half = 0.0;
   bool found = false;
   for (const BarRefinementOptions* pass : {&o, &wide}) {
     if (found || (pass == &wide && !widen)) break;
@@ -384,6 +413,7 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
       if (here.status == BarRefinementStatus::kRefined) {
         section = here;
         offset = d;
+        slab_half = half;
         found = true;
         break;
       }
@@ -426,12 +456,41 @@ BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::
                        Eigen::Translation3d(-pivot) * out.correction;
     }
   }
-  if (!o.along || out.extent != BarExtentStatus::kFound || std::isnan(bar_fraction)) return out;
-  const double along = out.extent_low + bar_fraction * (out.extent_high - out.extent_low);
-  if (std::abs(along) > o.max_along_shift) {
+  if (!o.along) return out;
+  // The same bar on the reconstruction, about the same place along it (spans from the slab's
+  // centre, as the view's).
+  auto rebuiltSpan = [&](Span& r) {
+    if (!reconstruction_base) return false;
+    const Section rebuilt = fitSection(*reconstruction_base, p + offset * axis, n, axis, fingers, slab_half, o);
+    if (rebuilt.status != BarRefinementStatus::kRefined) return false;
+    BarRefinement measured;
+    const Eigen::Vector3d centre =
+        p + offset * axis + rebuilt.circle.centre.x() * n + rebuilt.circle.centre.y() * fingers;
+    r = measureExtent(*reconstruction_base, centre, axis, rebuilt.circle.radius, o, measured);
+    return true;
+  };
+  double along = 0.0;
+  double limit = o.max_along_shift;
+  Span r;
+  if (out.extent == BarExtentStatus::kFound && !std::isnan(bar_fraction)) {
+    along = out.extent_low + bar_fraction * (out.extent_high - out.extent_low);
+  } else if (out.extent == BarExtentStatus::kOpen && o.end_anchor && fitted.radius <= o.max_end_radius &&
+             span.low_end != span.high_end && rebuiltSpan(r)) {
+    // One end seen: where the reconstruction's is, from the predicted contact, the seen one should be.
+    if (span.low_end && r.low_end) along = span.low_edge - r.low_edge;
+    else if (span.high_end && r.high_end) along = span.high_edge - r.high_edge;
+    else return out;
+    limit = o.max_end_shift;
+    out.extent = BarExtentStatus::kOneEnd;
+    out.extent_reason = std::string("placed from its ") + (span.low_end ? "lower" : "upper") + " end (" +
+                        out.extent_reason + ")";
+  } else {
+    return out;
+  }
+  if (std::abs(along) > limit) {
     out.extent = BarExtentStatus::kTooFar;
     out.extent_reason = "the hand would move " + std::to_string(along) + " m along the bar (at most " +
-                        std::to_string(o.max_along_shift) + ")";
+                        std::to_string(limit) + ")";
     return out;
   }
   out.along_shift = along;

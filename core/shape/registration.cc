@@ -266,8 +266,11 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
       bars.wide_search_radius = wide[0];
       bars.wide_max_shift = wide[1];
     }
-    if (const double r = options.bar_max_radius[static_cast<std::size_t>(hand)]; r > 0.0) bars.max_radius = r;
-    *bar = refineBarGrasp(observed_base, *grasp, contact, bars, along);
+    const auto& radius = options.bar_radius[static_cast<std::size_t>(hand)];
+    if (radius[0] > 0.0) bars.min_radius = radius[0];
+    if (radius[1] > 0.0) bars.max_radius = radius[1];
+    bars.end_anchor = bars.end_anchor && options.bar_end_anchor[static_cast<std::size_t>(hand)];
+    *bar = refineBarGrasp(observed_base, *grasp, contact, bars, along, &result.shape_base);
     *pre = bar->correction * *pre;
     *grasp = bar->correction * *grasp;
   }

@@ -105,18 +105,23 @@ TEST_P(CategoryTest, PregraspsBackOffTheWayEachHandTakesItsBar) {
   }
 }
 
-// The refinement's cap on a hand's bar radius (Category::bar_max_radius) must keep the category's
+// The refinement's range of a hand's bar radius (Category::bar_radius) must keep the category's
 // own bars: every instance's bar for that hand (parameter "<region>_radius") is within it.
-TEST_P(CategoryTest, TheBarRadiusCapKeepsEveryInstancesBars) {
+TEST_P(CategoryTest, TheBarRadiusRangeKeepsEveryInstancesBars) {
   const Category& c = category(GetParam().category);
   for (const Split split : {Split::kTrain, Split::kTest})
     for (const auto& o : instances(GetParam().category, split))
       for (const auto& [hand, grasp] : {std::make_pair(0, &o.left), std::make_pair(1, &o.right)}) {
-        const double cap = c.bar_max_radius[static_cast<std::size_t>(hand)];
-        if (cap == 0.0) continue;
+        const auto [low, high] = c.bar_radius[static_cast<std::size_t>(hand)];
+        if (low == 0.0 && high == 0.0) continue;
         const auto it = o.parameters.find(grasp->region + "_radius");
         ASSERT_NE(it, o.parameters.end()) << o.name << ": no parameter " << grasp->region << "_radius";
-        EXPECT_LE(it->second, cap) << o.name << " " << grasp->region;
+        if (low > 0.0) {
+          EXPECT_GE(it->second, low) << o.name << " " << grasp->region;
+        }
+        if (high > 0.0) {
+          EXPECT_LE(it->second, high) << o.name << " " << grasp->region;
+        }
       }
 }
 

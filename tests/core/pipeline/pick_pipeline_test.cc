@@ -55,6 +55,16 @@ TEST(TurnedAboutBar, KeepsTheBarAxisAndTurnsAboutIt) {
   EXPECT_LT((turnedAboutBar(pregrasp, grasp, axis_point, 0.0).matrix() - pregrasp.matrix()).norm(), kPoseTolerance);
 }
 
+TEST(ForCategory, TakesEachHandsBarRefinementFromTheCategory) {
+  for (const objects::Category& c : objects::categories()) {
+    const shape::RegistrationOptions o = forCategory({}, c.name);
+    EXPECT_EQ(o.wide_bar_search, c.bar_wide_search) << c.name;
+    EXPECT_EQ(o.bar_radius, c.bar_radius) << c.name;
+    EXPECT_EQ(o.bar_end_anchor, c.bar_end_anchor) << c.name;
+  }
+  EXPECT_THROW(forCategory({}, "teapot"), std::invalid_argument);
+}
+
 TEST(GraspTargets, PressedMovesEachGraspAlongItsApproachAndKeepsTheBarAxis) {
   GraspTargets t;
   const Eigen::Isometry3d grasp = somePose();

@@ -157,6 +157,56 @@ TEST(BarRefinement, AFarAlongMoveIsRefused) {
                std::invalid_argument);
 }
 
+// The rows of `points` below y = `cut` (the rest out of view), moved by `dy` along y.
+Eigen::MatrixXd below(const Eigen::MatrixXd& points, double cut, double dy = 0.0) {
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    if (points(i, 1) < cut) keep.push_back(i);
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(keep.size()), 3);
+  for (std::size_t k = 0; k < keep.size(); ++k) m.row(static_cast<Eigen::Index>(k)) = points.row(keep[k]);
+  m.col(1).array() += dy;
+  return m;
+}
+
+TEST(BarRefinement, OneSeenEndPlacesTheHandAtTheReconstructionsDistanceFromIt) {
+  // The grip's top is out of view (a drill's grip under its body); the prediction is up to
+  // 1.5 cm along it, and the reconstruction, of the same registration, has the handle where the
+  // prediction has it. The hand keeps the reconstruction's distance from the lower post.
+  int good = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    std::mt19937 rng(400 + static_cast<unsigned>(seed));
+    std::uniform_real_distribution<double> off(-0.015, 0.015);
+    const double e = off(rng);
+    const Eigen::MatrixXd view = below(handleView(static_cast<unsigned>(seed)), 0.025);
+    const Eigen::MatrixXd rebuilt = below(handleView(1000 + static_cast<unsigned>(seed)), 1.0, e);
+    const Eigen::Isometry3d G = predicted(Eigen::Vector3d(0.0, e, 0.0));
+    const BarRefinement r = refineBarGrasp(view, G, kPalmContact, {}, std::nan(""), &rebuilt);
+    const Eigen::Vector3d contact = G * kPalmContact + r.shift;
+    good += r.extent == BarExtentStatus::kOneEnd && std::abs(contact.y()) < kAlongTol ? 1 : 0;
+    // Without the reconstruction the hand stays along its bar.
+    const BarRefinement alone = refineBarGrasp(view, G, kPalmContact, {}, std::nan(""));
+    EXPECT_EQ(alone.extent, BarExtentStatus::kOpen) << alone.extent_reason;
+    EXPECT_NEAR(alone.shift.y(), 0.0, 1e-12);
+  }
+  EXPECT_GE(good, kMinSuccessRate * kSeeds);
+  // Farther than max_end_shift: refused.
+  BarRefinementOptions o;
+  o.max_end_shift = 0.004;
+  const Eigen::MatrixXd rebuilt = below(handleView(5), 1.0, 0.015);
+  const BarRefinement far = refineBarGrasp(below(handleView(5), 0.025), predicted(Eigen::Vector3d(0.0, 0.015, 0.0)),
+                                           kPalmContact, o, std::nan(""), &rebuilt);
+  EXPECT_EQ(far.extent, BarExtentStatus::kTooFar) << far.extent_reason;
+  EXPECT_NEAR(far.shift.y(), 0.0, 1e-12);
+  // A bar thicker than max_end_radius (a body's tapered end): not placed from its end.
+  BarRefinementOptions thin;
+  thin.max_end_radius = 0.5 * kBarRadius;
+  const BarRefinement body = refineBarGrasp(below(handleView(5), 0.025), predicted(Eigen::Vector3d(0.0, 0.01, 0.0)),
+                                            kPalmContact, thin, std::nan(""), &rebuilt);
+  ASSERT_TRUE(body.refined()) << body.reason;
+  EXPECT_EQ(body.extent, BarExtentStatus::kOpen) << body.extent_reason;
+  EXPECT_NEAR(body.shift.y(), 0.0, 1e-12);
+}
+
 TEST(BarRefinement, TurnsTheHandOntoTheBarsDirection) {
   // The prediction turned off the grip by up to 0.15 rad about the palm normal (x): the refined
   // hand's y lies along the grip, its contact on it. Turned about the fingers (z, the bar leaning

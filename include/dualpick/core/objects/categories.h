@@ -44,13 +44,23 @@ struct Category {
   // the battery's or the body's rounded edges for it (drill_sim first attempts 35/36 without it,
   // 13/36 with it).
   std::array<std::array<double, 2>, 2> bar_wide_search = {{{0.0, 0.0}, {0.0, 0.0}}};
-  // m, per hand (left, right): the largest bar radius the refinement fits
-  // (shape::BarRefinementOptions::max_radius); 0: the refinement's own (21 mm). Watering cans'
-  // handles are 10-14 mm thick: on a partial view a fit up to 21 mm took the visible arc for a
-  // thicker bar (watering_can_test_05's rear handle 18.6 mm) and moved the palm back by the
-  // difference; with 16 mm the cans' cross-validation is within 1 cm / 0.1 rad for 12 of 12
-  // partial views, against 10 of 12. Drills: the refinement's own (grips 16-20 mm).
-  std::array<double, 2> bar_max_radius = {0.0, 0.0};
+  // m, per hand (left, right): the range of bar radii the refinement fits, {min, max}
+  // (shape::BarRefinementOptions::min_radius, max_radius); 0: the refinement's own (6 / 21 mm).
+  // Watering cans' handles are 10-14 mm thick: on a partial view a fit up to 21 mm took the
+  // visible arc for a thicker bar (watering_can_test_05's rear handle 18.6 mm) and moved the palm
+  // back by the difference; with 16 mm the cans' cross-validation is within 1 cm / 0.1 rad for
+  // 12 of 12 partial views, against 10 of 12. Drills: left {0, 34 mm}, as a pistol drill's left
+  // hand holds its body (25-32 mm; fitted up to 21 mm it was never refined); right {15 mm, 0}, as
+  // their grips are 16-20 mm and a fit to the grip's visible front arc came out 9-13 mm in 5 of 30
+  // views, putting the palm up to 8.5 mm off across the grip (twice the radius error).
+  std::array<std::array<double, 2>, 2> bar_radius = {{{0.0, 0.0}, {0.0, 0.0}}};
+  // Per hand (left, right): whether a bar that shows one end only places the hand from it
+  // (shape::BarRefinementOptions::end_anchor). Drills' left hand not: a side handle's seen end
+  // is its free end, whose length the reconstruction gets wrong on the test drills (drill_sim
+  // seed 2: drill_test_01's side-handle grasp moved 14 mm the wrong way and both hands closed on
+  // nothing); their grips' lower end is the battery's junction (bench grasp-transfer: the error
+  // along the grip fell on 6 of 8 such views, 39 mm to 23 mm in all).
+  std::array<bool, 2> bar_end_anchor = {true, true};
 };
 
 const std::vector<Category>& categories();

@@ -160,8 +160,8 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
 // grasp * axis_point along grasp's y).
 Eigen::Isometry3d turnedAboutBar(const Eigen::Isometry3d& pose, const Eigen::Isometry3d& grasp,
                                  const Eigen::Vector3d& axis_point, double angle);
-// `options` with the category's wider bar search and largest bar radius per hand
-// (objects::Category::bar_wide_search, bar_max_radius); throws
+// `options` with the category's bar refinement per hand: wider search, radius range, end anchor
+// (objects::Category::bar_wide_search, bar_radius, bar_end_anchor); throws
 // std::invalid_argument for an unknown category.
 shape::RegistrationOptions forCategory(shape::RegistrationOptions options, const std::string& category);
 // The joints the loop plans and commands (both arms).

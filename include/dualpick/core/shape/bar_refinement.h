@@ -12,8 +12,11 @@
 // Along the bar: from the fitted section the straight cylinder is followed both ways in thin
 // slices until the points leave it (a bend, a post, the body the handle joins); where both ends
 // are seen, the hand moves along the bar to the place the category's training put it, as a
-// fraction of that straight length (ShapeSpaceModel's GraspRegression::bar_fraction). A bar end
-// that is out of view (slices without points) leaves the hand where the field put it.
+// fraction of that straight length (ShapeSpaceModel's GraspRegression::bar_fraction). Where the
+// view shows one end only (the other runs into slices without points: a drill's grip under its
+// body), the same bar is measured on the registration's reconstructed shape and the hand keeps
+// the reconstruction's distance from the end that is seen (bars up to max_end_radius); with no
+// reconstruction, or neither end seen, the hand stays where the field put it.
 // Ownership and threads: pure function of its arguments; thread-safe.
 #pragma once
 
@@ -63,6 +66,15 @@ struct BarRefinementOptions {
   int max_gap_slices = 1;           // empty slices the bar may cross (the view's holes)
   double min_length = 0.015;        // m: a shorter straight piece is not a bar to slide along
   double max_along_shift = 0.05;    // m: a larger correction means another bar or a wrong end
+  // One end seen: the hand moved to the reconstruction's distance from it, by at most
+  // max_end_shift (the field's error along a bar is 1-2 cm; more means the end seen is another
+  // part's), on bars up to max_end_radius thick. Measured on the drills' partial views (bench
+  // grasp-transfer): the grips' and side handles' errors along them fell (sum 39 to 23 mm over the
+  // grips that show one end), a pistol drill's body (25-32 mm) ends in tapers its reconstruction
+  // places worse (errors 1-5 mm became 2-9 mm).
+  bool end_anchor = true;
+  double max_end_shift = 0.025;     // m
+  double max_end_radius = 0.021;    // m
   // The bar's direction: a cylinder fitted over the straight part seen about the contact turns
   // the hand about its palm normal so that the palm's y lies along the bar (in the palm's plane).
   bool tilt = true;
@@ -72,10 +84,11 @@ struct BarRefinementOptions {
 
 enum class BarRefinementStatus { kRefined, kDisabled, kTooFewPoints, kNoBar };
 const char* toString(BarRefinementStatus status);
-// kFound: both ends seen; kOpen: an end runs into slices without points; kTooShort / kTooFar: the
-// extent is shorter than min_length, or the hand would move more than max_along_shift;
-// kNotRun: the section was not refined, or `along` is off.
-enum class BarExtentStatus { kNotRun, kFound, kOpen, kTooShort, kTooFar };
+// kFound: both ends seen; kOneEnd: one end seen and the hand placed from it by the reconstruction;
+// kOpen: an end runs into slices without points (and the other is not used); kTooShort / kTooFar:
+// the extent is shorter than min_length, or the hand would move more than max_along_shift
+// (max_end_shift from one end); kNotRun: the section was not refined, or `along` is off.
+enum class BarExtentStatus { kNotRun, kFound, kOneEnd, kOpen, kTooShort, kTooFar };
 const char* toString(BarExtentStatus status);
 
 struct BarRefinement {
@@ -89,7 +102,7 @@ struct BarRefinement {
   // Along the bar.
   BarExtentStatus extent = BarExtentStatus::kNotRun;
   std::string extent_reason;  // empty when kFound
-  double extent_low = 0.0, extent_high = 0.0;  // m along the palm's y from the predicted contact
+  double extent_low = 0.0, extent_high = 0.0;  // m along the palm's y from the predicted contact (kFound)
   double along_shift = 0.0;                    // m along the palm's y, part of `shift`
   double tilt = 0.0;                           // rad the hand was turned onto the bar's direction
   // The whole correction, base frame: refined hand pose = correction * predicted hand pose (the
@@ -104,9 +117,12 @@ struct BarRefinement {
 // grasp_base: the hand's grasp pose (palm frame: x palm normal, y along the bar, z fingers);
 // palm_contact: the point of the palm on the bar, in that frame (AnchoredGrasp::anchor_in_hand);
 // bar_fraction: where along the straight extent the contact belongs (0..1); NaN: the extent is
-// measured (to learn the fraction in training) but the hand is not moved along.
+// measured (to learn the fraction in training) but the hand is not moved along;
+// reconstruction_base: the registered full shape (base frame), whose bar places the hand from the
+// one end a view shows; nullptr: none.
 BarRefinement refineBarGrasp(const Eigen::MatrixXd& observed_base, const Eigen::Isometry3d& grasp_base,
                              const Eigen::Vector3d& palm_contact, const BarRefinementOptions& options = {},
-                             double bar_fraction = std::numeric_limits<double>::quiet_NaN());
+                             double bar_fraction = std::numeric_limits<double>::quiet_NaN(),
+                             const Eigen::MatrixXd* reconstruction_base = nullptr);
 
 }  // namespace dualpick::shape

@@ -57,9 +57,11 @@ struct RegistrationOptions {
   // Per hand (left, right): bars.wide_search_radius and wide_max_shift for that hand's bar (a
   // category's, objects::Category::bar_wide_search; {0, 0}: bars' own).
   std::array<std::array<double, 2>, 2> wide_bar_search = {{{0.0, 0.0}, {0.0, 0.0}}};
-  // Per hand (left, right): bars.max_radius for that hand's bar (a category's,
-  // objects::Category::bar_max_radius; 0: bars' own).
-  std::array<double, 2> bar_max_radius = {0.0, 0.0};
+  // Per hand (left, right): bars.min_radius and max_radius for that hand's bar (a category's,
+  // objects::Category::bar_radius; 0: bars' own).
+  std::array<std::array<double, 2>, 2> bar_radius = {{{0.0, 0.0}, {0.0, 0.0}}};
+  // Per hand (left, right): bars.end_anchor and this (a category's, objects::Category::bar_end_anchor).
+  std::array<bool, 2> bar_end_anchor = {true, true};
 };
 
 enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
