@@ -361,6 +361,46 @@ struct CollisionChecker::Impl {
   std::vector<std::pair<int, int>> self_pairs;  // link indices
   std::vector<int> geometric_links;           // links with geometry (each checked vs every obstacle)
   std::vector<std::unique_ptr<Cloud>> clouds;  // per obstacle; null unless a cloud
+  // Links in clusters (a rigid group, a hand, or one link): a cluster whose sphere is far from
+  // another's, or from an obstacle, skips all its links' pairs with it. Most of Centauro's 1262
+  // self pairs are a hand's 16-24 links against the other hand or a distant link.
+  struct Cluster {
+    std::vector<int> links;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // root frame, at the set poses
+    double radius = 0.0;
+  };
+  struct ClusterPair {
+    int a, b;
+    std::vector<std::pair<int, int>> links;  // the self pairs between them
+  };
+  std::vector<Cluster> clusters;
+  std::vector<ClusterPair> cluster_pairs;
+
+  // Calls visit(a, b) for every self pair whose clusters lie closer than bound(), and
+  // visit(link, obstacle) for every link whose cluster lies closer than bound() to the obstacle;
+  // false from visit stops. bound() is read before each cluster test (it may shrink).
+  template <class Bound, class Visit>
+  bool selfCandidates(const Bound& bound, const Visit& visit) const {
+    for (const auto& cp : cluster_pairs) {
+      const Cluster& ca = clusters[static_cast<size_t>(cp.a)];
+      const Cluster& cb = clusters[static_cast<size_t>(cp.b)];
+      if ((ca.centre - cb.centre).norm() - ca.radius - cb.radius >= bound()) continue;
+      for (const auto& [a, b] : cp.links)
+        if (!visit(a, b)) return false;
+    }
+    return true;
+  }
+  template <class Bound, class Visit>
+  bool obstacleCandidates(const Bound& bound, const Visit& visit) const {
+    for (const auto& c : clusters)
+      for (size_t o = 0; o < env->obstacles.size(); ++o) {
+        const double b = bound();
+        if (c.links.size() > 1 && lowerBound(c.centre, c.radius, env->obstacles[o], b) >= b) continue;
+        for (const int link : c.links)
+          if (!visit(link, o)) return false;
+      }
+    return true;
+  }
 
   // Candidate pairs: the callback decides whether a pair still matters (its threshold) and
   // receives its exact distance. Returns false when the callback asked to stop.
@@ -601,6 +641,27 @@ CollisionChecker::CollisionChecker(const kinematics::RobotModel& model, const En
       im.self_pairs.emplace_back(a, b);
     }
   }
+  std::vector<int> cluster_of(n, -1);
+  std::map<int, int> group_cluster;
+  for (const int a : im.geometric_links) {
+    const int g = group[static_cast<size_t>(a)];
+    if (g == -1 || !group_cluster.count(g)) {
+      if (g != -1) group_cluster[g] = static_cast<int>(im.clusters.size());
+      im.clusters.emplace_back();
+    }
+    cluster_of[static_cast<size_t>(a)] = g == -1 ? static_cast<int>(im.clusters.size()) - 1 : group_cluster[g];
+    im.clusters[static_cast<size_t>(cluster_of[static_cast<size_t>(a)])].links.push_back(a);
+  }
+  std::map<std::pair<int, int>, size_t> pair_index;
+  for (const auto& [a, b] : im.self_pairs) {
+    const int ca = cluster_of[static_cast<size_t>(a)], cb = cluster_of[static_cast<size_t>(b)];
+    // Links of one cluster share a rigid group, whose pairs among themselves are never checked.
+    if (ca == cb) throw std::logic_error("CollisionChecker: a self pair within one cluster");
+    const auto key = std::make_pair(std::min(ca, cb), std::max(ca, cb));
+    auto [it, added] = pair_index.emplace(key, im.cluster_pairs.size());
+    if (added) im.cluster_pairs.push_back({key.first, key.second, {}});
+    im.cluster_pairs[it->second].links.emplace_back(a, b);
+  }
 
   for (const auto& obstacle : im.env->obstacles) {
     if (obstacle.geometry) {
@@ -643,6 +704,16 @@ void CollisionChecker::setLinkPoses(const std::vector<Eigen::Isometry3d>& T_root
     link.centre_root = T * link.centre_link;
     for (auto& s : link.shapes) s.T_root_shape = T * s.T_link_shape;
   }
+  for (auto& c : impl_->clusters) {
+    c.centre.setZero();
+    for (const int i : c.links) c.centre += impl_->links[static_cast<size_t>(i)].centre_root;
+    c.centre /= static_cast<double>(c.links.size());
+    c.radius = 0.0;
+    for (const int i : c.links) {
+      const auto& link = impl_->links[static_cast<size_t>(i)];
+      c.radius = std::max(c.radius, (link.centre_root - c.centre).norm() + link.radius);
+    }
+  }
 }
 
 DistanceResult CollisionChecker::minDistance() const {
@@ -650,24 +721,21 @@ DistanceResult CollisionChecker::minDistance() const {
   DistanceResult out;
   out.distance = im.max_distance;
   Impl::Hit hit{};
-  for (const auto& [a, b] : im.self_pairs) {
+  const auto bound = [&out] { return out.distance; };
+  im.selfCandidates(bound, [&](int a, int b) {
     auto& la = im.links[static_cast<size_t>(a)];
     auto& lb = im.links[static_cast<size_t>(b)];
-    if (Impl::sphereGap(la, lb.centre_root, lb.radius) >= out.distance) continue;
-    if (im.linkVsLink(la, lb, out.distance, hit)) {
-      out = {hit.distance, la.name, lb.name, hit.p1, hit.p2};
-    }
-  }
-  for (const int a : im.geometric_links) {
+    if (Impl::sphereGap(la, lb.centre_root, lb.radius) >= out.distance) return true;
+    if (im.linkVsLink(la, lb, out.distance, hit)) out = {hit.distance, la.name, lb.name, hit.p1, hit.p2};
+    return true;
+  });
+  im.obstacleCandidates(bound, [&](int a, size_t o) {
     auto& la = im.links[static_cast<size_t>(a)];
-    for (size_t o = 0; o < im.env->obstacles.size(); ++o) {
-      const auto& obstacle = im.env->obstacles[o];
-      if (Impl::lowerBound(la.centre_root, la.radius, obstacle, out.distance) >= out.distance) continue;
-      if (im.linkVsObstacle(la, o, out.distance, hit)) {
-        out = {hit.distance, la.name, obstacle.name, hit.p1, hit.p2};
-      }
-    }
-  }
+    const auto& obstacle = im.env->obstacles[o];
+    if (Impl::lowerBound(la.centre_root, la.radius, obstacle, out.distance) >= out.distance) return true;
+    if (im.linkVsObstacle(la, o, out.distance, hit)) out = {hit.distance, la.name, obstacle.name, hit.p1, hit.p2};
+    return true;
+  });
   return out;
 }
 
@@ -675,48 +743,47 @@ void CollisionChecker::linkDistances(std::vector<double>& per_link) const {
   auto& im = *impl_;
   per_link.assign(im.links.size(), im.max_distance);
   Impl::Hit hit{};
-  for (const auto& [a, b] : im.self_pairs) {
+  // No link's threshold exceeds max_distance.
+  const auto bound = [&im] { return im.max_distance; };
+  im.selfCandidates(bound, [&](int a, int b) {
     auto& la = im.links[static_cast<size_t>(a)];
     auto& lb = im.links[static_cast<size_t>(b)];
     double& da = per_link[static_cast<size_t>(a)];
     double& db = per_link[static_cast<size_t>(b)];
     const double threshold = std::max(da, db);
-    if (Impl::sphereGap(la, lb.centre_root, lb.radius) >= threshold) continue;
+    if (Impl::sphereGap(la, lb.centre_root, lb.radius) >= threshold) return true;
     if (im.linkVsLink(la, lb, threshold, hit)) {
       da = std::min(da, hit.distance);
       db = std::min(db, hit.distance);
     }
-  }
-  for (const int a : im.geometric_links) {
+    return true;
+  });
+  im.obstacleCandidates(bound, [&](int a, size_t o) {
     auto& la = im.links[static_cast<size_t>(a)];
     double& da = per_link[static_cast<size_t>(a)];
-    for (size_t o = 0; o < im.env->obstacles.size(); ++o) {
-      const auto& obstacle = im.env->obstacles[o];
-      if (Impl::lowerBound(la.centre_root, la.radius, obstacle, da) >= da) continue;
-      if (im.linkVsObstacle(la, o, da, hit)) da = hit.distance;
-    }
-  }
+    if (Impl::lowerBound(la.centre_root, la.radius, im.env->obstacles[o], da) >= da) return true;
+    if (im.linkVsObstacle(la, o, da, hit)) da = hit.distance;
+    return true;
+  });
 }
 
 bool CollisionChecker::inCollision() const {
   auto& im = *impl_;
   constexpr double kContact = 0.0;  // only pairs whose spheres overlap can be in contact
   Impl::Hit hit{};
-  for (const auto& [a, b] : im.self_pairs) {
+  const auto bound = [] { return kContact; };
+  // visit returns false (stop) on the first contact.
+  const bool free_self = im.selfCandidates(bound, [&](int a, int b) {
     auto& la = im.links[static_cast<size_t>(a)];
     auto& lb = im.links[static_cast<size_t>(b)];
-    if (Impl::sphereGap(la, lb.centre_root, lb.radius) >= kContact) continue;
-    if (im.linkVsLink(la, lb, kContact, hit)) return true;
-  }
-  for (const int a : im.geometric_links) {
+    return Impl::sphereGap(la, lb.centre_root, lb.radius) >= kContact || !im.linkVsLink(la, lb, kContact, hit);
+  });
+  if (!free_self) return true;
+  return !im.obstacleCandidates(bound, [&](int a, size_t o) {
     auto& la = im.links[static_cast<size_t>(a)];
-    for (size_t o = 0; o < im.env->obstacles.size(); ++o) {
-      const auto& obstacle = im.env->obstacles[o];
-      if (Impl::lowerBound(la.centre_root, la.radius, obstacle, kContact) >= kContact) continue;
-      if (im.linkVsObstacle(la, o, kContact, hit)) return true;
-    }
-  }
-  return false;
+    return Impl::lowerBound(la.centre_root, la.radius, im.env->obstacles[o], kContact) >= kContact ||
+           !im.linkVsObstacle(la, o, kContact, hit);
+  });
 }
 
 size_t CollisionChecker::selfPairCount() const { return impl_->self_pairs.size(); }

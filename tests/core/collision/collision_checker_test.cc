@@ -482,5 +482,61 @@ TEST_F(RealRobot, MinDistanceIsTheSmallestLinkDistance) {
   }
 }
 
+// The hands' links are culled together (a rigid group's sphere); the same pairs excluded one by
+// one, with no group, cull link by link. Both must give the same distances.
+TEST_F(RealRobot, GroupCullingGivesTheLinkByLinkDistances) {
+  const CollisionOptions grouped_options;
+  CollisionOptions listed_options = grouped_options;
+  listed_options.rigid_groups.clear();
+  const std::vector<std::string> link_names = [&] {
+    std::vector<std::string> names;
+    for (const auto& l : model_->links()) names.push_back(l.name);
+    return names;
+  }();
+  // Links under each group root (a link's ancestors include the root), pairwise excluded.
+  for (const auto& root : grouped_options.rigid_groups) {
+    std::vector<std::string> members;
+    for (size_t i = 0; i < link_names.size(); ++i) {
+      int x = static_cast<int>(i);
+      while (x != -1 && model_->links()[static_cast<size_t>(x)].name != root) {
+        const int joint = model_->links()[static_cast<size_t>(x)].parent_joint;
+        x = joint < 0 ? -1 : model_->joints()[static_cast<size_t>(joint)].parent_link;
+      }
+      if (x != -1) members.push_back(link_names[i]);
+    }
+    ASSERT_GT(members.size(), 5u) << root;
+    for (size_t a = 0; a < members.size(); ++a)
+      for (size_t b = a + 1; b < members.size(); ++b) listed_options.excluded_pairs.emplace_back(members[a], members[b]);
+  }
+  const Environment table = tableEnvironment();
+  CollisionChecker grouped(*model_, table, grouped_options);
+  CollisionChecker listed(*model_, table, listed_options);
+  ASSERT_EQ(grouped.selfPairCount(), listed.selfPairCount());
+
+  std::mt19937 rng(kSeed + 1);
+  const Eigen::VectorXd lower = model_->lowerLimits(), upper = model_->upperLimits();
+  constexpr int kConfigurations = 300;
+  std::vector<double> a, b;
+  int near_hand = 0;  // configurations where a hand link has something within max_distance
+  const auto left_hand = static_cast<size_t>(model_->linkIndex("left_hand_LFP1_3"));
+  const auto right_hand = static_cast<size_t>(model_->linkIndex("right_hand_k"));
+  for (int n = 0; n < kConfigurations; ++n) {
+    Eigen::VectorXd q(model_->dof());
+    for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+    model_->applyMimic(q);
+    const auto poses = kinematics::linkPoses(*model_, q);
+    grouped.setLinkPoses(poses);
+    listed.setLinkPoses(poses);
+    grouped.linkDistances(a);
+    listed.linkDistances(b);
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], kExactTol) << link_names[k] << ", configuration " << n;
+    EXPECT_NEAR(grouped.minDistance().distance, listed.minDistance().distance, kExactTol) << "configuration " << n;
+    EXPECT_EQ(grouped.inCollision(), listed.inCollision()) << "configuration " << n;
+    if (a[left_hand] < grouped_options.max_distance || a[right_hand] < grouped_options.max_distance) ++near_hand;
+  }
+  EXPECT_GT(near_hand, kConfigurations / 10);  // the hands' culling was exercised, not only skipped
+}
+
 }  // namespace
 }  // namespace dualpick::collision
