@@ -548,7 +548,7 @@ robot::HandState RosRobot::handState(Arm arm) const {
   return state;
 }
 
-robot::FrameResult RosRobot::captureRgbd() {
+robot::FrameResult RosRobot::captureRgbd(const robot::CaptureRequest& /*request*/) {
   Impl& m = *impl_;
   const auto& cam = m.options.camera;
   robot::FrameResult result;

@@ -451,10 +451,10 @@ std::vector<std::uint8_t> MujocoRobot::renderView(int width, int height, const V
   return kinect().renderRgb(data_.get(), width, height, view);
 }
 
-robot::FrameResult MujocoRobot::captureRgbd() {
+robot::FrameResult MujocoRobot::captureRgbd(const robot::CaptureRequest& request) {
   robot::FrameResult result;
   try {
-    result.frame = kinect().render(data_.get(), data_->time, T_world_base().inverse());
+    result.frame = kinect().render(data_.get(), data_->time, T_world_base().inverse(), request.colour);
     result.ok = true;
     result.reason = "rendered";
   } catch (const std::exception& e) {

@@ -79,7 +79,9 @@ PartialCloud partialCloud(const objects::ObjectInstance& instance, const Partial
     return result;
   }
 
-  const robot::FrameResult frame = robot.captureRgbd();
+  robot::CaptureRequest depth_only;
+  depth_only.colour = false;
+  const robot::FrameResult frame = robot.captureRgbd(depth_only);
   if (!frame.ok) {
     result.status = PartialCloudStatus::kCaptureFailed;
     result.reason = frame.reason;

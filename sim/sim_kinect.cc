@@ -98,7 +98,8 @@ Eigen::Isometry3d SimKinect::worldCameraPose(const mjData* data) const {
   return T_world_mjcam * T_mjcam_optical;
 }
 
-robot::RgbdFrame SimKinect::render(const mjData* data, double stamp, const Eigen::Isometry3d& T_base_world) {
+robot::RgbdFrame SimKinect::render(const mjData* data, double stamp, const Eigen::Isometry3d& T_base_world,
+                                   bool colour) {
   if (!data) throw std::invalid_argument("SimKinect::render: data is null");
   const robot::CameraIntrinsics& in = options_.intrinsics;
   const int W = in.width;
@@ -112,6 +113,10 @@ robot::RgbdFrame SimKinect::render(const mjData* data, double stamp, const Eigen
   cam.fixedcamid = camera_id_;
   mjvScene& scn = sensor_->scene();
   mjv_updateScene(model_, const_cast<mjData*>(data), &sensor_->option(), nullptr, &cam, mjCAT_ALL, &scn);
+  // Shadows and the skybox only change the colour: a depth-only frame skips their passes
+  // (the shadow map alone is about a third of a frame under software GL).
+  scn.flags[mjRND_SHADOW] = colour ? 1 : 0;
+  scn.flags[mjRND_SKYBOX] = colour ? 1 : 0;
   // Off-axis frustum from the intrinsics (see the header); near/far stay MuJoCo's.
   for (int eye = 0; eye < 2; ++eye) {
     mjvGLCamera& gc = scn.camera[eye];
@@ -126,14 +131,14 @@ robot::RgbdFrame SimKinect::render(const mjData* data, double stamp, const Eigen
   const mjrRect viewport{0, 0, W, H};
   mjr_render(viewport, &scn, &sensor_->context());
   std::vector<std::uint8_t> gl_rgb;
-  if (options_.render_colour) gl_rgb.resize(static_cast<size_t>(W) * static_cast<size_t>(H) * 3);
-  mjr_readPixels(options_.render_colour ? gl_rgb.data() : nullptr, raw_depth_.data(), viewport, &sensor_->context());
+  if (colour) gl_rgb.resize(static_cast<size_t>(W) * static_cast<size_t>(H) * 3);
+  mjr_readPixels(colour ? gl_rgb.data() : nullptr, raw_depth_.data(), viewport, &sensor_->context());
 
   robot::RgbdFrame frame;
   frame.stamp = stamp;
   frame.intrinsics = in;
   frame.T_base_camera = T_base_world * worldCameraPose(data);
-  if (options_.render_colour) flipRows(gl_rgb, W, H, frame.rgb);
+  if (colour) flipRows(gl_rgb, W, H, frame.rgb);
   frame.depth.resize(raw_depth_.size());
   // Window depth d in [0, 1] of a perspective projection -> eye depth z = n f / (f - d (f - n)).
   for (int r = 0; r < H; ++r) {

@@ -8,9 +8,9 @@ namespace dualpick::pipeline {
 const std::vector<DetectorEntry>& detectors() {
   static const std::vector<DetectorEntry> list = {
       {"tabletop", "points above the table, largest cluster, footprint principal axis (no learning)",
-       &makeTabletopDetector},
+       false, &makeTabletopDetector},
       {"network", "RefineNet-style segmentation (libtorch), dominant object, filtered cloud, PCA pose (issue 6)",
-       &makeNetworkDetector},
+       true, &makeNetworkDetector},
   };
   return list;
 }

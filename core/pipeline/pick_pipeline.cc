@@ -558,7 +558,8 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const shape::ShapeSpaceModel& shape_model = *space->second;
   const kinematics::RobotModel& model = *models.robot;
   const planning::PlannerEntry& planner = planning::planner(o.planner);  // throws listing the names
-  std::unique_ptr<ObjectDetector> detector = pipeline::detector(o.detector).make(o.detection);
+  const DetectorEntry& detector_entry = pipeline::detector(o.detector);
+  std::unique_ptr<ObjectDetector> detector = detector_entry.make(o.detection);
 
   PickResult r;
   Trial trial(r, request.on_stage);
@@ -566,7 +567,9 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
 
   // Capture.
   Clock::time_point t = trial.start(Stage::kCapture);
-  const robot::FrameResult frame = robot.captureRgbd();
+  robot::CaptureRequest capture;
+  capture.colour = detector_entry.reads_colour;
+  const robot::FrameResult frame = robot.captureRgbd(capture);
   if (!trial.record(Stage::kCapture, t, frame.ok, frame.reason)) return r;
 
   // Detection: segmentation, cloud, pose (their own times from the detector).

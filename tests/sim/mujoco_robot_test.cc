@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <random>
 
@@ -190,6 +192,21 @@ TEST_F(MujocoRobotTest, HomePoseHasHandsBelowTheTableAndNoContacts) {
   for (const char* hand : {"left_hand_palm", "right_hand_palm"})
     EXPECT_LT(poses[model.linkIndex(hand)].translation().z(), table_top) << hand;
   EXPECT_EQ(robot_->contactCount(), 0);
+}
+
+// A depth-only capture skips colour, shadows and the skybox; its depth (the same noise seed) is
+// the colour capture's, bit for bit.
+TEST_F(MujocoRobotTest, ADepthOnlyCaptureHasTheColourCapturesDepth) {
+  MujocoRobot with_colour(SimOptions{}), depth_only(SimOptions{});
+  robot::CaptureRequest request;
+  request.colour = false;
+  const auto a = with_colour.captureRgbd();
+  const auto b = depth_only.captureRgbd(request);
+  ASSERT_TRUE(a.ok && b.ok) << a.reason << " / " << b.reason;
+  EXPECT_EQ(a.frame.rgb.size(), 3 * a.frame.depth.size());
+  EXPECT_TRUE(b.frame.rgb.empty());
+  EXPECT_GT(std::count_if(b.frame.depth.begin(), b.frame.depth.end(), [](float z) { return z > 0.0f; }), 1000);
+  EXPECT_EQ(a.frame.depth, b.frame.depth);
 }
 
 TEST_F(MujocoRobotTest, KinectFrameIsPosedByTheUrdfAndSeesTheTable) {

@@ -36,7 +36,9 @@ class RosRobot final : public robot::RobotInterface {
   robot::HandResult openHand(robot::Arm arm) override;
   robot::HandResult closeHand(robot::Arm arm, const std::string& posture, double force_limit) override;
   robot::HandState handState(robot::Arm arm) const override;
-  robot::FrameResult captureRgbd() override;
+  using robot::RobotInterface::captureRgbd;
+  // The camera's colour and depth come together: the request's colour = false changes nothing.
+  robot::FrameResult captureRgbd(const robot::CaptureRequest& request) override;
   double now() const override;
 
   // Why the last incoming message was rejected (malformed joint state), empty when none was.

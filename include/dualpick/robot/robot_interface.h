@@ -51,6 +51,13 @@ struct FrameResult {
   RgbdFrame frame;
 };
 
+// What a capture must deliver. colour = false: the caller reads the depth only, and a backend may
+// leave RgbdFrame::rgb empty (the simulation then draws no colour, shadows or skybox; the depth is
+// the same).
+struct CaptureRequest {
+  bool colour = true;
+};
+
 class RobotInterface {
  public:
   virtual ~RobotInterface() = default;
@@ -67,7 +74,8 @@ class RobotInterface {
   virtual HandResult closeHand(Arm arm, const std::string& posture, double force_limit) = 0;
   virtual HandState handState(Arm arm) const = 0;
 
-  virtual FrameResult captureRgbd() = 0;
+  virtual FrameResult captureRgbd(const CaptureRequest& request) = 0;
+  FrameResult captureRgbd() { return captureRgbd(CaptureRequest{}); }
   virtual double now() const = 0;
 };
 

@@ -54,7 +54,8 @@ class MujocoRobot final : public robot::RobotInterface {
   robot::HandResult openHand(robot::Arm arm) override;
   robot::HandResult closeHand(robot::Arm arm, const std::string& posture, double force_limit) override;
   robot::HandState handState(robot::Arm arm) const override;
-  robot::FrameResult captureRgbd() override;
+  using robot::RobotInterface::captureRgbd;
+  robot::FrameResult captureRgbd(const robot::CaptureRequest& request) override;
   double now() const override;
 
   // An RGB image of the scene from a named or free camera (videos); throws on GL failure.

@@ -23,7 +23,6 @@ struct SimKinectOptions {
   robot::CameraIntrinsics intrinsics;  // Kinect v2 depth camera defaults; fx must equal fy
   std::string camera = "kinect2";      // MJCF camera; its fovy must match the intrinsics
   KinectNoiseOptions noise;            // its seed seeds the SimKinect's engine
-  bool render_colour = true;           // false: RgbdFrame::rgb is left empty (faster)
   double fovy_tolerance_deg = 0.05;    // allowed |MJCF fovy - 2 atan(height / 2 / fy)|
   bool show_sites = false;             // sites are not physical: hidden from the sensor
   // Multisampling of renderRgb's frames (trial videos). 0: under software GL a 640x480 frame
@@ -62,7 +61,9 @@ class SimKinect {
   // One frame from the state in `data` (kinematics must be current: mj_forward or mj_step done).
   // T_base_world maps world coordinates into the robot base frame. mjv_updateScene needs a
   // non-const mjData; it only reads it, except that it may set data->warning[mjWARN_VGEOMFULL].
-  robot::RgbdFrame render(const mjData* data, double stamp, const Eigen::Isometry3d& T_base_world);
+  // colour = false: RgbdFrame::rgb is left empty, and neither shadows nor the skybox are drawn
+  // (a third faster; the depth is the same).
+  robot::RgbdFrame render(const mjData* data, double stamp, const Eigen::Isometry3d& T_base_world, bool colour = true);
 
   // RGB (row 0 at the top, 3 bytes a pixel) of any view, for videos; grows an internal
   // off-screen buffer as needed. Throws std::invalid_argument for a non-positive size and

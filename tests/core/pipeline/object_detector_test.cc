@@ -73,6 +73,22 @@ TEST(TabletopDetector, EmptyTableAndInvalidDepthAreStatuses) {
   EXPECT_THROW(pipeline::detector("no_such"), std::invalid_argument);
 }
 
+// The pick loop captures no colour for an entry that does not read it: such a detector must
+// detect on depth alone.
+TEST(DetectorEntries, ThoseThatReadNoColourDetectWithoutIt) {
+  int depth_only = 0;
+  for (const auto& entry : detectors()) {
+    if (entry.reads_colour) continue;
+    ++depth_only;
+    robot::RgbdFrame frame = boxScene(0.4);
+    frame.rgb.clear();
+    const Detection d = entry.make(options())->detect(frame, "watering_can");
+    EXPECT_TRUE(d.ok()) << entry.name << ": " << d.reason;
+  }
+  EXPECT_GE(depth_only, 1);  // the tabletop detector
+  EXPECT_TRUE(detector("network").reads_colour);
+}
+
 TEST(YawHelpers, PrincipalYawFollowsTheLongAxis) {
   // Points along x: a dense body around 0 and a sparse tail to +x (a spout).
   std::mt19937 rng(2);

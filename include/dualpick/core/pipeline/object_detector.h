@@ -56,6 +56,7 @@ class ObjectDetector {
 struct DetectorEntry {
   const char* name;
   const char* description;
+  bool reads_colour;  // false: depth only (the pick loop then captures no colour)
   // Throws std::runtime_error naming the option or file it cannot use.
   std::unique_ptr<ObjectDetector> (*make)(const DetectorOptions& options);
 };
