@@ -64,9 +64,33 @@ struct Start {
 // model_weight; each with CPD's uniform outlier term.
 // exp(-d^2 / (2 sigma^2)) with the exponent floored: exp(-60) ~ 1e-26 is nothing against a
 // mixture's other terms, and the floor keeps denormal numbers (30x slower arithmetic) out.
+// Most entries of a fit sit at the floor once sigma has shrunk (83 % over the cans' pick views):
+// only the others go through exp, packed into one array (the same vectorised exp, so the same
+// values as exponentiating the whole matrix).
 Eigen::MatrixXd kernel(const Eigen::MatrixXd& O, const Eigen::MatrixXd& Yw, double sigma2) {
   constexpr double kMinExponent = -60.0;
-  return (-squaredDistances(O, Yw).array() / (2.0 * sigma2)).max(kMinExponent).exp().matrix();
+  static const double kFloor = Eigen::Array2d::Constant(kMinExponent).exp()[0];
+  Eigen::MatrixXd K = (-squaredDistances(O, Yw).array() / (2.0 * sigma2)).matrix();
+  const Eigen::Index size = K.size();
+  double* k = K.data();
+  // Branch-free compaction of the live entries (above the floor) and their indices.
+  std::vector<Eigen::Index> live(static_cast<std::size_t>(size) + 1);
+  Eigen::ArrayXd packed(size + 1);
+  Eigen::Index n = 0;
+  for (Eigen::Index i = 0; i < size; ++i) {
+    live[static_cast<std::size_t>(n)] = i;
+    packed[n] = k[i];
+    n += k[i] > kMinExponent ? 1 : 0;
+    k[i] = kFloor;
+  }
+  if (n % 2 == 1) {  // even: every entry takes the packet path; the padding goes nowhere
+    packed[n] = kMinExponent;
+    live[static_cast<std::size_t>(n++)] = size;
+  }
+  packed.head(n) = packed.head(n).exp();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (live[static_cast<std::size_t>(j)] < size) k[live[static_cast<std::size_t>(j)]] = packed[j];
+  return K;
 }
 
 Eigen::MatrixXd posteriors(const Eigen::MatrixXd& O, const Eigen::MatrixXd& Yw, double sigma2, const RegistrationOptions& o) {
