@@ -721,21 +721,41 @@ DistanceResult CollisionChecker::minDistance() const {
   DistanceResult out;
   out.distance = im.max_distance;
   Impl::Hit hit{};
+  // The names are looked up once at the end (the planner's cost calls this per configuration).
+  int first = -1, second = -1;
+  bool second_is_obstacle = false;
   const auto bound = [&out] { return out.distance; };
   im.selfCandidates(bound, [&](int a, int b) {
     auto& la = im.links[static_cast<size_t>(a)];
     auto& lb = im.links[static_cast<size_t>(b)];
     if (Impl::sphereGap(la, lb.centre_root, lb.radius) >= out.distance) return true;
-    if (im.linkVsLink(la, lb, out.distance, hit)) out = {hit.distance, la.name, lb.name, hit.p1, hit.p2};
+    if (im.linkVsLink(la, lb, out.distance, hit)) {
+      out.distance = hit.distance;
+      out.point_first = hit.p1;
+      out.point_second = hit.p2;
+      first = a;
+      second = b;
+    }
     return true;
   });
   im.obstacleCandidates(bound, [&](int a, size_t o) {
     auto& la = im.links[static_cast<size_t>(a)];
-    const auto& obstacle = im.env->obstacles[o];
-    if (Impl::lowerBound(la.centre_root, la.radius, obstacle, out.distance) >= out.distance) return true;
-    if (im.linkVsObstacle(la, o, out.distance, hit)) out = {hit.distance, la.name, obstacle.name, hit.p1, hit.p2};
+    if (Impl::lowerBound(la.centre_root, la.radius, im.env->obstacles[o], out.distance) >= out.distance) return true;
+    if (im.linkVsObstacle(la, o, out.distance, hit)) {
+      out.distance = hit.distance;
+      out.point_first = hit.p1;
+      out.point_second = hit.p2;
+      first = a;
+      second = static_cast<int>(o);
+      second_is_obstacle = true;
+    }
     return true;
   });
+  if (first >= 0) {
+    out.first = im.links[static_cast<size_t>(first)].name;
+    out.second = second_is_obstacle ? im.env->obstacles[static_cast<size_t>(second)].name
+                                    : im.links[static_cast<size_t>(second)].name;
+  }
   return out;
 }
 

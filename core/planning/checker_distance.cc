@@ -2,9 +2,9 @@
 
 namespace dualpick::planning {
 
-void CheckerDistance::linkDistances(const std::vector<Eigen::Isometry3d>& T_root_links, std::vector<double>& per_link) {
+double CheckerDistance::minDistance(const std::vector<Eigen::Isometry3d>& T_root_links) {
   checker_.setLinkPoses(T_root_links);
-  checker_.linkDistances(per_link);
+  return checker_.minDistance().distance;
 }
 
 }  // namespace dualpick::planning

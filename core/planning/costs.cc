@@ -275,8 +275,7 @@ ConfigurationCost DualArmCosts::configuration(const Eigen::VectorXd& theta) {
     c.closure_orientation = closureOrientationCost(c.deviation.o_dev, options_.closure_o_max, options_.closure_c_co);
   }
   if (problem_->obstacles != nullptr) {
-    problem_->obstacles->linkDistances(T_, distances_);
-    for (double d : distances_) c.obstacle = std::max(c.obstacle, obstacleTermCost(d, options_.d_safe, C));
+    c.obstacle = obstacleTermCost(problem_->obstacles->minDistance(T_), options_.d_safe, C);
   }
   if (c.obstacle > 1.0) c.violations |= kViolationObstacle;
   if (c.joint_limits > 1.0) c.violations |= kViolationJointLimits;

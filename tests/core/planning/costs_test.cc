@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "core/planning/table1.h"
@@ -151,9 +152,8 @@ TEST(DualArmCosts, ClosureJacobianAndProjection) {
 class SphereAtPoint : public ObstacleDistance {
  public:
   SphereAtPoint(int link, Eigen::Vector3d centre, double radius) : link_(link), centre_(centre), radius_(radius) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    d[link_] = (T[link_].translation() - centre_).norm() - radius_;
+  double minDistance(const std::vector<Eigen::Isometry3d>& T) override {
+    return std::min(1.0, (T[link_].translation() - centre_).norm() - radius_);
   }
 
  private:

@@ -43,11 +43,10 @@ TEST(Planner, PruneNeverJoinsAcrossAnInvalidStretch) {
   class MiddleWall : public ObstacleDistance {
    public:
     explicit MiddleWall(Eigen::Vector3d mid) : mid_(std::move(mid)) {}
-    void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-      d.assign(T.size(), 1.0);
+    double minDistance(const std::vector<Eigen::Isometry3d>& T) override {
       // Distance of the left palm to where the straight path's middle puts it.
       const double r = (T[static_cast<size_t>(robot().linkIndex("left_hand_palm"))].translation() - mid_).norm();
-      d[static_cast<size_t>(robot().linkIndex("left_hand_palm"))] = r - 0.05;
+      return std::min(1.0, r - 0.05);
     }
     Eigen::Vector3d mid_;
   };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -41,9 +42,8 @@ class PalmSphere : public planning::ObstacleDistance {
  public:
   PalmSphere(const kinematics::RobotModel& model, Eigen::Vector3d c, double r)
       : palm_(model.linkIndex("left_hand_palm")), c_(std::move(c)), r_(r) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    d[palm_] = (T[palm_].translation() - c_).norm() - r_;
+  double minDistance(const std::vector<Eigen::Isometry3d>& T) override {
+    return std::min(1.0, (T[palm_].translation() - c_).norm() - r_);
   }
 
  private:
@@ -57,9 +57,8 @@ class PalmSlab : public planning::ObstacleDistance {
  public:
   PalmSlab(const kinematics::RobotModel& model, double z, double half)
       : palm_(model.linkIndex("left_hand_palm")), z_(z), half_(half) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T, std::vector<double>& d) override {
-    d.assign(T.size(), 1.0);
-    d[palm_] = std::abs(T[palm_].translation().z() - z_) - half_;
+  double minDistance(const std::vector<Eigen::Isometry3d>& T) override {
+    return std::min(1.0, std::abs(T[palm_].translation().z() - z_) - half_);
   }
 
  private:

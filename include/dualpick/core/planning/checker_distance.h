@@ -10,7 +10,7 @@ namespace dualpick::planning {
 class CheckerDistance : public ObstacleDistance {
  public:
   explicit CheckerDistance(collision::CollisionChecker checker) : checker_(std::move(checker)) {}
-  void linkDistances(const std::vector<Eigen::Isometry3d>& T_root_links, std::vector<double>& per_link) override;
+  double minDistance(const std::vector<Eigen::Isometry3d>& T_root_links) override;
   collision::CollisionChecker& checker() { return checker_; }
 
  private:

@@ -164,7 +164,6 @@ class DualArmCosts {
   std::vector<int> orientation_links_;
   RelativePose closure_reference_;
   double reference_time_ = 1.0;
-  std::vector<double> distances_;
   std::vector<ConfigurationCost> scratch_configs_;
   Eigen::VectorXd theta_scratch_;
 };

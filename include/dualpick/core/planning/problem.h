@@ -18,10 +18,11 @@ class ObstacleDistance {
  public:
   virtual ~ObstacleDistance();
   // T_root_links: kinematics::linkPoses of the full configuration (indexed like
-  // RobotModel::links()). per_link: resized to the link count, the smallest signed distance [m]
-  // of each link to anything it is checked against (negative when penetrating; a large value
-  // when nothing is near or the link has no geometry).
-  virtual void linkDistances(const std::vector<Eigen::Isometry3d>& T_root_links, std::vector<double>& per_link) = 0;
+  // RobotModel::links()). The smallest signed distance [m] between the robot's links and
+  // anything they are checked against (negative when penetrating; a large value when nothing is
+  // near). The cost q_o only needs this one (it is monotone in the distance), so an
+  // implementation may stop short of the others.
+  virtual double minDistance(const std::vector<Eigen::Isometry3d>& T_root_links) = 0;
 };
 
 // Keep the unit vector `axis_link` (in `link`'s frame) within `max_angle` [rad] of
