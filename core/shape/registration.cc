@@ -67,52 +67,55 @@ struct Start {
 // Most entries of a fit sit at the floor once sigma has shrunk (83 % over the cans' pick views):
 // only the others go through exp, packed into one array (the same vectorised exp, so the same
 // values as exponentiating the whole matrix).
-Eigen::MatrixXd kernel(const Eigen::MatrixXd& O, const Eigen::MatrixXd& Yw, double sigma2) {
+// D2: squaredDistances(observed, placed model), N x M.
+Eigen::MatrixXd kernel(const Eigen::MatrixXd& D2, double sigma2) {
   constexpr double kMinExponent = -60.0;
   static const double kFloor = Eigen::Array2d::Constant(kMinExponent).exp()[0];
-  Eigen::MatrixXd K = (-squaredDistances(O, Yw).array() / (2.0 * sigma2)).matrix();
+  Eigen::MatrixXd K = (-D2.array() / (2.0 * sigma2)).matrix();
   const Eigen::Index size = K.size();
   double* k = K.data();
   // Branch-free compaction of the live entries (above the floor) and their indices.
-  std::vector<Eigen::Index> live(static_cast<std::size_t>(size) + 1);
+  Eigen::Array<Eigen::Index, Eigen::Dynamic, 1> live(size + 1);  // not zeroed: written before read
   Eigen::ArrayXd packed(size + 1);
   Eigen::Index n = 0;
   for (Eigen::Index i = 0; i < size; ++i) {
-    live[static_cast<std::size_t>(n)] = i;
+    live[n] = i;
     packed[n] = k[i];
     n += k[i] > kMinExponent ? 1 : 0;
     k[i] = kFloor;
   }
   if (n % 2 == 1) {  // even: every entry takes the packet path; the padding goes nowhere
     packed[n] = kMinExponent;
-    live[static_cast<std::size_t>(n++)] = size;
+    live[n++] = size;
   }
   packed.head(n) = packed.head(n).exp();
   for (Eigen::Index j = 0; j < n; ++j)
-    if (live[static_cast<std::size_t>(j)] < size) k[live[static_cast<std::size_t>(j)]] = packed[j];
+    if (live[j] < size) k[live[j]] = packed[j];
   return K;
 }
 
-Eigen::MatrixXd posteriors(const Eigen::MatrixXd& O, const Eigen::MatrixXd& Yw, double sigma2, const RegistrationOptions& o) {
-  const Eigen::MatrixXd K = kernel(O, Yw, sigma2);
-  const double N = static_cast<double>(O.rows()), M = static_cast<double>(Yw.rows());
+Eigen::MatrixXd posteriors(const Eigen::MatrixXd& D2, double sigma2, const RegistrationOptions& o) {
+  const Eigen::MatrixXd K = kernel(D2, sigma2);
+  const double N = static_cast<double>(D2.rows()), M = static_cast<double>(D2.cols());
   const double uniform = std::pow(2.0 * M_PI * sigma2, 1.5) * o.outlier_weight / (1.0 - o.outlier_weight);
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(K.rows(), K.cols());
+  Eigen::MatrixXd P;  // one of the weights is > 0 (invalidInput)
   if (o.observation_weight > 0.0) {
     const Eigen::VectorXd denom = K.rowwise().sum().array() + uniform * M / N;
-    P += o.observation_weight * (K.array().colwise() / denom.array()).matrix();
+    P = o.observation_weight * (K.array().colwise() / denom.array()).matrix();
   }
   if (o.model_weight > 0.0) {
     const Eigen::RowVectorXd denom = K.colwise().sum().array() + uniform * N / M;
-    P += o.model_weight * (K.array().rowwise() / denom.array()).matrix();
+    const Eigen::MatrixXd Pm = o.model_weight * (K.array().rowwise() / denom.array()).matrix();
+    if (P.size() == 0) P = Pm;
+    else P += Pm;
   }
   return P;
 }
 
 // Negative log-likelihood at a fixed sigma, both directions with their weights, per point (the
 // common yardstick of the starts).
-double selectionEnergy(const Eigen::MatrixXd& O, const Eigen::MatrixXd& Yw, double sigma, const RegistrationOptions& o) {
-  const Eigen::MatrixXd K = kernel(O, Yw, sigma * sigma);
+double selectionEnergy(const Eigen::MatrixXd& D2, double sigma, const RegistrationOptions& o) {
+  const Eigen::MatrixXd K = kernel(D2, sigma * sigma);
   double e = 0.0;
   if (o.observation_weight > 0.0) e -= o.observation_weight * (K.rowwise().mean().array() + 1e-300).log().mean();
   if (o.model_weight > 0.0) e -= o.model_weight * (K.colwise().mean().array() + 1e-300).log().mean();
@@ -142,8 +145,11 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
   // The M-step's Jacobian of all model points stacked (3M x dim, rows 3m + d) and the weights.
   Eigen::MatrixXd J(3 * M, dim);
   Eigen::VectorXd weight3(3 * M), e(3 * M);
+  // Squared distances at the current iterate: the E-step, the sigma update and the selection
+  // energy share them.
+  Eigen::MatrixXd D2 = squaredDistances(O, placed(Y));
   for (; !s.converged && s.iterations < until; ++s.iterations) {
-    const Eigen::MatrixXd P = posteriors(O, placed(Y), s.sigma2, o);
+    const Eigen::MatrixXd P = posteriors(D2, s.sigma2, o);
     const Eigen::VectorXd mass = P.colwise().sum().transpose();  // per model point
     const Eigen::MatrixXd targets = P.transpose() * O;           // M x 3, unnormalised
     const double Np = mass.sum();
@@ -194,7 +200,7 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
       Y = shape.at(s.x);
     }
     // sigma^2 as in CPD: the posterior-weighted mean squared residual.
-    const Eigen::MatrixXd D2 = squaredDistances(O, placed(Y));
+    D2 = squaredDistances(O, placed(Y));
     const double next = std::max(sigma2_min, (P.array() * D2.array()).sum() / (3.0 * Np));
     const bool done = std::abs(next - s.sigma2) <= o.tolerance * s.sigma2;
     s.sigma2 = next;
@@ -204,7 +210,7 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
       break;
     }
   }
-  s.energy = selectionEnergy(O, placed(Y), o.selection_sigma, o);
+  s.energy = selectionEnergy(D2, o.selection_sigma, o);
 }
 
 std::string invalidInput(const ShapeSpaceModel& model, const Eigen::MatrixXd& observed,
