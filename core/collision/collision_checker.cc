@@ -114,9 +114,12 @@ double boxSignedDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& h) {
 // extents h at T_root_box: exact up to the line search. The box's signed distance is convex, so
 // along the segment it has one minimum (a golden-section search finds it to ~1e-9 of the
 // segment's length); FCL's GJK on capsule-box pairs costs several times more.
+// Distances at or above stop_at are not needed: the search returns a value >= stop_at (and no
+// witnesses) as soon as the bracket cannot hold a smaller one (the distance along the segment is
+// |b - a|-Lipschitz).
 double roundBoxDistance(const Eigen::Vector3d& a_root, const Eigen::Vector3d& b_root, double r,
                         const Eigen::Isometry3d& T_root_box, const Eigen::Vector3d& h, Eigen::Vector3d* witness_round,
-                        Eigen::Vector3d* witness_box) {
+                        Eigen::Vector3d* witness_box, double stop_at = std::numeric_limits<double>::infinity()) {
   const Eigen::Isometry3d T_box_root = T_root_box.inverse();
   const Eigen::Vector3d a = T_box_root * a_root, d = T_box_root * b_root - a;
   auto f = [&](double t) { return boxSignedDistance(a + t * d, h); };
@@ -124,10 +127,13 @@ double roundBoxDistance(const Eigen::Vector3d& a_root, const Eigen::Vector3d& b_
   if (d.squaredNorm() > 1e-24) {
     constexpr double kInvPhi = 0.6180339887498949;
     constexpr int kIterations = 30;  // 0.618^30 ~ 5e-7 of the segment
+    const double length = d.norm();
     double lo = 0.0, hi = 1.0;
     double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
     double f1 = f(x1), f2 = f(x2);
     for (int i = 0; i < kIterations; ++i) {
+      const double best = std::min(f1, f2);
+      if (best - length * (hi - lo) - r >= stop_at) return best - r;
       if (f1 <= f2) {
         hi = x2;
         x2 = x1;
@@ -348,6 +354,15 @@ struct CollisionChecker::Impl {
     Eigen::Vector3d centre_link = Eigen::Vector3d::Zero();  // bounding sphere of all shapes
     double radius = 0.0;
     Eigen::Vector3d centre_root = Eigen::Vector3d::Zero();
+    // The shapes' root poses follow T_root_link when a query first needs them: most links are
+    // culled by their spheres first.
+    Eigen::Isometry3d T_root_link = Eigen::Isometry3d::Identity();
+    bool shapes_posed = false;
+    void poseShapes() {
+      if (shapes_posed) return;
+      for (auto& s : shapes) s.T_root_shape = T_root_link * s.T_link_shape;
+      shapes_posed = true;
+    }
   };
   struct Cloud {
     std::shared_ptr<fcl::Boxd> box;
@@ -412,6 +427,7 @@ struct CollisionChecker::Impl {
   // Link shape vs the obstacle o's geometry; threshold: distances at or above it are not needed.
   bool linkVsObstacle(LinkData& link, size_t o, double threshold, Hit& hit) const {
     const auto& obstacle = env->obstacles[o];
+    link.poseShapes();
     bool found = false;
     for (auto& s : link.shapes) {
       if (lowerBound(s.T_root_shape.translation(), s.radius, obstacle, threshold) >= threshold) continue;
@@ -421,7 +437,8 @@ struct CollisionChecker::Impl {
       if (s.round && obstacle.kind == Kind::kBox) {
         const Eigen::Vector3d h = s.half_length * s.T_root_shape.linear().col(2);
         const Eigen::Vector3d& c = s.T_root_shape.translation();
-        d = roundBoxDistance(c - h, c + h, s.round_radius, obstacle.T_root_obstacle, obstacle.half_extents, &p1, &p2);
+        d = roundBoxDistance(c - h, c + h, s.round_radius, obstacle.T_root_obstacle, obstacle.half_extents, &p1, &p2,
+                             threshold);
       } else if (s.round && obstacle.kind == Kind::kSphere) {
         const Eigen::Vector3d h = s.half_length * s.T_root_shape.linear().col(2);
         const Eigen::Vector3d& c = s.T_root_shape.translation();
@@ -485,6 +502,8 @@ struct CollisionChecker::Impl {
 
   // Shape-level distance of two links below threshold.
   bool linkVsLink(LinkData& a, LinkData& b, double threshold, Hit& hit) const {
+    a.poseShapes();
+    b.poseShapes();
     bool found = false;
     for (const auto& sa : a.shapes) {
       for (const auto& sb : b.shapes) {
@@ -508,11 +527,11 @@ struct CollisionChecker::Impl {
         } else if (sa.round && sb.box) {
           const Eigen::Vector3d ha = sa.half_length * sa.T_root_shape.linear().col(2);
           const Eigen::Vector3d& ca = sa.T_root_shape.translation();
-          d = roundBoxDistance(ca - ha, ca + ha, sa.round_radius, sb.T_root_shape, sb.half_extents, &p1, &p2);
+          d = roundBoxDistance(ca - ha, ca + ha, sa.round_radius, sb.T_root_shape, sb.half_extents, &p1, &p2, threshold);
         } else if (sa.box && sb.round) {
           const Eigen::Vector3d hb = sb.half_length * sb.T_root_shape.linear().col(2);
           const Eigen::Vector3d& cb = sb.T_root_shape.translation();
-          d = roundBoxDistance(cb - hb, cb + hb, sb.round_radius, sa.T_root_shape, sa.half_extents, &p2, &p1);
+          d = roundBoxDistance(cb - hb, cb + hb, sb.round_radius, sa.T_root_shape, sa.half_extents, &p2, &p1, threshold);
         } else {
           d = shapeDistance(sa.geometry.get(), sa.T_root_shape, sb.geometry.get(), sb.T_root_shape, &p1, &p2);
         }
@@ -702,7 +721,8 @@ void CollisionChecker::setLinkPoses(const std::vector<Eigen::Isometry3d>& T_root
     auto& link = impl_->links[static_cast<size_t>(i)];
     const auto& T = T_root_links[static_cast<size_t>(i)];
     link.centre_root = T * link.centre_link;
-    for (auto& s : link.shapes) s.T_root_shape = T * s.T_link_shape;
+    link.T_root_link = T;
+    link.shapes_posed = false;
   }
   for (auto& c : impl_->clusters) {
     c.centre.setZero();
