@@ -182,6 +182,22 @@ double ballBoxLowerBound(const Eigen::Vector3d& centre, double radius, const Eig
   return boxSignedDistance(local, h) - radius;
 }
 
+// Lower bound on the distance of two boxes (half extents ha, hb): their widest gap along one of
+// the six face normals (any separating axis bounds the distance; the edge axes are left out).
+double boxBoxLowerBound(const Eigen::Isometry3d& Ta, const Eigen::Vector3d& ha, const Eigen::Isometry3d& Tb,
+                        const Eigen::Vector3d& hb) {
+  const Eigen::Matrix3d R = Ta.linear().transpose() * Tb.linear();  // b's axes in a's frame
+  const Eigen::Matrix3d A = R.cwiseAbs();
+  const Eigen::Vector3d t = Ta.linear().transpose() * (Tb.translation() - Ta.translation());
+  const Eigen::Vector3d t_b = R.transpose() * t;
+  double gap = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    gap = std::max(gap, std::abs(t[k]) - ha[k] - A.row(k).dot(hb));
+    gap = std::max(gap, std::abs(t_b[k]) - hb[k] - A.col(k).dot(ha));
+  }
+  return gap;
+}
+
 // Radius of a sphere about the shape's origin holding the shape.
 double boundingRadius(const kinematics::Shape& s) {
   switch (s.type) {
@@ -342,7 +358,8 @@ struct CollisionChecker::Impl {
     double radius = 0.0;                                  // bounding sphere about the shape origin
     bool round = false;        // a sphere or a capsule: closed-form distances between them
     double round_radius = 0.0;
-    double half_length = 0.0;  // of the capsule's segment along its z
+    double half_length = 0.0;  // of the capsule's segment (the cylinder's half height) along its z
+    bool cylinder = false;     // bounded below by its enclosing capsule (same radius and segment)
     bool box = false;          // closed-form distances to round shapes
     Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
     Eigen::Isometry3d T_root_shape = Eigen::Isometry3d::Identity();  // at the set poses
@@ -424,6 +441,42 @@ struct CollisionChecker::Impl {
     Eigen::Vector3d p1, p2;
   };
 
+  // The segment and radius of a round shape, or of the capsule that holds a cylinder.
+  static bool capsuleOf(const ShapeData& s, Eigen::Vector3d& a, Eigen::Vector3d& b, double& r) {
+    if (!s.round && !s.cylinder) return false;
+    const Eigen::Vector3d h = s.half_length * s.T_root_shape.linear().col(2);
+    a = s.T_root_shape.translation() - h;
+    b = s.T_root_shape.translation() + h;
+    r = s.round_radius;
+    return true;
+  }
+  // Lower bounds for the pairs that go to GJK, which costs ~10 times more (a box's face axes,
+  // a cylinder's capsule); -inf where there is none. Only for separated pairs (threshold > 0):
+  // FCL's penetration depths are estimates that may exceed any bound.
+  static double gjkLowerBound(const ShapeData& s, const Environment::Impl::Obstacle& o, double threshold) {
+    using Kind = Environment::Impl::Obstacle::Kind;
+    Eigen::Vector3d a, b;
+    double r = 0.0;
+    if (o.kind == Kind::kBox && s.box) return boxBoxLowerBound(s.T_root_shape, s.half_extents, o.T_root_obstacle, o.half_extents);
+    if (o.kind == Kind::kBox && capsuleOf(s, a, b, r))
+      return roundBoxDistance(a, b, r, o.T_root_obstacle, o.half_extents, nullptr, nullptr, threshold);
+    if (o.kind == Kind::kSphere && capsuleOf(s, a, b, r)) {
+      const Eigen::Vector3d& c = o.T_root_obstacle.translation();
+      return roundDistance(a, b, r, c, c, o.sphere_radius, nullptr, nullptr);
+    }
+    return -std::numeric_limits<double>::infinity();
+  }
+  static double gjkLowerBound(const ShapeData& sa, const ShapeData& sb, double threshold) {
+    Eigen::Vector3d a0, a1, b0, b1;
+    double ra = 0.0, rb = 0.0;
+    if (sa.box && sb.box) return boxBoxLowerBound(sa.T_root_shape, sa.half_extents, sb.T_root_shape, sb.half_extents);
+    const bool round_a = capsuleOf(sa, a0, a1, ra), round_b = capsuleOf(sb, b0, b1, rb);
+    if (round_a && round_b) return roundDistance(a0, a1, ra, b0, b1, rb, nullptr, nullptr);
+    if (round_a && sb.box) return roundBoxDistance(a0, a1, ra, sb.T_root_shape, sb.half_extents, nullptr, nullptr, threshold);
+    if (round_b && sa.box) return roundBoxDistance(b0, b1, rb, sa.T_root_shape, sa.half_extents, nullptr, nullptr, threshold);
+    return -std::numeric_limits<double>::infinity();
+  }
+
   // Link shape vs the obstacle o's geometry; threshold: distances at or above it are not needed.
   bool linkVsObstacle(LinkData& link, size_t o, double threshold, Hit& hit) const {
     const auto& obstacle = env->obstacles[o];
@@ -445,6 +498,7 @@ struct CollisionChecker::Impl {
         const Eigen::Vector3d& centre = obstacle.T_root_obstacle.translation();
         d = roundDistance(c - h, c + h, s.round_radius, centre, centre, obstacle.sphere_radius, &p1, &p2);
       } else if (obstacle.geometry) {
+        if (threshold > 0.0 && gjkLowerBound(s, obstacle, threshold) >= threshold) continue;
         d = shapeDistance(s.geometry.get(), s.T_root_shape, obstacle.geometry.get(), obstacle.T_root_obstacle, &p1, &p2);
       } else {
         d = cloudDistance(s, *clouds[o], threshold, p1, p2);
@@ -533,6 +587,7 @@ struct CollisionChecker::Impl {
           const Eigen::Vector3d& cb = sb.T_root_shape.translation();
           d = roundBoxDistance(cb - hb, cb + hb, sb.round_radius, sa.T_root_shape, sa.half_extents, &p2, &p1, threshold);
         } else {
+          if (threshold > 0.0 && gjkLowerBound(sa, sb, threshold) >= threshold) continue;
           d = shapeDistance(sa.geometry.get(), sa.T_root_shape, sb.geometry.get(), sb.T_root_shape, &p1, &p2);
         }
         if (d < threshold) {
@@ -632,7 +687,8 @@ CollisionChecker::CollisionChecker(const kinematics::RobotModel& model, const En
       sd.radius = boundingRadius(shape);
       sd.round = shape.type == kinematics::ShapeType::kSphere || shape.type == kinematics::ShapeType::kCapsule;
       sd.round_radius = shape.radius;
-      sd.half_length = shape.type == kinematics::ShapeType::kCapsule ? 0.5 * shape.length : 0.0;
+      sd.cylinder = shape.type == kinematics::ShapeType::kCylinder;
+      sd.half_length = sd.cylinder || shape.type == kinematics::ShapeType::kCapsule ? 0.5 * shape.length : 0.0;
       sd.box = shape.type == kinematics::ShapeType::kBox;
       sd.half_extents = 0.5 * shape.box_size;
       sd.object = std::make_unique<fcl::CollisionObjectd>(sd.geometry);

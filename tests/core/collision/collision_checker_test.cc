@@ -104,6 +104,44 @@ TEST(CollisionChecker, DistancesBeyondMaxDistanceAreCapped) {
   EXPECT_FALSE(checker.inCollision());
 }
 
+// The cheap bounds that keep pairs from GJK (a box's face axes, a cylinder's capsule) must never
+// cull a pair that is nearer than the threshold: a checker whose max_distance is small reports
+// every distance below it as the uncapped checker does, on turned shapes at random.
+TEST(CollisionChecker, BoundsBeforeGjkNeverCullANearerPair) {
+  const auto turned = [](const std::string& geometry, const Eigen::Vector3d& rpy) {
+    return "<collision name=\"t\"><origin rpy=\"" + std::to_string(rpy.x()) + " " + std::to_string(rpy.y()) + " " +
+           std::to_string(rpy.z()) + "\"/><geometry>" + geometry + "</geometry></collision>";
+  };
+  const std::string box_a = "<box size=\"0.12 0.05 0.2\"/>", box_b = "<box size=\"0.3 0.02 0.08\"/>";
+  const std::string cylinder = "<cylinder radius=\"0.04\" length=\"0.15\"/>";
+  const std::string capsule = "<cylinder radius=\"0.03\" length=\"0.1\"/>";  // named *_capsule below
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {box_a, box_b}, {cylinder, box_a}, {cylinder, cylinder}, {cylinder, capsule}};
+  constexpr double kSmall = 0.03;  // m, the capped checker's max_distance
+  std::mt19937 rng(kSeed + 2);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), gap(0.0, 0.4);
+  int below = 0;
+  for (const auto& [ga, gb] : pairs) {
+    for (int n = 0; n < 150; ++n) {
+      std::string a = turned(ga, {angle(rng), angle(rng), angle(rng)});
+      std::string b = turned(gb, {angle(rng), angle(rng), angle(rng)});
+      if (gb == capsule) b.replace(b.find("name=\"t\""), 8, "name=\"t_capsule\"");
+      const RobotModel model = RobotModel::fromUrdfString(twoLinkUrdf(a, b), "pair.urdf");
+      CollisionOptions capped = wideOptions();
+      capped.max_distance = kSmall;
+      CollisionChecker wide(model, Environment{}, wideOptions()), small(model, Environment{}, capped);
+      const auto poses = kinematics::linkPoses(model, Eigen::Vector2d(0.0, gap(rng)));
+      wide.setLinkPoses(poses);
+      small.setLinkPoses(poses);
+      const double exact = wide.minDistance().distance;
+      if (exact <= 0.0) continue;  // bounds only cull separated pairs
+      if (exact < kSmall) ++below;
+      EXPECT_NEAR(small.minDistance().distance, std::min(exact, kSmall), kExactTol) << ga << " / " << gb << ", sample " << n;
+    }
+  }
+  EXPECT_GT(below, 40);  // enough pairs nearer than the threshold to catch an over-eager bound
+}
+
 // base -r1- l1 -r2- l2 -r3- l3 =fixed= l3tip, every link a small sphere far from the others.
 const char* kChainUrdf = R"(<robot name="chain">
   <link name="l0"><collision name="s"><geometry><sphere radius="0.01"/></geometry></collision></link>
