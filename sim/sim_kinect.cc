@@ -113,10 +113,9 @@ robot::RgbdFrame SimKinect::render(const mjData* data, double stamp, const Eigen
   cam.fixedcamid = camera_id_;
   mjvScene& scn = sensor_->scene();
   mjv_updateScene(model_, const_cast<mjData*>(data), &sensor_->option(), nullptr, &cam, mjCAT_ALL, &scn);
-  // Shadows and the skybox only change the colour: a depth-only frame skips their passes
-  // (the shadow map alone is about a third of a frame under software GL).
+  // Shadows only change the colour: a depth-only frame skips their pass (the shadow map is
+  // about a third of a frame under software GL). The skybox is off for both (constructor).
   scn.flags[mjRND_SHADOW] = colour ? 1 : 0;
-  scn.flags[mjRND_SKYBOX] = colour ? 1 : 0;
   // Off-axis frustum from the intrinsics (see the header); near/far stay MuJoCo's.
   for (int eye = 0; eye < 2; ++eye) {
     mjvGLCamera& gc = scn.camera[eye];

@@ -207,6 +207,9 @@ TEST_F(MujocoRobotTest, ADepthOnlyCaptureHasTheColourCapturesDepth) {
   EXPECT_TRUE(b.frame.rgb.empty());
   EXPECT_GT(std::count_if(b.frame.depth.begin(), b.frame.depth.end(), [](float z) { return z > 0.0f; }), 1000);
   EXPECT_EQ(a.frame.depth, b.frame.depth);
+  // A depth-only frame leaves the next colour frame as it was (its shadows back on).
+  depth_only.captureRgbd(request);
+  EXPECT_EQ(depth_only.captureRgbd().frame.rgb, with_colour.captureRgbd().frame.rgb);
 }
 
 TEST_F(MujocoRobotTest, KinectFrameIsPosedByTheUrdfAndSeesTheTable) {

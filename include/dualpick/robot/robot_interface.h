@@ -52,8 +52,8 @@ struct FrameResult {
 };
 
 // What a capture must deliver. colour = false: the caller reads the depth only, and a backend may
-// leave RgbdFrame::rgb empty (the simulation then draws no colour, shadows or skybox; the depth is
-// the same).
+// leave RgbdFrame::rgb empty (the simulation then draws no colour or shadows; the depth is the
+// same).
 struct CaptureRequest {
   bool colour = true;
 };

@@ -61,8 +61,8 @@ class SimKinect {
   // One frame from the state in `data` (kinematics must be current: mj_forward or mj_step done).
   // T_base_world maps world coordinates into the robot base frame. mjv_updateScene needs a
   // non-const mjData; it only reads it, except that it may set data->warning[mjWARN_VGEOMFULL].
-  // colour = false: RgbdFrame::rgb is left empty, and neither shadows nor the skybox are drawn
-  // (a third faster; the depth is the same).
+  // colour = false: RgbdFrame::rgb is left empty and no shadows are drawn (a third faster; the
+  // depth is the same).
   robot::RgbdFrame render(const mjData* data, double stamp, const Eigen::Isometry3d& T_base_world, bool colour = true);
 
   // RGB (row 0 at the top, 3 bytes a pixel) of any view, for videos; grows an internal
