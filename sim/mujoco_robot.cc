@@ -436,13 +436,68 @@ robot::HandState MujocoRobot::handState(Arm arm) const {
   return state;
 }
 
+namespace {
+
+// Per thread, the sensor render state of the compiled worlds whose robots it rendered last: a
+// batch's worker builds a robot per trial from a few worlds, and every robot's model is a copy of
+// its world's (the same visual assets). Made from the world's own model, which outlives them.
+class SensorContexts {
+ public:
+  std::shared_ptr<RenderContext> get(const std::shared_ptr<const CompiledWorld>& world, const SimKinectOptions& o) {
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->world.lock() != world) continue;
+      if (it->sensor->bufferWidth() != o.intrinsics.width || it->sensor->bufferHeight() != o.intrinsics.height ||
+          it->show_sites != o.show_sites)
+        continue;
+      Entry e = std::move(*it);  // most recent last
+      entries_.erase(it);
+      entries_.push_back(std::move(e));
+      return entries_.back().sensor;
+    }
+    auto gl = OffscreenContext::thisThread();
+    entries_.push_back({world, SimKinect::makeSensorContext(world->model.get(), o), gl, o.show_sites});
+    // Expired worlds first, then the oldest, beyond kMaxEntries.
+    entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [](Entry& e) { return e.world.expired() && e.release(); }),
+                   entries_.end());
+    while (entries_.size() > kMaxEntries) {
+      entries_.front().release();
+      entries_.erase(entries_.begin());
+    }
+    return entries_.back().sensor;
+  }
+  ~SensorContexts() {
+    for (auto& e : entries_) e.release();
+  }
+
+ private:
+  static constexpr std::size_t kMaxEntries = 8;
+  struct Entry {
+    std::weak_ptr<const CompiledWorld> world;
+    std::shared_ptr<RenderContext> sensor;
+    std::shared_ptr<OffscreenContext> gl;  // MuJoCo frees GL objects in the current context
+    bool show_sites = false;
+    bool release() {
+      try {
+        if (gl) gl->makeCurrent();
+      } catch (...) {
+      }
+      sensor.reset();
+      return true;
+    }
+  };
+  std::vector<Entry> entries_;
+};
+
+}  // namespace
+
 SimKinect& MujocoRobot::kinect() {
   // Created on first use: the GL context costs time and memory a physics-only run never needs.
   if (!kinect_) {
     SimKinectOptions ko;
     ko.intrinsics = options_.kinect;
     ko.noise = options_.kinect_noise;
-    kinect_ = std::make_unique<SimKinect>(model_.get(), ko);
+    thread_local SensorContexts shared;
+    kinect_ = std::make_unique<SimKinect>(model_.get(), ko, shared.get(world_, ko));
   }
   return *kinect_;
 }

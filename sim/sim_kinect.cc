@@ -36,7 +36,17 @@ void flipRows(const std::vector<std::uint8_t>& gl, int width, int height, std::v
 
 }  // namespace
 
-SimKinect::SimKinect(const mjModel* model, SimKinectOptions options)
+std::shared_ptr<RenderContext> SimKinect::makeSensorContext(const mjModel* model, const SimKinectOptions& options) {
+  if (!model) throw std::invalid_argument("SimKinect::makeSensorContext: model is null");
+  OffscreenContext::thisThread();
+  auto sensor = std::make_shared<RenderContext>(model, options.intrinsics.width, options.intrinsics.height, 10000,
+                                                RenderBuffer::sensor());
+  if (!options.show_sites) hideSites(sensor->option());
+  sensor->scene().flags[mjRND_SKYBOX] = 0;  // the sky is not a surface the sensor sees
+  return sensor;
+}
+
+SimKinect::SimKinect(const mjModel* model, SimKinectOptions options, std::shared_ptr<RenderContext> sensor)
     : model_(model), options_(std::move(options)), rng_(options_.noise.seed) {
   if (!model_) throw std::invalid_argument("SimKinect: model is null");
   const robot::CameraIntrinsics& in = options_.intrinsics;
@@ -67,9 +77,19 @@ SimKinect::SimKinect(const mjModel* model, SimKinectOptions options)
                                 "] m");
 
   gl_ = OffscreenContext::thisThread();
-  sensor_ = std::make_unique<RenderContext>(model_, in.width, in.height, 10000, RenderBuffer::sensor());
-  if (!options_.show_sites) hideSites(sensor_->option());
-  sensor_->scene().flags[mjRND_SKYBOX] = 0;  // the sky is not a surface the sensor sees
+  if (sensor) {
+    const mjModel* m = sensor->model();
+    if (sensor->bufferWidth() != in.width || sensor->bufferHeight() != in.height || m->ngeom != model_->ngeom ||
+        m->nmesh != model_->nmesh || m->ntex != model_->ntex || m->nmat != model_->nmat || m->nskin != model_->nskin)
+      throw std::invalid_argument("SimKinect: the shared sensor context (" + std::to_string(sensor->bufferWidth()) + "x" +
+                                  std::to_string(sensor->bufferHeight()) + ", " + std::to_string(m->ngeom) + " geoms, " +
+                                  std::to_string(m->nmesh) + " meshes) was made for another model or size (" +
+                                  std::to_string(in.width) + "x" + std::to_string(in.height) + ", " +
+                                  std::to_string(model_->ngeom) + " geoms, " + std::to_string(model_->nmesh) + " meshes)");
+    sensor_ = std::move(sensor);
+  } else {
+    sensor_ = makeSensorContext(model_, options_);
+  }
   raw_depth_.resize(static_cast<size_t>(in.width) * static_cast<size_t>(in.height));
 }
 

@@ -267,6 +267,27 @@ TEST(SimKinect, SameSeedSameDepthOtherSeedOtherDepth) {
   EXPECT_NE(a.render(data.get(), 0, I).depth, fa.depth);
 }
 
+// A sensor context made once serves every SimKinect of a model with the same assets (a batch's
+// robots are copies of one compiled world): the same frames as a SimKinect that built its own.
+// One made for another model is refused.
+TEST(SimKinect, ASharedSensorContextRendersTheSameFrames) {
+  const std::string xml = scene(planeAt(1.5, 30.0) + "<geom type=\"sphere\" size=\"0.2\" pos=\"0.3 0 -1.2\" material=\"red\"/>");
+  const ModelPtr first = loadModelFromXmlString(xml, "kinect_test"), second = loadModelFromXmlString(xml, "kinect_test");
+  const DataPtr data = makeData(second.get());
+  mj_forward(second.get(), data.get());
+  SimKinectOptions o;
+  o.noise.seed = kSeed;
+  const std::shared_ptr<RenderContext> context = SimKinect::makeSensorContext(first.get(), o);
+  SimKinect own(second.get(), o), shared(second.get(), o, context), again(second.get(), o, context);
+  const auto I = Eigen::Isometry3d::Identity();
+  const RgbdFrame a = own.render(data.get(), 0, I), b = shared.render(data.get(), 0, I);
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.rgb, b.rgb);
+  EXPECT_EQ(again.render(data.get(), 0, I, false).depth, a.depth);
+  const ModelPtr other = loadModelFromXmlString(scene(planeAt(1.5)), "kinect_test");
+  EXPECT_THROW(SimKinect(other.get(), o, context), std::invalid_argument);
+}
+
 TEST(SimKinect, RejectsAMissingCameraOrAWrongFovyNamingThem) {
   const ModelPtr wrong_fovy = loadModelFromXmlString(scene(planeAt(1.5), "45"), "kinect_test");
   try {

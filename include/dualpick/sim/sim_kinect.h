@@ -53,7 +53,15 @@ class SimKinect {
   // the model's clip planes (visual/map znear, zfar times statistic extent) do not contain
   // [min_depth, max_depth]; std::runtime_error when OpenGL/OSMesa fails. The model must outlive
   // this object.
-  explicit SimKinect(const mjModel* model, SimKinectOptions options = {});
+  // sensor: render state from makeSensorContext for a model with the same visual assets (a copy
+  // of one compiled world), made in this thread; shared instead of built again. Throws
+  // std::invalid_argument when its buffer or its model's counts do not match.
+  explicit SimKinect(const mjModel* model, SimKinectOptions options = {}, std::shared_ptr<RenderContext> sensor = nullptr);
+  // The sensor's render state for `model` (mjvScene, mjrContext with a buffer of the intrinsics'
+  // size) in the calling thread's GL context (OffscreenContext::thisThread). mjr_makeContext
+  // takes 30-70 ms of a pick world under software GL; a batch builds a robot per trial from a
+  // few compiled worlds. The model must outlive it; destroy it with that context current.
+  static std::shared_ptr<RenderContext> makeSensorContext(const mjModel* model, const SimKinectOptions& options);
   ~SimKinect();
   SimKinect(const SimKinect&) = delete;
   SimKinect& operator=(const SimKinect&) = delete;
@@ -82,7 +90,7 @@ class SimKinect {
   int camera_id_ = -1;
   std::mt19937_64 rng_;
   std::shared_ptr<OffscreenContext> gl_;  // the thread's (OffscreenContext::thisThread)
-  std::unique_ptr<RenderContext> sensor_;
+  std::shared_ptr<RenderContext> sensor_;
   std::unique_ptr<RenderContext> video_;
   std::vector<float> raw_depth_;
 };
