@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -13,10 +14,18 @@
 namespace dualpick::sim {
 namespace {
 
-std::string num(double v) {
+// printf's %.9g (9 digits hold a float, MuJoCo's mesh type), without printf's locale and parsing:
+// a can's surface has ~130 000 coordinates and 260 000 indices.
+void appendNum(std::string& s, double v) {
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.9g", v);
-  return buf;
+  const auto r = std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::general, 9);
+  s.append(buf, r.ptr);
+}
+
+std::string num(double v) {
+  std::string s;
+  appendNum(s, v);
+  return s;
 }
 
 std::string vertexList(const std::vector<Eigen::Vector3d>& vertices) {
@@ -25,7 +34,7 @@ std::string vertexList(const std::vector<Eigen::Vector3d>& vertices) {
   for (size_t i = 0; i < vertices.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       if (i || k) s += ' ';
-      s += num(vertices[i][k]);
+      appendNum(s, vertices[i][k]);
     }
   }
   return s;
@@ -34,10 +43,11 @@ std::string vertexList(const std::vector<Eigen::Vector3d>& vertices) {
 std::string faceList(const std::vector<Eigen::Vector3i>& triangles) {
   std::string s;
   s.reserve(triangles.size() * 18);
+  char buf[16];
   for (size_t i = 0; i < triangles.size(); ++i) {
     for (int k = 0; k < 3; ++k) {
       if (i || k) s += ' ';
-      s += std::to_string(triangles[i][k]);
+      s.append(buf, std::to_chars(buf, buf + sizeof(buf), triangles[i][k]).ptr);
     }
   }
   return s;
