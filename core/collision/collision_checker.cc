@@ -407,6 +407,52 @@ struct CollisionChecker::Impl {
   };
   std::vector<Cluster> clusters;
   std::vector<ClusterPair> cluster_pairs;
+  // Obstacles in groups of a few neighbours (an object's 80 spheres) with a bounding sphere, so
+  // that a cluster far from a group skips its members; large obstacles (a table top) stand alone,
+  // where their own box-aware bound is tighter.
+  struct ObstacleGroup {
+    std::vector<size_t> members;
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+  };
+  std::vector<ObstacleGroup> obstacle_groups;
+
+  void groupObstacles() {
+    constexpr double kAlone = 0.1;       // m: obstacles this large are groups of their own
+    constexpr size_t kGroupSize = 8;
+    std::vector<size_t> small;
+    for (size_t o = 0; o < env->obstacles.size(); ++o) {
+      if (env->obstacles[o].radius > kAlone) obstacle_groups.push_back({{o}, env->obstacles[o].centre, env->obstacles[o].radius});
+      else small.push_back(o);
+    }
+    // Median splits along the widest axis until the groups are small.
+    std::vector<std::vector<size_t>> pending{small};
+    while (!pending.empty()) {
+      std::vector<size_t> g = std::move(pending.back());
+      pending.pop_back();
+      if (g.empty()) continue;
+      if (g.size() > kGroupSize) {
+        Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+        for (const size_t o : g) {
+          lo = lo.cwiseMin(env->obstacles[o].centre);
+          hi = hi.cwiseMax(env->obstacles[o].centre);
+        }
+        Eigen::Index axis = 0;
+        (hi - lo).maxCoeff(&axis);
+        std::sort(g.begin(), g.end(), [&](size_t a, size_t b) { return env->obstacles[a].centre[axis] < env->obstacles[b].centre[axis]; });
+        pending.emplace_back(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2));
+        pending.emplace_back(g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2), g.end());
+        continue;
+      }
+      ObstacleGroup group;
+      group.members = g;
+      for (const size_t o : g) group.centre += env->obstacles[o].centre;
+      group.centre /= static_cast<double>(g.size());
+      for (const size_t o : g)
+        group.radius = std::max(group.radius, (env->obstacles[o].centre - group.centre).norm() + env->obstacles[o].radius);
+      obstacle_groups.push_back(std::move(group));
+    }
+  }
 
   // Calls visit(a, b) for every self pair whose clusters lie closer than bound(), and
   // visit(link, obstacle) for every link whose cluster lies closer than bound() to the obstacle;
@@ -425,11 +471,14 @@ struct CollisionChecker::Impl {
   template <class Bound, class Visit>
   bool obstacleCandidates(const Bound& bound, const Visit& visit) const {
     for (const auto& c : clusters)
-      for (size_t o = 0; o < env->obstacles.size(); ++o) {
-        const double b = bound();
-        if (c.links.size() > 1 && lowerBound(c.centre, c.radius, env->obstacles[o], b) >= b) continue;
-        for (const int link : c.links)
-          if (!visit(link, o)) return false;
+      for (const auto& g : obstacle_groups) {
+        if (g.members.size() > 1 && (c.centre - g.centre).norm() - c.radius - g.radius >= bound()) continue;
+        for (const size_t o : g.members) {
+          const double b = bound();
+          if (c.links.size() > 1 && lowerBound(c.centre, c.radius, env->obstacles[o], b) >= b) continue;
+          for (const int link : c.links)
+            if (!visit(link, o)) return false;
+        }
       }
     return true;
   }
@@ -738,6 +787,7 @@ CollisionChecker::CollisionChecker(const kinematics::RobotModel& model, const En
     im.cluster_pairs[it->second].links.emplace_back(a, b);
   }
 
+  im.groupObstacles();
   for (const auto& obstacle : im.env->obstacles) {
     if (obstacle.geometry) {
       im.clouds.push_back(nullptr);

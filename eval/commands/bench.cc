@@ -11,6 +11,7 @@ Runner setupBenchTrajopt(CLI::App& app);
 Runner setupBenchGraspTransfer(CLI::App& app);
 Runner setupBenchPerception(CLI::App& app);
 Runner setupBenchGraspExecution(CLI::App& app);
+Runner setupBenchCollision(CLI::App& app);
 
 namespace {
 
@@ -34,6 +35,8 @@ const std::vector<Benchmark>& benchmarks() {
        &setupBenchPerception},
       {"grasp-execution", "Approach, closing, closure lift and hold from the pre-grasps: true vs transferred control poses",
        &setupBenchGraspExecution},
+      {"collision", "The planner's distance query (CollisionChecker) vs FCL's broad phase on reach configurations",
+       &setupBenchCollision},
   };
   return list;
 }

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -574,6 +576,51 @@ TEST_F(RealRobot, GroupCullingGivesTheLinkByLinkDistances) {
     if (a[left_hand] < grouped_options.max_distance || a[right_hand] < grouped_options.max_distance) ++near_hand;
   }
   EXPECT_GT(near_hand, kConfigurations / 10);  // the hands' culling was exercised, not only skipped
+}
+
+// Small obstacles are culled in groups of neighbours (an object's spheres); one checker per
+// obstacle, where no group forms, must give the same per-link distances.
+TEST_F(RealRobot, ObstacleGroupsGiveTheOneByOneDistances) {
+  std::mt19937 rng(kSeed + 3);
+  // Six objects of ten spheres each (8 cm across) where the arms pass; a short cap, as the
+  // planner's, so that groups are culled.
+  std::uniform_real_distribution<double> x(0.2, 0.7), y(-0.5, 0.5), z(0.7, 1.3), r(0.005, 0.02), jitter(-0.04, 0.04);
+  Environment all;
+  std::vector<CollisionChecker> alone;
+  CollisionOptions options;
+  options.max_distance = 0.05;
+  Eigen::Vector3d object = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 60; ++k) {
+    if (k % 10 == 0) object = Eigen::Vector3d(x(rng), y(rng), z(rng));
+    const Eigen::Vector3d c = object + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+    const double radius = r(rng);
+    all.addSphere("s" + std::to_string(k), c, radius);
+    Environment one;
+    one.addSphere("s", c, radius);
+    alone.emplace_back(*model_, one, options);
+  }
+  CollisionChecker grouped(*model_, all, options);
+  const Eigen::VectorXd lower = model_->lowerLimits(), upper = model_->upperLimits();
+  std::vector<double> a, b;
+  int near = 0;
+  for (int n = 0; n < 300; ++n) {
+    Eigen::VectorXd q(model_->dof());
+    for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+    model_->applyMimic(q);
+    const auto poses = kinematics::linkPoses(*model_, q);
+    grouped.setLinkPoses(poses);
+    grouped.linkDistances(a);
+    std::vector<double> expected(a.size(), std::numeric_limits<double>::infinity());
+    for (auto& c : alone) {
+      c.setLinkPoses(poses);
+      c.linkDistances(b);
+      for (size_t k = 0; k < b.size(); ++k) expected[k] = std::min(expected[k], b[k]);
+    }
+    for (size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], expected[k], kExactTol) << "link " << k << ", configuration " << n;
+    EXPECT_NEAR(grouped.minDistance().distance, *std::min_element(expected.begin(), expected.end()), kExactTol);
+    for (size_t k = 0; k < a.size(); ++k) near += expected[k] < options.max_distance ? 1 : 0;
+  }
+  EXPECT_GT(near, 100);  // link distances below the cap, where a wrong group sphere would show
 }
 
 }  // namespace
