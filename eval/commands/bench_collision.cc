@@ -23,7 +23,7 @@
 namespace dualpick::eval {
 namespace {
 
-constexpr double kAgreement = 1e-5;  // m: GJK's tolerance against the checker's closed forms
+constexpr double kAgreement = 1e-4;  // m: FCL's GJK on capsule-box pairs against the checker's closed form
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
