@@ -213,7 +213,9 @@ double boundingRadius(const kinematics::Shape& s) {
   return 0.0;
 }
 
-GeometryPtr makeGeometry(const kinematics::Shape& s) {
+}  // namespace
+
+std::shared_ptr<fcl::CollisionGeometry<double>> fclGeometry(const kinematics::Shape& s) {
   switch (s.type) {
     case kinematics::ShapeType::kBox:
       return std::make_shared<fcl::Boxd>(s.box_size.x(), s.box_size.y(), s.box_size.z());
@@ -224,10 +226,8 @@ GeometryPtr makeGeometry(const kinematics::Shape& s) {
     case kinematics::ShapeType::kCapsule:
       return std::make_shared<fcl::Capsuled>(s.radius, s.length);
   }
-  return nullptr;
+  throw std::logic_error("fclGeometry: unknown shape type");
 }
-
-}  // namespace
 
 // ------------------------------------------------------------------------------------------
 // Environment
@@ -731,7 +731,7 @@ CollisionChecker::CollisionChecker(const kinematics::RobotModel& model, const En
     ld.name = links[i].name;
     for (const auto& shape : links[i].collisions) {
       Impl::ShapeData sd;
-      sd.geometry = makeGeometry(shape);
+      sd.geometry = fclGeometry(shape);
       sd.T_link_shape = shape.T_link_shape;
       sd.radius = boundingRadius(shape);
       sd.round = shape.type == kinematics::ShapeType::kSphere || shape.type == kinematics::ShapeType::kCapsule;

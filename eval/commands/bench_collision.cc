@@ -53,20 +53,6 @@ struct Scene {
   }
 };
 
-std::shared_ptr<fcl::CollisionGeometryd> fclGeometry(const kinematics::Shape& s) {
-  switch (s.type) {
-    case kinematics::ShapeType::kBox:
-      return std::make_shared<fcl::Boxd>(s.box_size.x(), s.box_size.y(), s.box_size.z());
-    case kinematics::ShapeType::kCylinder:
-      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case kinematics::ShapeType::kSphere:
-      return std::make_shared<fcl::Sphered>(s.radius);
-    case kinematics::ShapeType::kCapsule:
-      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
-  }
-  throw std::logic_error("bench collision: unknown shape type");
-}
-
 // FCL's broad phase over the same shapes: one collision object per robot shape in a dynamic AABB
 // tree, refitted per configuration, queried against a tree of the obstacles.
 class FclBaseline {
@@ -74,7 +60,7 @@ class FclBaseline {
   FclBaseline(const kinematics::RobotModel& model, const Scene& scene, double cap) : cap_(cap) {
     for (std::size_t l = 0; l < model.links().size(); ++l)
       for (const auto& shape : model.links()[l].collisions) {
-        robot_.push_back({l, shape.T_link_shape, std::make_unique<fcl::CollisionObjectd>(fclGeometry(shape))});
+        robot_.push_back({l, shape.T_link_shape, std::make_unique<fcl::CollisionObjectd>(collision::fclGeometry(shape))});
         robot_manager_.registerObject(robot_.back().object.get());
       }
     auto box = std::make_shared<fcl::Boxd>(scene.table_size.x(), scene.table_size.y(), scene.table_size.z());

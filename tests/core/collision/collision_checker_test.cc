@@ -454,6 +454,15 @@ Environment tableEnvironment() {
   return env;
 }
 
+// Every joint uniform within its limits, mimic joints applied.
+Eigen::VectorXd randomConfiguration(const RobotModel& model, std::mt19937& rng) {
+  const Eigen::VectorXd lower = model.lowerLimits(), upper = model.upperLimits();
+  Eigen::VectorXd q(model.dof());
+  for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
+  model.applyMimic(q);
+  return q;
+}
+
 class RealRobot : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -506,13 +515,10 @@ TEST_F(RealRobot, ForearmFoldedIntoTheTorsoCollides) {
 TEST_F(RealRobot, MinDistanceIsTheSmallestLinkDistance) {
   CollisionChecker checker(*model_, tableEnvironment());
   std::mt19937 rng(kSeed);
-  const Eigen::VectorXd lower = model_->lowerLimits(), upper = model_->upperLimits();
   constexpr int kConfigurations = 200;
   std::vector<double> per_link;
   for (int n = 0; n < kConfigurations; ++n) {
-    Eigen::VectorXd q(model_->dof());
-    for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
-    model_->applyMimic(q);
+    const Eigen::VectorXd q = randomConfiguration(*model_, rng);
     checker.setLinkPoses(kinematics::linkPoses(*model_, q));
     checker.linkDistances(per_link);
     const DistanceResult result = checker.minDistance();
@@ -554,16 +560,13 @@ TEST_F(RealRobot, GroupCullingGivesTheLinkByLinkDistances) {
   ASSERT_EQ(grouped.selfPairCount(), listed.selfPairCount());
 
   std::mt19937 rng(kSeed + 1);
-  const Eigen::VectorXd lower = model_->lowerLimits(), upper = model_->upperLimits();
   constexpr int kConfigurations = 300;
   std::vector<double> a, b;
   int near_hand = 0;  // configurations where a hand link has something within max_distance
   const auto left_hand = static_cast<size_t>(model_->linkIndex("left_hand_LFP1_3"));
   const auto right_hand = static_cast<size_t>(model_->linkIndex("right_hand_k"));
   for (int n = 0; n < kConfigurations; ++n) {
-    Eigen::VectorXd q(model_->dof());
-    for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
-    model_->applyMimic(q);
+    const Eigen::VectorXd q = randomConfiguration(*model_, rng);
     const auto poses = kinematics::linkPoses(*model_, q);
     grouped.setLinkPoses(poses);
     listed.setLinkPoses(poses);
@@ -600,13 +603,10 @@ TEST_F(RealRobot, ObstacleGroupsGiveTheOneByOneDistances) {
     alone.emplace_back(*model_, one, options);
   }
   CollisionChecker grouped(*model_, all, options);
-  const Eigen::VectorXd lower = model_->lowerLimits(), upper = model_->upperLimits();
   std::vector<double> a, b;
   int near = 0;
   for (int n = 0; n < 300; ++n) {
-    Eigen::VectorXd q(model_->dof());
-    for (int i = 0; i < q.size(); ++i) q[i] = std::uniform_real_distribution<double>(lower[i], upper[i])(rng);
-    model_->applyMimic(q);
+    const Eigen::VectorXd q = randomConfiguration(*model_, rng);
     const auto poses = kinematics::linkPoses(*model_, q);
     grouped.setLinkPoses(poses);
     grouped.linkDistances(a);

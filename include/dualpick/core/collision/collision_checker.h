@@ -11,7 +11,16 @@
 
 #include "dualpick/core/kinematics/robot_model.h"
 
+namespace fcl {
+template <typename S>
+class CollisionGeometry;
+}  // namespace fcl
+
 namespace dualpick::collision {
+
+// The FCL geometry of a URDF primitive, as the checker builds it (a "_capsule" cylinder as
+// fcl::Capsule).
+std::shared_ptr<fcl::CollisionGeometry<double>> fclGeometry(const kinematics::Shape& shape);
 
 struct CollisionOptions {
   // Link pairs with this many movable joints or fewer between them along the tree are never
