@@ -8,13 +8,29 @@ add_library(dualpick_eval_run STATIC
   run/report.cc
   run/batch.cc
   run/regression.cc
+  run/provenance.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc
 )
+# The commit every result file names (run/provenance.h): looked up on every build, the source
+# rewritten only when it changes.
+add_custom_target(dualpick_build_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_commit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc
+  COMMENT "dualpick: the build's commit")
+add_dependencies(dualpick_eval_run dualpick_build_commit)
 target_include_directories(dualpick_eval_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dualpick_eval_run PUBLIC nlohmann_json::nlohmann_json PRIVATE spdlog::spdlog PNG::PNG
                                                 dualpick_warnings)
 
+# The READMEs' results tables from the result files: JSON only, tested without the rest.
+add_library(dualpick_eval_results STATIC results/results_tables.cc)
+target_include_directories(dualpick_eval_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dualpick_eval_results PUBLIC dualpick_eval_run PRIVATE nlohmann_json::nlohmann_json dualpick_warnings)
+
 add_executable(dualpick
   main.cc
+  commands/report.cc
   commands/demo.cc
   commands/bench.cc
   commands/bench_sim.cc
@@ -39,7 +55,7 @@ add_executable(dualpick
   commands/train_segmentation.cc
   commands/bench_perception.cc
 )
-target_link_libraries(dualpick PRIVATE dualpick_eval_run)
+target_link_libraries(dualpick PRIVATE dualpick_eval_run dualpick_eval_results)
 target_include_directories(dualpick PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dualpick PRIVATE dualpick::sim dualpick::hardware dualpick::pipeline dualpick::perception dualpick::core CLI11::CLI11 nlohmann_json::nlohmann_json
                                        spdlog::spdlog yaml-cpp dualpick_warnings)

@@ -8,10 +8,12 @@
 #include <map>
 
 #include "commands/commands.h"
+#include "run/provenance.h"
 
 int main(int argc, char** argv) {
   // Off-screen rendering only: never look for a display.
   setenv("MUJOCO_GL", "osmesa", 0);
+  dualpick::eval::recordCommandLine(argc, argv);
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug shows the diagnostics
   CLI::App app{"dualpick: autonomous dual-arm picking with CENTAURO (MuJoCo simulation or the real robot)"};
   app.require_subcommand(1);

@@ -94,6 +94,10 @@ dualpick_test(plot_test eval/run/plot_test.cc dualpick_eval_run)
 dualpick_test(report_test eval/run/report_test.cc dualpick_eval_run)
 dualpick_test(batch_test eval/run/batch_test.cc dualpick_eval_run)
 dualpick_test(regression_test eval/run/regression_test.cc dualpick_eval_run)
+dualpick_test(provenance_test eval/run/provenance_test.cc dualpick_eval_run)
+dualpick_test(results_tables_test eval/results/results_tables_test.cc dualpick_eval_results)
+# The published tables are what the committed results give (no benchmark runs here).
+add_test(NAME readme_results_current COMMAND $<TARGET_FILE:dualpick> report readme --check --root ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_merge_regress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_regress_test.sh $<TARGET_FILE:dualpick>)
 set_tests_properties(cli_merge_regress PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 # Three scripts, so that ctest -j runs them side by side.

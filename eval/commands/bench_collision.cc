@@ -200,7 +200,7 @@ Runner setupBenchCollision(CLI::App& app) {
     spdlog::info("same distance (within {} m) on {}/{} separated configurations, largest difference {:.2e} m", kAgreement,
                  agree, compared, worst);
     if (!a->json.empty())
-      writeJson(a->json, {{"configurations", poses.size()},
+      writeResult(a->json, {{"configurations", poses.size()},
                           {"cap_m", cap},
                           {"near", near},
                           {"ours_s_per_query", per_ours},

@@ -518,7 +518,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                                                    {c.grasp_error_in_hand_m[1].x(), c.grasp_error_in_hand_m[1].y(), c.grasp_error_in_hand_m[1].z()}}},
                         {"grasp_rotation_error_about_palm_xyz_rad", {c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z()}}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
-      writeJson(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
+      writeResult(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
                           {"training", training}, {"summary", summary}, {"cases", list},
                           {"real_meshes", {{"summary", real_summary}, {"cases", real_list}}}});
     }

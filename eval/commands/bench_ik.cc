@@ -230,7 +230,7 @@ Runner setupBenchIk(CLI::App& ik_app) {
                            {"mean_time_ratio_ours_over_kdl", r.ours.mean() / r.kdl.mean()},
                            {"median_time_ratio_ours_over_kdl", r.ours.quantile(0.5) / r.kdl.quantile(0.5)}};
     }
-    if (!a->json.empty()) writeJson(a->json, out);
+    if (!a->json.empty()) writeResult(a->json, out);
     return 0;
   };
 }

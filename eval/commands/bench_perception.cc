@@ -326,7 +326,7 @@ Runner setupBenchPerception(CLI::App& app) {
     if (!a->json.empty()) {
       const std::filesystem::path parent = std::filesystem::path(a->json).parent_path();
       if (!parent.empty()) makeDirectories(parent.string());
-      writeJson(a->json, out);
+      writeResult(a->json, out);
       spdlog::info("wrote {}", a->json);
     }
     return 0;

@@ -169,7 +169,7 @@ Runner setupBenchSim(CLI::App& simcmd_app) {
     } else {
       spdlog::warn("baseline model '{}' not found: no ratio", a->reference);
     }
-    if (!a->json.empty()) writeJson(a->json, out);
+    if (!a->json.empty()) writeResult(a->json, out);
     return 0;
   };
 }

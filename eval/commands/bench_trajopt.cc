@@ -134,7 +134,7 @@ Runner setupBenchTrajopt(CLI::App& app) {
       }
     }
     if (!a->json.empty())
-      writeJson(a->json, {{"protocol", a->protocol}, {"runs", a->runs}, {"time_limit_s", a->time_limit}, {"results", results}});
+      writeResult(a->json, {{"protocol", a->protocol}, {"runs", a->runs}, {"time_limit_s", a->time_limit}, {"results", results}});
     return 0;
   };
 }

@@ -28,6 +28,7 @@ Runner setupVideo(CLI::App& app);
 Runner setupMerge(CLI::App& app);
 Runner setupRegress(CLI::App& app);
 Runner setupPerception(CLI::App& app);
+Runner setupReport(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -44,6 +45,7 @@ inline const std::vector<Command>& commands() {
       {"regress", "Compare two summary.json: one-sided test for a success-rate drop (exit 1 on a drop)",
        &setupRegress},
       {"perception", "Perception data: synthetic labelled scenes for the segmentation network", &setupPerception},
+      {"report", "The READMEs' results tables, made from the committed result files (results/)", &setupReport},
   };
   return list;
 }

@@ -1,5 +1,7 @@
 #include "commands/common.h"
 
+#include "run/provenance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -24,6 +26,8 @@ void writeJson(const std::string& path, const nlohmann::json& value) {
   std::filesystem::rename(tmp, path, ec);
   if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
 }
+
+void writeResult(const std::string& path, const nlohmann::json& value) { writeJson(path, stamped(value)); }
 
 void makeDirectories(const std::string& dir) {
   std::error_code ec;

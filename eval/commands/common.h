@@ -17,6 +17,8 @@ namespace dualpick::eval {
 sim::SimOptions simOptionsFrom(const std::string& path);
 // Writes JSON atomically (temp file + rename); throws naming the path on failure.
 void writeJson(const std::string& path, const nlohmann::json& value);
+// A result file: writeJson of `value` with its "provenance" (command, commit, date) added.
+void writeResult(const std::string& path, const nlohmann::json& value);
 // Creates the directory (and parents); throws naming it on failure.
 void makeDirectories(const std::string& dir);
 // The p-quantile (0..1) of v, linear between order statistics; NaN when v is empty.

@@ -171,7 +171,7 @@ Runner setupDemo(CLI::App& app) {
     }
     summary["backend"] = a->backend;
     summary["ok"] = ok;
-    writeJson(a->out + "/summary.json", summary);
+    writeResult(a->out + "/summary.json", summary);
     spdlog::info("wrote {}/summary.json", a->out);
     return ok ? 0 : 2;
   };

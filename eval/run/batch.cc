@@ -6,6 +6,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "run/provenance.h"
 #include "run/report.h"
 #include "run/summary.h"
 
@@ -88,7 +89,7 @@ void writeBatchResults(const std::string& dir, const Batch& batch, bool write_tr
     for (const auto& r : batch.records) text += toJson(r).dump() + "\n";
     writeAtomically((fs::path(dir) / "trials.jsonl").string(), text);
   }
-  const nlohmann::json summary = summarise(batch.scenario, batch.records);
+  const nlohmann::json summary = stamped(summarise(batch.scenario, batch.records));
   writeAtomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
   writeReport(dir, batch.scenario, batch.records, summary);
 }

@@ -22,7 +22,7 @@ Batch readBatch(const std::string& dir);
 // directories when two hold the same trial index or different scenarios.
 Batch mergeBatches(const std::vector<std::string>& dirs);
 
-// Writes DIR/summary.json (summarise) and DIR/report.md with its plots (writeReport); with
+// Writes DIR/summary.json (summarise, stamped with its provenance) and DIR/report.md with its plots (writeReport); with
 // `write_trials` also DIR/trials.jsonl, replaced atomically. Creates DIR.
 void writeBatchResults(const std::string& dir, const Batch& batch, bool write_trials);
 

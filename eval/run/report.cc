@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "run/provenance.h"
 #include "run/summary.h"
 
 namespace dualpick::eval {
@@ -129,6 +130,10 @@ std::string reportMarkdown(const std::string& scenario_name, const std::vector<T
      << s["trials"].get<int>() << " trials: success " << percent(s["success_rate"]) << " (" << s["successes"]
      << "), functional " << percent(s["functional_success_rate"]) << " (" << s["functional_successes"]
      << "), first attempt " << percent(s["first_attempt_success_rate"]) << ".\n\n";
+  if (s.contains("provenance")) {
+    const Provenance p = provenanceFromJson(s["provenance"], "summary");
+    md << "Made by `" << p.command << "` at commit " << p.commit << " on " << p.date << ".\n\n";
+  }
 
   // Planning batches (task plan: category "plan:PROTOCOL") have problems, not yaws and attempts.
   const bool plan = !records.empty() && std::all_of(records.begin(), records.end(), [](const TrialRecord& r) {

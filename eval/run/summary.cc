@@ -91,6 +91,37 @@ json componentJson(const std::string& name, const std::vector<TrialRecord>& reco
 
 }  // namespace
 
+namespace {
+
+json median(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Simulated against wall-clock time, over the trials that simulated (a robot's trials do not).
+json speedJson(const std::vector<TrialRecord>& records) {
+  double sim = 0.0, wall = 0.0;
+  std::vector<double> factors, pipeline;
+  for (const auto& r : records) {
+    if (r.sim_time_s > 0.0 && r.wall_s > 0.0) {
+      sim += r.sim_time_s;
+      wall += r.wall_s;
+      factors.push_back(r.sim_time_s / r.wall_s);
+    }
+    const auto p = r.times_s.find("pipeline");
+    if (p != r.times_s.end() && std::isfinite(p->second)) pipeline.push_back(p->second);
+  }
+  return {{"sim_s", sim},
+          {"wall_s", wall},
+          {"realtime_factor", wall > 0.0 ? json(sim / wall) : json(nullptr)},
+          {"realtime_factor_median", median(factors)},
+          {"pipeline_s_median", median(pipeline)}};
+}
+
+}  // namespace
+
 json summarise(const std::string& scenario, std::vector<TrialRecord> records) {
   std::sort(records.begin(), records.end(), [](const TrialRecord& a, const TrialRecord& b) { return a.trial < b.trial; });
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -148,6 +179,7 @@ json summarise(const std::string& scenario, std::vector<TrialRecord> records) {
   json components = json::object();
   for (const auto& c : componentNames()) components[c] = componentJson(c, records);
   s["components"] = components;
+  s["speed"] = speedJson(records);
   return s;
 }
 

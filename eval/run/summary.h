@@ -20,7 +20,9 @@ const std::vector<std::string>& componentNames();
 //      "success_rate", "functional_success_rate",
 //      "orientations": {"<yaw %+.2f>": {"orientation", "attempts", "attempts_until_success": k|null,
 //                                        "first_attempt_success"}}}},
-//  "components": {name: {"n", "mean_s", "std_s", "reached", "passed", "success_rate"}}}
+//  "components": {name: {"n", "mean_s", "std_s", "reached", "passed", "success_rate"}},
+//  "speed": {"sim_s", "wall_s", "realtime_factor" (sum of sim / sum of wall), "realtime_factor_median"
+//            (per trial), "pipeline_s_median" (perception to trajectory)}}
 // Orientations are grouped by the records' orientation index and keyed by the yaw of the
 // group's first trial (records should carry the scenario's nominal yaw).
 // Rates are null when there is nothing to divide by. first_attempt_success_rate is over the

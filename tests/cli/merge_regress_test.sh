@@ -44,7 +44,10 @@ PY
 
 "$bin" merge "$tmp/all" --out "$tmp/one" >/dev/null 2>&1 || fail "merge of one directory"
 "$bin" merge "$tmp/shard_2" "$tmp/shard_0" "$tmp/shard_1" --out "$tmp/merged" >/dev/null 2>&1 || fail "merge of shards"
-if cmp -s "$tmp/one/summary.json" "$tmp/merged/summary.json"; then echo "ok   merged shards give the summary of one run"
+# The summaries differ only in their provenance (each names the command that wrote it).
+without_provenance() { python3 -c 'import json, sys; s = json.load(open(sys.argv[1])); s.pop("provenance"); print(json.dumps(s, indent=2))' "$1"; }
+if [ "$(without_provenance "$tmp/one/summary.json")" = "$(without_provenance "$tmp/merged/summary.json")" ] &&
+   grep -qF '"command": "dualpick merge' "$tmp/merged/summary.json"; then echo "ok   merged shards give the summary of one run"
 else fail "merged summary differs from one run's"; fi
 cmp -s "$tmp/one/trials.jsonl" "$tmp/merged/trials.jsonl" || fail "merged trials.jsonl differs from one run's"
 for f in report.md success_per_instance.png runtime_per_component.png; do

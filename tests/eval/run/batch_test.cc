@@ -62,9 +62,14 @@ TEST_F(BatchTest, MergedShardsGiveTheSummaryOfOneRun) {
   const std::string single = shard("single", all);
   writeBatchResults(single, readBatch(single), false);
   std::ifstream a(out + "/summary.json"), b(single + "/summary.json");
-  const std::string sa((std::istreambuf_iterator<char>(a)), {}), sb((std::istreambuf_iterator<char>(b)), {});
+  // The same summary apart from the provenance, which names each write's date.
+  nlohmann::json sa = nlohmann::json::parse(a), sb = nlohmann::json::parse(b);
+  ASSERT_TRUE(sa.contains("provenance"));
+  ASSERT_TRUE(sb.contains("provenance"));
+  sa.erase("provenance");
+  sb.erase("provenance");
   EXPECT_EQ(sa, sb);
-  EXPECT_EQ(sa, summarise("watering_can_sim", all).dump(2) + "\n");
+  EXPECT_EQ(sa, summarise("watering_can_sim", all));
   // The merged trials.jsonl is the whole batch, in trial order.
   const auto back = readTrials(out + "/trials.jsonl").records;
   ASSERT_EQ(back.size(), all.size());

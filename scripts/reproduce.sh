@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Regenerates every result file the READMEs publish (results/), then the READMEs' results tables.
+#
+#   scripts/reproduce.sh            the full run: rewrites results/ and the READMEs' tables
+#                                   (about 50 minutes on 2 cores)
+#   scripts/reproduce.sh --quick    a reduced run of every step (under 10 minutes on 2 cores) into
+#                                   build/results-quick/ (results/ is not touched) and prints its tables
+#   --out DIR                       write the results there instead
+#   --jobs J                        pick trials at once (default: the machine's cores)
+#
+# Every JSON it writes names the command, the commit and the date that made it ("provenance");
+# a run folder's summary.json and report.md do so for its trials and plots. The benchmarks time
+# themselves: leave the machine otherwise idle. Each step's log goes to build/reproduce-logs/.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+quick=0
+out=""
+jobs="$(nproc)"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --out) out="$2"; shift ;;
+    --jobs) jobs="$2"; shift ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    *) echo "reproduce.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+[ -n "$out" ] || { [ "$quick" = 1 ] && out="$root/build/results-quick" || out="$root/results"; }
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
+
+"$root/scripts/build.sh"
+cd "$root"
+bin="$root/build/eval/dualpick"
+assets="$root/../shared/assets"
+logs="$root/build/reproduce-logs"
+mkdir -p "$logs"
+start=$(date +%s)
+
+step() {  # step NAME COMMAND...: runs it, its output in build/reproduce-logs/NAME.log
+  local name="$1" t0
+  shift
+  t0=$(date +%s)
+  printf '[reproduce] %-34s ' "$name"
+  if "$@" >"$logs/$name.log" 2>&1; then
+    echo "$(( $(date +%s) - t0 )) s"
+  else
+    echo "FAILED (exit $?), the end of $logs/$name.log:"
+    tail -20 "$logs/$name.log"
+    exit 1
+  fi
+}
+pick() {  # pick NAME SCENARIO [ARGS...]: a fresh batch into OUT/picks/NAME
+  local name="$1" scenario="$2"
+  shift 2
+  rm -rf "$out/picks/$name"
+  "$bin" run "$scenario" --jobs "$jobs" --out "$out/picks/$name" "$@"
+}
+
+if [ "$quick" = 1 ]; then
+  sim=(--steps 2000 --frames 5 --repeats 1); ik=(--poses 100); col=(--configurations 200)
+  trajopt=(--runs 3 --time-limit 2); transfer=(--folds 1 --real-views 1); perception=(--frames 12 --real-frames 1)
+  trials=(--trials 3)
+else
+  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); trials=()
+fi
+
+mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,perception,picks,reference}
+[ "$out" = "$root/results" ] || cp "$root/results/reference/seed_papers.json" "$out/reference/"
+
+step bench_sim "$bin" bench sim "${sim[@]}" --json "$out/foundation/bench_sim.json"
+step bench_ik "$bin" bench ik "${ik[@]}" --json "$out/foundation/bench_ik.json"
+step bench_collision "$bin" bench collision "${col[@]}" --json "$out/collision/bench_collision.json"
+for protocol in table1 reach bar; do
+  step "bench_trajopt_$protocol" "$bin" bench trajopt --protocol "$protocol" "${trajopt[@]}" \
+    --json "$out/trajopt/$protocol.json"
+done
+for category in watering_can drill; do
+  step "bench_grasp_transfer_$category" "$bin" bench grasp-transfer --category "$category" \
+    --scenario "scenarios/${category}_sim.yaml" "${transfer[@]}" --json "$out/grasp_transfer/$category.json"
+done
+step bench_perception "$bin" bench perception "${perception[@]}" --json "$out/perception/bench_perception.json"
+step demo "$bin" demo --no-video --out "$root/build/reproduce-demo"
+cp "$root/build/reproduce-demo/summary.json" "$out/foundation/demo_summary.json"
+
+for scenario in scenarios/*.yaml; do
+  name="$(basename "$scenario" .yaml)"
+  grep -qE '^(task|category):' "$scenario" || continue  # demo_motion.yaml is the demo's waypoints
+  if grep -q '^meshes:' "$scenario" && [ ! -d "$assets/objects" ]; then
+    echo "[reproduce] $name: skipped, it imports meshes from $assets/objects, which is absent"
+    continue
+  fi
+  step "run_$name" pick "$name" "$scenario" "${trials[@]}"
+done
+
+if [ "$out" = "$root/results" ]; then
+  step video "$bin" video scenarios/watering_can_sim.yaml --trial 0 -o "$root/build/reproduce-trial0.mp4"
+  # The README's picture: trial 0 of the can scenario as both hands lift it.
+  step picture ffmpeg -y -loglevel error -ss 00:00:12 -i "$root/build/reproduce-trial0.mp4" -frames:v 1 \
+    -vf scale=480:-1 "$root/docs/trial.png"
+  step readme "$bin" report readme --root "$root"
+else
+  "$bin" report tables --results "$out" >"$out/TABLES.md"
+  echo "[reproduce] tables: $out/TABLES.md"
+fi
+echo "[reproduce] done in $(( ($(date +%s) - start) / 60 )) min $(( ($(date +%s) - start) % 60 )) s: $out"
