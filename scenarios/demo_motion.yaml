@@ -1,5 +1,5 @@
-# The foundation demo's dual-arm motion (issue 2), until the trajectory optimiser (issue 4)
-# plans it: joint waypoints of torso-less arms, left j_arm1_1..7 then right j_arm2_1..7.
+# The foundation demo's dual-arm motion, fixed so that the demo runs without the trajectory
+# optimiser: joint waypoints of torso-less arms, left j_arm1_1..7 then right j_arm2_1..7.
 #
 # reach: from the default home pose (hands under the table top) to DESIGN.md's table1 start
 #   (hands at (0.95, +-0.20, 0.20) m in the pelvis frame). The middle waypoints were found once,

@@ -18,8 +18,7 @@ protocol: attempts
 max_attempts: 4
 seed: 1
 # The grip is hidden under the motor body in most views, which leaves the battery more than the
-# default 4 cm from the rest of the drill's points: 8 cm keeps it in the detection, and the
-# transferred grip grasp comes within 2-14 mm of the true one (18-26 mm without it; drill_sim
-# first attempts 35/36 over seeds 1-4 either way).
+# default 4 cm from the rest of the drill's points: 8 cm keeps it in the detection, which brings
+# the transferred grip grasp closer to the true one.
 pick:
   cluster_gap: 0.08

@@ -29,6 +29,8 @@ done
 [ -n "$out" ] || { [ "$quick" = 1 ] && out="$root/build/results-quick" || out="$root/results"; }
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
+# Inside the project the commands (and so the files' provenance) name the folder relatively.
+case "$out/" in "$root/"*) out="${out#"$root/"}" ;; esac
 
 "$root/scripts/build.sh"
 cd "$root"
@@ -67,7 +69,7 @@ else
 fi
 
 mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,perception,picks,reference}
-[ "$out" = "$root/results" ] || cp "$root/results/reference/seed_papers.json" "$out/reference/"
+[ "$out" = results ] || cp "$root/results/reference/seed_papers.json" "$out/reference/"
 
 step bench_sim "$bin" bench sim "${sim[@]}" --json "$out/foundation/bench_sim.json"
 step bench_ik "$bin" bench ik "${ik[@]}" --json "$out/foundation/bench_ik.json"
@@ -94,7 +96,7 @@ for scenario in scenarios/*.yaml; do
   step "run_$name" pick "$name" "$scenario" "${trials[@]}"
 done
 
-if [ "$out" = "$root/results" ]; then
+if [ "$out" = results ]; then
   step video "$bin" video scenarios/watering_can_sim.yaml --trial 0 -o "$root/build/reproduce-trial0.mp4"
   # The README's picture: trial 0 of the can scenario as both hands lift it.
   step picture ffmpeg -y -loglevel error -ss 00:00:12 -i "$root/build/reproduce-trial0.mp4" -frames:v 1 \

@@ -72,8 +72,8 @@ class Writer {
          << "\" cone=\"" << o_.physics.cone << "\" solver=\"" << solver() << "\" iterations=\""
          << o_.physics.iterations << "\" tolerance=\"" << num(o_.physics.tolerance) << "\"/>\n"
          // The pick trials use at most 103 constraint rows and 20 contacts (measured on ci_cans,
-         // drill_sim, bar_lift). njmax sizes mjData's dense nefc^2 arrays: at 2000 they took 0.15 s
-         // of every trial's mj_makeData; an overflow throws (MujocoRobot::stepOnce).
+         // drill_sim, bar_lift). njmax sizes mjData's dense nefc^2 arrays, allocated by every trial's
+         // mj_makeData, so a generous njmax costs time; an overflow throws (MujocoRobot::stepOnce).
          << "  <size njmax=\"500\" nconmax=\"200\"/>\n"
          << "  <visual>\n    <global offwidth=\"1280\" offheight=\"1024\"/>\n"
          << "    <quality shadowsize=\"2048\"/>\n    <map znear=\"0.01\" zfar=\"50\"/>\n  </visual>\n"

@@ -213,9 +213,8 @@ namespace dualpick::objects {
 Eigen::Vector3d barCentreInPalm(bool right_hand, double bar_radius, BarSeat seat) {
   // SVH: over the palm plate (x ~ 0.012 m) at the finger knuckles, or pressed onto the palm
   // frame's plane (the guarded approach stops on the contact) 4.5 cm nearer the wrist; HERI:
-  // at the base of its fingers, in front of the palm block. The knuckle seat was 3 cm nearer the
-  // wrist until session 11: the fingers closed above a drill's 16-20 mm grip, which slid out at
-  // the lift (drill_sim true grasps 5/9 held, 8/9 with the seat at 0.125 m).
+  // at the base of its fingers, in front of the palm block. The knuckle seat is 0.125 m out: 3 cm
+  // nearer the wrist the fingers close above a drill's 16-20 mm grip, which slides out at the lift.
   if (!right_hand) return Eigen::Vector3d(-0.02 + bar_radius, 0.0, 0.035);
   return seat == BarSeat::kPalm ? Eigen::Vector3d(bar_radius, 0.0, 0.08) : Eigen::Vector3d(0.017 + bar_radius, 0.0, 0.125);
 }

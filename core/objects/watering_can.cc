@@ -11,9 +11,9 @@ namespace {
 constexpr double kBlend = 0.008;  // m: fillet between parts
 // rad: the HERI's palm normal on the top handle, from straight down towards the robot. The HERI
 // holds a bar between its finger row and its thumb, 6-9 cm under the bar centre with the palm
-// down: more than the handle's 4.5-7.5 cm above the can, so sliding in, the thumb swept the
-// can's top and tipped it (0/18 ground-truth grasps held). Pitched down this much the thumb
-// sits behind the bar and clears the top (4/18; 0.75 rad: 0/18, 1.1 rad: out of reach).
+// down: more than the handle's 4.5-7.5 cm above the can, so sliding in palm down, the thumb
+// sweeps the can's top and tips it. Pitched down this much the thumb sits behind the bar and
+// clears the top; less does not clear it, and more puts the grasp out of reach.
 constexpr double kTopHandleTilt = 0.9;
 
 }  // namespace

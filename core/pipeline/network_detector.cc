@@ -1,7 +1,7 @@
-// The learned detector (issue 6): the RefineNet-style segmenter labels the frame, the dominant
-// object of the category is kept (contours, eroded at depth edges), its cloud filtered (voxel
-// grid, statistical outliers) and its pose estimated (translation from the points and the table
-// round them, yaw from their principal axis and the category's asymmetry).
+// The learned detector: the RefineNet-style segmenter labels the frame, the dominant object of
+// the category is kept (contours, eroded at depth edges), its cloud filtered (voxel grid,
+// statistical outliers) and its pose estimated (translation from the points and the table round
+// them, yaw from their principal axis and the category's asymmetry).
 #include <chrono>
 #include <stdexcept>
 

@@ -107,7 +107,7 @@ struct LiftWay {
 // the reach, as the watering cans' top handle at x 0.95, often has no configuration straight
 // above), forward or sideways; turned about the vertical; tilted about x or y (drill_test_01's
 // right forearm and drill_test_00's left wrist reach their roll limits on every way up without
-// a turn: 6 of 27 drill_sim first attempts failed so, 1 of 36 with the turns).
+// a turn).
 const std::vector<LiftWay>& liftWays() {
   static const std::vector<LiftWay> ways = [] {
     std::vector<LiftWay> w = {{0.0, 0.0},  {-0.05, 0.0},  {-0.10, 0.0},  {0.05, 0.0},
@@ -175,8 +175,8 @@ class FreeIk {
 
   // Pre-grasps and grasps: each arm's pre-grasp from the seeds (as operator()), accepted only
   // when the grasp follows from it. Why: a grasp solved on its own may lie on another branch of
-  // the arm (3.5-4.3 rad on one joint in 4 of 18 drill trials), and the joint-space approach
-  // between the two then swings the hand about instead of moving it 10 cm along the line.
+  // the arm (several radians away on one joint), and the joint-space approach between the two
+  // then swings the hand about instead of moving it 10 cm along the line.
   std::string approach(const shape::ControlPoses& g, const Eigen::VectorXd& seed_q, kinematics::IkResult& pre,
                        kinematics::IkResult& grasp) {
     Eigen::VectorXd q_pre = seed_q, q_grasp = seed_q;

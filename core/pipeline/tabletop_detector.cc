@@ -81,7 +81,7 @@ class TabletopDetector final : public ObjectDetector {
       it->second.second += 1;
     }
     // Flood fill over a dense grid of the occupied voxels' bounding box: the neighbourhood of a
-    // cluster gap holds (2 reach + 1)^3 cells, too many for hash lookups (0.3 s a frame).
+    // cluster gap holds (2 reach + 1)^3 cells, too many for hash lookups.
     const int reach = static_cast<int>(std::ceil(o_.cluster_gap / o_.voxel));
     Key lo{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
     Key hi{std::numeric_limits<int>::min(), std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};

@@ -203,8 +203,8 @@ class DenseMotionValidator : public ob::MotionValidator {
 // The closure as an OMPL constraint: f = -closureError (so that J, the Jacobian DualArmCosts
 // returns with it, is df/dtheta). The projection is OMPL's Newton iteration (theta -= J^+ f)
 // with a small damping and each iterate clamped to the joint limits: OMPL's own projection
-// ignores the bounds, and its samplers clamp afterwards, which pushes most uniform samples of the
-// 14-D box back off the manifold (measured: 0-4 % of them satisfied the constraint).
+// ignores the bounds, and its samplers clamp afterwards, which pushes nearly all uniform samples
+// of the 14-D box back off the manifold.
 class ClosureConstraint : public ob::Constraint {
  public:
   ClosureConstraint(DualArmCosts& costs, double tolerance)

@@ -248,7 +248,7 @@ PlanResult solveStomp(const DualArmProblem& problem, const PlanningOptions& comm
     if (current.total < best.total) best = current;
     // Keep the cheapest of this iteration's new rollouts (whole-trajectory cost) for the next
     // iteration only: a reused rollout is not reused again, else one early elite anchors the
-    // update for good (measured: with closure the plain sampler then stalls at 30 mm).
+    // update for good (with closure the plain sampler then stalls outside the closure tolerance).
     if (options.reused_rollouts > 0) {
       std::vector<int> order(static_cast<size_t>(K - first_new));
       std::iota(order.begin(), order.end(), first_new);

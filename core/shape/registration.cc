@@ -64,9 +64,9 @@ struct Start {
 // model_weight; each with CPD's uniform outlier term.
 // exp(-d^2 / (2 sigma^2)) with the exponent floored: exp(-60) ~ 1e-26 is nothing against a
 // mixture's other terms, and the floor keeps denormal numbers (30x slower arithmetic) out.
-// Most entries of a fit sit at the floor once sigma has shrunk (83 % over the cans' pick views):
-// only the others go through exp, packed into one array (the same vectorised exp, so the same
-// values as exponentiating the whole matrix).
+// Most entries of a fit sit at the floor once sigma has shrunk: only the others go through exp,
+// packed into one array (the same vectorised exp, so the same values as exponentiating the whole
+// matrix).
 // D2: squaredDistances(observed, placed model), N x M.
 Eigen::MatrixXd kernel(const Eigen::MatrixXd& D2, double sigma2) {
   constexpr double kMinExponent = -60.0;

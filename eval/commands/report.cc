@@ -36,9 +36,11 @@ void writeText(const std::string& path, const std::string& text) {
   fs::rename(tmp, path);
 }
 
-// README.md and every models/*/README.md under `root`.
+// README.md, docs/results.md and every models/*/README.md under `root` (those that exist).
 std::vector<std::string> defaultFiles(const std::string& root) {
-  std::vector<std::string> files = {(fs::path(root) / "README.md").string()};
+  std::vector<std::string> files;
+  for (const char* f : {"README.md", "docs/results.md"})
+    if (fs::exists(fs::path(root) / f)) files.push_back((fs::path(root) / f).string());
   std::vector<std::string> models;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(fs::path(root) / "models", ec))
@@ -66,7 +68,7 @@ Runner setupReport(CLI::App& app) {
   app.require_subcommand(1);
   auto readme = std::make_shared<ReadmeArgs>();
   CLI::App* r = app.add_subcommand("readme", "Rewrite the results blocks (<!-- results:NAME -->) of the READMEs from results/");
-  r->add_option("files", readme->files, "Markdown files (default: ROOT/README.md and ROOT/models/*/README.md)")
+  r->add_option("files", readme->files, "Markdown files (default: ROOT/README.md, ROOT/docs/results.md, ROOT/models/*/README.md)")
       ->check(CLI::ExistingFile);
   r->add_option("--root", readme->root, "The project's folder")->check(CLI::ExistingDirectory);
   r->add_option("--results", readme->results, "Result files to read (default: ROOT/results)")->check(CLI::ExistingDirectory);

@@ -31,7 +31,7 @@ Runner setupTrainSegmentation(CLI::App& app) {
   a->options.batch = 12;
   a->options.iterations = 6000;
   a->options.log_every = 250;
-  // One libtorch thread: on shared cores OpenMP workers wait on each other (6x slower here).
+  // One libtorch thread: on shared cores OpenMP workers wait on each other (several times slower).
   a->options.threads = 1;
   app.add_option("--data", a->data, "Directory written by perception make-data")->required();
   app.add_option("--out", a->out, "Weights file to write (e.g. models/segmentation/refinenet_small.pt)")->required();

@@ -186,7 +186,7 @@ std::string benchmarksTable(const std::string& results_dir) {
   std::ostringstream md;
   Sources sources;
   const ResultFile& paper = sources.add(ResultFile(results_dir, "reference/seed_papers.json"));
-  md << "| benchmark | dualpick | baseline, same run | speed-up over the baseline | seed papers |\n"
+  md << "| benchmark | dualpick | baseline, same run | speed-up over the baseline | reference (seed papers) |\n"
      << "| --- | --- | --- | --- | --- |\n";
 
   const ResultFile& sim = sources.add(ResultFile(results_dir, "foundation/bench_sim.json"));
@@ -271,9 +271,9 @@ std::string trajoptTable(const std::string& results_dir) {
          << format("%.0f", f.number(r, {"valid"})) << "/" << format("%.0f", f.number(r, {"runs"})) << " | "
          << seconds(f.number(r, {"runtime_s", "median"})) << " (" << seconds(f.number(r, {"runtime_s", "p95"}))
          << ") | " << times(f.number(r, {"median_ratio_to_stomp_new"})) << " | "
-         << (closure ? mm(f.number(r, {"max_closure_translation_m"})) + ", " +
-                           rad(f.number(r, {"max_closure_rotation_rad"}))
-                     : "")
+         << (closure && f.number(r, {"valid"}) > 0 ? mm(f.number(r, {"max_closure_translation_m"})) + ", " +
+                                                          rad(f.number(r, {"max_closure_rotation_rad"}))
+                                                    : "")
          << " |\n";
     }
   }

@@ -22,9 +22,9 @@ struct StageResult {
   nlohmann::json extra = nlohmann::json::object();  // fields added later, kept as they are
 };
 
-// Mirrors the trial record of issue 7 field by field. Unknown fields are kept in `extra` and
-// written back, so merging files written by a newer `run` loses nothing. Doubles that are NaN
-// are written as null and null reads back as NaN.
+// Mirrors the trial record field by field. Unknown fields are kept in `extra` and written back,
+// so merging files written by a newer `run` loses nothing. Doubles that are NaN are written as
+// null and null reads back as NaN.
 struct TrialRecord {
   int trial = 0;
   std::uint64_t seed = 0;

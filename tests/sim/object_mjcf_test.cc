@@ -15,7 +15,7 @@ namespace {
 
 constexpr double kMassTolerance = 1e-9;      // kg, relative to printing 9 digits
 constexpr double kInertiaTolerance = 1e-9;   // relative
-constexpr double kMaxRestDrift = 0.002;      // m over 2 s (the criterion)
+constexpr double kMaxRestDrift = 0.002;      // m over 2 s (the rest criterion, RestCheckOptions)
 constexpr double kMaxRestTilt = 0.01;        // rad
 constexpr double kRestHeightTolerance = 0.002;  // m: the box bottom ends on the table top
 

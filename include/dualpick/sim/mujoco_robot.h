@@ -21,8 +21,8 @@ class SimKinect;
 struct ViewCamera;
 
 // A world compiled once (its MJCF written and parsed, its meshes' hulls built), for any number
-// of robots: each copies the model (MujocoRobot sets force limits in its copy). A pick world took
-// 0.10-0.14 s of every trial to write and compile, a copy 4 ms. Immutable; share freely.
+// of robots: each copies the model (MujocoRobot sets force limits in its copy), which costs a
+// small fraction of writing and compiling the world for every trial. Immutable; share freely.
 struct CompiledWorld {
   SimOptions options;
   kinematics::RobotModel robot;

@@ -19,8 +19,8 @@ class OffscreenContext {
   OffscreenContext(int width, int height);
   // The calling thread's context, made on its first call and kept until the thread ends (and
   // while a holder keeps it). Software GL compiles its shaders and builds its state per context:
-  // in a new context mjr_makeContext and the first frame of a pick world took 0.25-0.45 s, in
-  // one that rendered before 0.08-0.12 s, and a batch's worker builds a world per trial.
+  // mjr_makeContext and the first frame of a pick world are several times slower in a new
+  // context than in one that rendered before, and a batch's worker builds a world per trial.
   // Made current before it is returned.
   static std::shared_ptr<OffscreenContext> thisThread();
   ~OffscreenContext();
@@ -48,8 +48,8 @@ class OffscreenContext {
 // The model must outlive this object.
 //
 // A sensor passes its own buffer (RenderBuffer::sensor): exactly its size and no multisampling.
-// mjr_makeContext then takes 0.17-0.29 s instead of 0.29-0.42 s for a pick world (software GL,
-// built once per trial), and a depth camera's pixels are not blended at the edges anyway.
+// mjr_makeContext is then markedly faster for a pick world (software GL, built once per trial),
+// and a depth camera's pixels are not blended at the edges anyway.
 struct RenderBuffer {
   int samples = -1;    // multisampling; -1: the model's vis.quality.offsamples
   bool exact = false;  // the off-screen buffer exactly min_width x min_height (not the model's if larger)

@@ -1,5 +1,5 @@
-// Success of a pick in the simulation (issue 7): the object lifted >= min_lift above where it
-// rested and touched by both hands, and functionally: every functional region of the object
+// Success of a pick in the simulation: the object lifted >= min_lift above where it rested and
+// touched by both hands, and functionally: every functional region of the object
 // (objects::FunctionalRegion: a drill's trigger, a can's handles) touched by a robot hand.
 // Reads the world's state; does not step it. Not thread-safe (reads one MujocoRobot).
 #pragma once

@@ -26,7 +26,7 @@ struct SimKinectOptions {
   double fovy_tolerance_deg = 0.05;    // allowed |MJCF fovy - 2 atan(height / 2 / fy)|
   bool show_sites = false;             // sites are not physical: hidden from the sensor
   // Multisampling of renderRgb's frames (trial videos). 0: under software GL a 640x480 frame
-  // takes ~40 ms against ~80 ms with MuJoCo's default 4, and looks alike (`bench sim` times both).
+  // takes about half the time of MuJoCo's default 4, and looks alike (`bench sim` times both).
   int view_samples = 0;
 };
 

@@ -14,8 +14,8 @@ namespace dualpick::sim {
 
 struct PhysicsOptions {
   double timestep = 0.002;         // s
-  // Semi-implicit Euler: 2.6x the steps/s of "implicit" here (which factors a dense nv x nv
-  // matrix each step); the servo gains below are inside its stability limit at 2 ms.
+  // Semi-implicit Euler: more than twice the steps/s of "implicit" here (which factors a dense
+  // nv x nv matrix each step); the servo gains below are inside its stability limit at 2 ms.
   std::string integrator = "euler";  // "euler" | "implicit" | "rk4"
   double gravity_z = -9.81;
   double impratio = 5.0;           // > 1 makes frictional contacts stiffer (helps grasps)

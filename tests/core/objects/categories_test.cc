@@ -25,7 +25,7 @@ constexpr double kVolumeRelTol = 0.02;    // the surface's enclosed volume vs th
 
 struct MassRange {
   const char* category;
-  double lo, hi;  // kg, from the issue: cans 0.3-1.5 empty, drills 1-3
+  double lo, hi;  // kg, plausible real masses: cans 0.3-1.5 empty, drills 1-3
 };
 
 void PrintTo(const MassRange& r, std::ostream* os) { *os << r.category; }

@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 constexpr double kCoverage = 0.003;      // m: surface to collision model (measured <= 1.7 mm)
 constexpr int kCoverageSamples = 4000;
 constexpr unsigned kSeed = 11;
-constexpr double kMaxRestDrift = 0.002;  // m over 2 s (the criterion)
+constexpr double kMaxRestDrift = 0.002;  // m over 2 s (the rest criterion, RestCheckOptions)
 constexpr double kMaxRestTilt = 0.02;    // rad over the same window
 constexpr double kBottomTolerance = 1e-9;  // m: centre_on_bottom puts the lowest point at z = 0
 

@@ -97,8 +97,7 @@ TEST(GraspTargets, BarAxesLieBehindThePalmContactsByTheFittedOrNominalRadius) {
 }
 
 // A two-handed drill (test split) at yaw +0.25 rad, 0.9 m in front of the pelvis on the desk
-// table: held as transferred, the left elbow meets the pelvis on every arm branch
-// (drill_sim, session 9).
+// table: held as transferred, the left elbow meets the pelvis on every arm branch (drill_sim).
 class DrillReachTest : public ::testing::Test {
  protected:
   void SetUp() override { placeAt("drill_test_01", 0.25); }
@@ -187,8 +186,8 @@ TEST_F(DrillReachTest, TurningAboutTheBarsFindsConfigurationsTheGivenPosesLack) 
 
 // The approach is executed as a straight line in joint space from the pre-grasp to the grasp
 // configuration: both must lie on one branch of each arm, so that the palm moves along the
-// line between the two poses. Before the grasp was followed from the pre-grasp, 4 of 18
-// drill_sim trials turned a joint by 3.5-4.3 rad on the way and the hand swung into the table.
+// line between the two poses. A grasp solved apart from its pre-grasp may lie on another branch,
+// several radians away on one joint, and the hand then swings into the table on the way.
 // The lift above the grasp keeps the closure: both palms translated alike.
 TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLineAndTheLiftTheClosure) {
   int solved = 0, cases = 0, turned = 0;
@@ -241,7 +240,7 @@ TEST_F(DrillReachTest, TheApproachKeepsThePalmNearItsLineAndTheLiftTheClosure) {
       }
     }
   EXPECT_GE(solved, cases * 2 / 3);  // up to 4 cm / 0.3 rad off, some cells have no configuration
-  // The turned ways up are among those checked (2 of 19 lifts here; none before they existed).
+  // The turned ways up are among those checked (a few of the lifts here need them).
   EXPECT_GE(turned, 1);
 }
 

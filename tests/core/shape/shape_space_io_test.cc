@@ -21,7 +21,7 @@ namespace {
 using nlohmann::json;
 
 // One folder per test and process: ctest -j runs this file's tests side by side, and a shared
-// folder let one test's good.json.tmp be renamed under another.
+// folder would let one test's good.json.tmp be renamed under another.
 std::string tempDir() {
   const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string dir = ::testing::TempDir() + "/shape_space_io_test_" + test->name() + "_" +

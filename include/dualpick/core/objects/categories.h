@@ -23,43 +23,38 @@ struct Category {
   // Instance `index` of `split`; test instances come from a wider parameter range than train.
   ObjectInstance (*generate)(const GenerateOptions& options, Split split, int index);
   // Training instances of the category's shape space (the first N of the training split; the
-  // other stages use GenerateOptions::train_count). Drills: 24, as their per-variant regressions
-  // (5-7 instances of each variant for 9 latent dimensions with 12) halved their partial-view
-  // transfer error with 24; watering cans: 12, where 24 did not help (models/shape_spaces/README.md).
+  // other stages use GenerateOptions::train_count). Drills: 24, so that each grasp variant's
+  // regression has enough instances for its latent dimensions; watering cans: 12, where more did
+  // not help (docs/experiments/shape-space.md).
   int shape_space_instances = 12;
   // How its shape space picks the canonical instance (shape::canonicalChoiceFromString names):
   // drills "coverage", as the symmetric medoid of a cross-validation fold could be a pistol drill
-  // without the side handle the other variant's hands hold (its folds' grasps 70-250 mm off;
-  // with coverage the drills' cross-validation is within 1 cm / 0.1 rad for 88 % of the partial
-  // views, against 79 %); watering cans "symmetric_chamfer", 42 % against 25 % with coverage
-  // (models/shape_spaces/README.md).
+  // without the side handle the other variant's hands hold, which then transfers their grasps far
+  // off; watering cans "symmetric_chamfer", which transfers their grasps better than coverage
+  // (docs/experiments/shape-space.md).
   const char* shape_space_canonical = "symmetric_chamfer";
   // m, per hand (left, right): the bar refinement's wider search (shape::BarRefinementOptions::
   // wide_search_radius and wide_max_shift) where the usual one finds no bar near the shape
   // space's prediction; {0, 0}: none. Watering cans' left hand (the top handle) {0.08, 0.065}: it
-  // has free space about it, and watering_can_test_03's is predicted 5-6 cm off at some yaws
-  // (watering_can_sim's one failed first attempt). Their rear handles none: beside the body the
-  // wider search moved watering_can_test_05's SVH grasp 4.2 cm onto the wrong place. Drills none:
-  // their grip is hidden under the body in most views, and 5-6 cm from it the wider search took
-  // the battery's or the body's rounded edges for it (drill_sim first attempts 35/36 without it,
-  // 13/36 with it).
+  // has free space about it, and watering_can_test_03's is predicted 5-6 cm off at some yaws.
+  // Their rear handles none: beside the body the wider search moves watering_can_test_05's SVH
+  // grasp onto the wrong place. Drills none: their grip is hidden under the body in most views,
+  // and 5-6 cm from it the wider search takes the battery's or the body's rounded edges for it.
   std::array<std::array<double, 2>, 2> bar_wide_search = {{{0.0, 0.0}, {0.0, 0.0}}};
   // m, per hand (left, right): the range of bar radii the refinement fits, {min, max}
   // (shape::BarRefinementOptions::min_radius, max_radius); 0: the refinement's own (6 / 21 mm).
-  // Watering cans' handles are 10-14 mm thick: on a partial view a fit up to 21 mm took the
-  // visible arc for a thicker bar (watering_can_test_05's rear handle 18.6 mm) and moved the palm
-  // back by the difference; with 16 mm the cans' cross-validation is within 1 cm / 0.1 rad for
-  // 12 of 12 partial views, against 10 of 12. Drills: left {0, 34 mm}, as a pistol drill's left
-  // hand holds its body (25-32 mm; fitted up to 21 mm it was never refined); right {15 mm, 0}, as
-  // their grips are 16-20 mm and a fit to the grip's visible front arc came out 9-13 mm in 5 of 30
-  // views, putting the palm up to 8.5 mm off across the grip (twice the radius error).
+  // Watering cans' handles are 10-14 mm thick: on a partial view a fit up to 21 mm takes the
+  // visible arc for a thicker bar and moves the palm back by the difference, so theirs stop at
+  // 16 mm. Drills: left {0, 34 mm}, as a pistol drill's left hand holds its body (25-32 mm,
+  // beyond the refinement's own range); right {15 mm, 0}, as their grips are 16-20 mm and a fit
+  // to the grip's visible front arc can come out at 9-13 mm, putting the palm off across the grip
+  // by twice the radius error.
   std::array<std::array<double, 2>, 2> bar_radius = {{{0.0, 0.0}, {0.0, 0.0}}};
   // Per hand (left, right): whether a bar that shows one end only places the hand from it
   // (shape::BarRefinementOptions::end_anchor). Drills' left hand not: a side handle's seen end
-  // is its free end, whose length the reconstruction gets wrong on the test drills (drill_sim
-  // seed 2: drill_test_01's side-handle grasp moved 14 mm the wrong way and both hands closed on
-  // nothing); their grips' lower end is the battery's junction (bench grasp-transfer: the error
-  // along the grip fell on 6 of 8 such views, 39 mm to 23 mm in all).
+  // is its free end, whose length the reconstruction gets wrong on the test drills (drill_test_01's
+  // side-handle grasp moves the wrong way and both hands close on nothing); their grips' lower end
+  // is the battery's junction, which places the hand better along the grip (bench grasp-transfer).
   std::array<bool, 2> bar_end_anchor = {true, true};
 };
 

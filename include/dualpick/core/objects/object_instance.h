@@ -36,8 +36,8 @@ struct HandGrasp {
 
 // Where a bar sits in a power grasp. kFingers: over the palm plate, the fingers closing round
 // it (thick grips: the drills'). kPalm: pressed into the SVH's palm below the knuckles, where its
-// closed fist wraps a thin bar (the cans' 1-1.4 cm rear handles: 17/18 of them held with the
-// true grasps, against 5/18 in the fingers). The HERI holds every bar at the base of its fingers.
+// closed fist wraps a thin bar (the cans' 1-1.4 cm rear handles, which the fingers alone seldom
+// hold). The HERI holds every bar at the base of its fingers.
 enum class BarSeat { kFingers, kPalm };
 
 // Where each robot hand holds a bar of `bar_radius` in a power grasp: the bar's centre in the

@@ -19,9 +19,9 @@ struct SegmentationTrainOptions {
   double learning_rate = 3e-3;  // Adam; cosine decay to 5 % over the iterations (or the time limit)
   double weight_decay = 1e-4;
   double object_weight = 3.0;   // cross-entropy weight of the non-background classes
-  // Crops centred near the target object, else anywhere: at 0.8 the network seldom saw the frame's
-  // bottom rows and marked the table's front edge and the hands there as drill (bench perception:
-  // drill IoU 0.874 at 0.8, 0.942 at 0.5).
+  // Crops centred near the target object, else anywhere: with a larger fraction the network
+  // seldom sees the frame's bottom rows and marks the table's front edge and the hands there as
+  // drill (bench perception; docs/experiments/segmentation.md).
   double object_crop_fraction = 0.5;
   double colour_jitter = 0.15;  // max relative brightness/contrast change per channel
   double depth_jitter = 0.02;   // m, max global depth offset

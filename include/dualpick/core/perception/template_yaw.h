@@ -4,8 +4,8 @@
 // horizontal shift, by ICP from starts spread over the full circle. The principal axes of a
 // partial view can be off by a quarter turn (a drill's side handle) or point the wrong way; the
 // template's whole asymmetric shape decides instead. Only the yaw is taken: the translation stays
-// the initial one (the template is another instance: its fitted shift made the origin worse,
-// bench perception 18.9 against 17.7 mm). Pure function; thread-safe.
+// the initial one (the template is another instance: its fitted shift places the origin worse,
+// bench perception). Pure function; thread-safe.
 #pragma once
 
 #include <Eigen/Geometry>

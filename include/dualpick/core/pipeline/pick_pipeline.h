@@ -52,7 +52,7 @@ struct PickOptions {
   shape::RegistrationOptions registration;
   // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
   // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight
-  // default refused reachable cans at 0.2-0.3 mm (watering_can_sim, 2 of 18 cells).
+  // default refuses reachable cans that it gets within only a few tenths of a millimetre.
   kinematics::IkOptions ik{1e-3, 5e-3};
   int ik_collision_retries = 20;       // IK solves from random configurations when one collides
   // m, rad: the largest step of a hand along a straight motion (pre-grasp to grasp, the lift)
@@ -71,8 +71,8 @@ struct PickOptions {
   // m per hand (left, right): the approach goes on this far past the transferred grasp along the
   // hand's approach (the HERI's fingers, the SVH's palm normal; the bar's axis point moves back
   // with it). Why: an SVH grasp whose bar is not refined stops 9-14 mm short of a can's rear
-  // handle along the palm normal in the views where it closes on nothing (ci_cans, three seeds);
-  // pushing on a bar held right moves the object along the other hand's bar.
+  // handle along the palm normal in the views where it closes on nothing; pushing on a bar held
+  // right moves the object along the other hand's bar.
   std::array<double, 2> press = {0.0, 0.01};
   std::string planner = "stomp_new";   // registry name (planners.h)
   planning::PlanningOptions planning;

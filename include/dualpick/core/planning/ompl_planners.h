@@ -22,8 +22,8 @@ struct OmplOptions {
   // ompl_rrtconnect: RRTConnect's step (rad); 0: OMPL's default (0.2 of the joint box diagonal).
   double range = 0.0;
   // ompl_projected: RRTConnect's step along the manifold (rad, joint-space distance); 0: OMPL's
-  // default. Measured on table1 with self-collision: 1.0 gives a median of 0.05 s, OMPL's
-  // default (about 3.2) 0.7 s: long geodesics run into limits and collisions more often.
+  // default (about 3.2 here), which plans far slower on table1 with self-collision: long
+  // geodesics run into limits and collisions more often.
   double manifold_range = 1.0;
   double simplify_time_s = 0.5;     // at most this of the remaining time goes to simplification
   // ProjectedStateSpace: tolerance on |closure error| (m and rad mixed as in closureError) and the

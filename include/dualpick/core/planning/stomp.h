@@ -26,8 +26,8 @@ struct StompOptions {
   // The best of the previous iteration's K new rollouts (by their total cost) that join this
   // iteration's K new ones, their noise taken relative to the new trajectory (the reuse of
   // common STOMP implementations; costs not re-evaluated: the trajectories are the same). Reused
-  // for one iteration only: an elite kept for good anchors the update (measured on table1 with
-  // closure: stalls at t_dev 30 mm). 0: the paper's plain K rollouts (about as fast there).
+  // for one iteration only: an elite kept for good anchors the update, and with closure the search
+  // then stalls outside the closure tolerance. 0: the paper's plain K rollouts.
   int reused_rollouts = 5;
   // Largest standard deviation of the N(0, R^-1) noise [rad] at iteration 0 (R^-1 is normalised
   // so that its largest diagonal element is 1; the middle keyframes get this, those near the

@@ -13,20 +13,18 @@ struct StompNewOptions {
   int keyframes = 15;  // N, start and goal included
   int rollouts = 10;   // noisy trajectories per iteration (K)
   // rad, per joint at iteration 0. Large: the reach protocol needs the arms lifted ~0.5 rad off
-  // the straight path; 0.1 solved 2 of 3 seeds in 10 s, 0.6 all in ~1 s (bench trajopt reach).
+  // the straight path, which a small noise seldom finds in the time limit (bench trajopt reach).
   double noise_stddev = 0.6;
   // With the closure projection the noise lives in the closure's null space and must stay within
-  // the projection's basin: 0.6 rad there dropped the sphere-avoidance rate from 10/10 to 8/10.
+  // the projection's basin: the full noise_stddev there fails more sphere-avoidance problems.
   double closure_noise_stddev = 0.1;
   double noise_decay = 0.97;      // multiplied in per iteration
   double min_noise_stddev = 0.01; // rad
   // Our addition: restart from the initial trajectory with the full noise when the cost has not
   // improved for this many iterations (0: never), so a decayed search does not stall in a local
-  // minimum (reach: 46/50 without, the failures stuck at 0.01 rad noise). 8, not 20: the pick
-  // trials' slow reaches (ci_cans, 3 of 24 at 65-86 iterations) then take at most 0.6-0.9 s
-  // instead of 1.5-3.3 s, the mean plan 0.26 s instead of 0.39-0.47 s; bench trajopt reach 100/100
-  // either way (mean 0.16 s against 0.18 s, p95 0.37 s against 0.54 s); restarting from the best
-  // trajectory instead of the initial one timed out more (ci_cans 43/48 against 46/48).
+  // minimum at the noise floor. Short, so that the pick trials' slow reaches restart early instead
+  // of searching on at a decayed noise (bench trajopt reach is solved either way). From the
+  // initial trajectory, not the best one: restarting from the best one times out more often.
   int stall_iterations = 8;
   double sensitivity = 10.0;      // h of exp(-h (S - min) / (max - min))
   // Our addition to the paper's sampler (false gives the paper's plain STOMP-New): with the
@@ -38,7 +36,7 @@ struct StompNewOptions {
   int coarse_checks_per_transition = 2;
   int projection_iterations = 6;
   // Our addition: the first valid trajectory still carries the rollout's noise (a reach from
-  // below the table: 18-59 rad of joint travel for 3.3-4.5 rad between its ends, 17-30 s at
+  // below the table travels several times the joint distance between its ends, tens of seconds at
   // approach speed). This many smoothing sweeps and the pruning of keyframes (smoothKeyframes)
   // follow; 0 returns it as found, the paper's way.
   int smoothing_passes = 10;

@@ -68,10 +68,9 @@ struct BarRefinementOptions {
   double max_along_shift = 0.05;    // m: a larger correction means another bar or a wrong end
   // One end seen: the hand moved to the reconstruction's distance from it, by at most
   // max_end_shift (the field's error along a bar is 1-2 cm; more means the end seen is another
-  // part's), on bars up to max_end_radius thick. Measured on the drills' partial views (bench
-  // grasp-transfer): the grips' and side handles' errors along them fell (sum 39 to 23 mm over the
-  // grips that show one end), a pistol drill's body (25-32 mm) ends in tapers its reconstruction
-  // places worse (errors 1-5 mm became 2-9 mm).
+  // part's), on bars up to max_end_radius thick: on the drills' partial views it places the grips
+  // and side handles better along them, while a pistol drill's body (25-32 mm) ends in tapers its
+  // reconstruction places worse (bench grasp-transfer; docs/experiments/grasp-transfer.md).
   bool end_anchor = true;
   double max_end_shift = 0.025;     // m
   double max_end_radius = 0.021;    // m

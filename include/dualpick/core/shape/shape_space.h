@@ -103,8 +103,8 @@ struct ShapeSpaceOptions {
   // Jacobian at the anchor. Stored in the model. Default: about the size of a handle.
   double rotation_radius = 0.05;
   // Moving the control poses into canonical space (Eq. 11 and its exact solution). Eq. 11 is a
-  // kernel average of the template's displacements: |warp(z) - o| up to 0.23 m on the trained
-  // categories (models/shape_spaces/README.md), and its fixed-point refinement
+  // kernel average of the template's displacements: |warp(z) - o| reaches decimetres on the
+  // trained categories (docs/experiments/shape-space.md), and its fixed-point refinement
   // (InverseFieldOptions) diverges where |dv/dz| > 1, which the CPD fields reach at the
   // pre-grasps 10 cm off the surface. So Eq. 11 (with `inverse`, default as printed) only
   // starts a Levenberg-Marquardt solve of warp(z) = o (analytic Jacobian), restarted from the
