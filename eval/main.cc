@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   dualpick::eval::recordCommandLine(argc, argv);
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug shows the diagnostics
   CLI::App app{"dualpick: autonomous dual-arm picking with CENTAURO (MuJoCo simulation or the real robot)"};
+  app.set_version_flag("--version", std::string(dualpick::eval::buildCommit()), "Print the build's commit and exit");
   app.require_subcommand(1);
   std::map<CLI::App*, dualpick::eval::Runner> runners;
   for (const auto& command : dualpick::eval::commands()) {

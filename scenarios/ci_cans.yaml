@@ -1,4 +1,4 @@
-# The short scenario CI runs against its committed baseline (results/ci_cans/summary.json,
+# The short scenario CI runs against its committed baseline (results/picks/ci_cans/summary.json,
 # `dualpick regress`): 24 trials cycling through two test cans of watering_can_sim.yaml at its
 # three yaws (each trial its own seed). Enough that a collapse is a significant drop.
 category: watering_can

@@ -40,6 +40,7 @@ logs="$root/build/reproduce-logs"
 mkdir -p "$logs"
 start=$(date +%s)
 
+steps=()  # "NAME SECONDS", for OUT/reproduce.json
 step() {  # step NAME COMMAND...: runs it, its output in build/reproduce-logs/NAME.log
   local name="$1" t0
   shift
@@ -47,6 +48,7 @@ step() {  # step NAME COMMAND...: runs it, its output in build/reproduce-logs/NA
   printf '[reproduce] %-34s ' "$name"
   if "$@" >"$logs/$name.log" 2>&1; then
     echo "$(( $(date +%s) - t0 )) s"
+    steps+=("$name $(( $(date +%s) - t0 ))")
   else
     echo "FAILED (exit $?), the end of $logs/$name.log:"
     tail -20 "$logs/$name.log"
@@ -96,13 +98,30 @@ for scenario in scenarios/*.yaml; do
   step "run_$name" pick "$name" "$scenario" "${trials[@]}"
 done
 
+write_timing() {  # OUT/reproduce.json: each step's seconds, with the provenance of the run
+  local file="$out/reproduce.json" sep="" s
+  {
+    printf '{\n  "provenance": {"command": "scripts/reproduce.sh%s", "commit": "%s", "date": "%s"},\n' \
+      "$([ "$quick" = 1 ] && echo " --quick")" "$("$bin" --version)" "$(date -u +%Y-%m-%dT%H:%M:%SZ)"
+    printf '  "machine": "%s cores, %s",\n' "$(nproc)" "$(lscpu | sed -n 's/^Model name: *//p' | head -1)"
+    printf '  "jobs": %s,\n  "steps": [' "$jobs"
+    for s in "${steps[@]}"; do
+      printf '%s\n    {"name": "%s", "seconds": %s}' "$sep" "${s% *}" "${s##* }"
+      sep=","
+    done
+    printf '\n  ],\n  "total_s": %s\n}\n' "$(( $(date +%s) - start ))"
+  } >"$file"
+}
+
 if [ "$out" = results ]; then
   step video "$bin" video scenarios/watering_can_sim.yaml --trial 0 -o "$root/build/reproduce-trial0.mp4"
   # The README's picture: trial 0 of the can scenario as both hands lift it.
   step picture ffmpeg -y -loglevel error -ss 00:00:12 -i "$root/build/reproduce-trial0.mp4" -frames:v 1 \
     -vf scale=480:-1 "$root/docs/trial.png"
+  write_timing
   step readme "$bin" report readme --root "$root"
 else
+  write_timing
   "$bin" report tables --results "$out" >"$out/TABLES.md"
   echo "[reproduce] tables: $out/TABLES.md"
 fi

@@ -9,7 +9,7 @@ const std::vector<DetectorEntry>& detectors() {
   static const std::vector<DetectorEntry> list = {
       {"tabletop", "points above the table, largest cluster, footprint principal axis (no learning)",
        false, &makeTabletopDetector},
-      {"network", "RefineNet-style segmentation (libtorch), dominant object, filtered cloud, PCA pose (issue 6)",
+      {"network", "RefineNet-style segmentation (libtorch), dominant object, filtered cloud, PCA pose",
        true, &makeNetworkDetector},
   };
   return list;

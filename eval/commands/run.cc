@@ -156,10 +156,13 @@ TrialOutput runRobotTrial(const Scenario& s, robot::RobotInterface& robot, const
 // trial. Success: a valid trajectory within the time limit (the seed's Table I). The planner's
 // iteration cap stays as configured, so the outcome does not depend on the machine's speed
 // unless a run reaches the time limit.
-TrialOutput runPlanTrial(const Scenario& s, const sim::SimOptions& sim_options, const ProtocolSetup& setup,
+// Each trial sets its protocol up anew: a problem's obstacle distance is a collision checker,
+// which is not thread-safe, and trials run on --jobs threads (a shared one gave wrong distances).
+TrialOutput runPlanTrial(const Scenario& s, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
                          const Cell& cell, int trial, int attempt, const std::string& video_path) {
   const auto wall_start = std::chrono::steady_clock::now();
   const unsigned seed = trialSeed(s.seed, trial);
+  const ProtocolSetup setup = trajoptProtocol(s.plan.protocol).setup(model);
   const NamedProblem& np = setup.problems[static_cast<std::size_t>(cell.problem)];
   planning::PlanningOptions common;
   common.seed = seed;
@@ -350,7 +353,7 @@ struct LoadedScenario {
   kinematics::RobotModel model;
   shape::ShapeSpaceModel space;
   std::vector<objects::ObjectInstance> instances;  // task pick
-  ProtocolSetup plan;                              // task plan
+  ProtocolSetup plan;  // task plan: its problems name the cells (each trial sets up its own)
   std::vector<Cell> cells;  // points into instances: the struct is not copied
 
   LoadedScenario(const std::string& path, long long seed_override)
@@ -448,7 +451,7 @@ Runner setupRun(CLI::App& app) {
       throw std::runtime_error("scenario '" + a->scenario + "': --video: task plan without plan.execute has no scene to film");
     WorldCache worlds(s, sim_options);
     auto trialOf = [&](const Cell& cell, int trial, int attempt, const std::string& video) {
-      if (!loaded.pick()) return runPlanTrial(s, sim_options, loaded.plan, cell, trial, attempt, video);
+      if (!loaded.pick()) return runPlanTrial(s, sim_options, model, cell, trial, attempt, video);
       return real ? runRobotTrial(s, *real, sim_options, T_world_base, model, space, cell, trial, attempt)
                   : runTrial(worlds, model, space, cell, trial, attempt, video);
     };
@@ -559,7 +562,7 @@ Runner setupVideo(CLI::App& app) {
     const TrialOutput t =
         loaded.pick() ? runTrial(worlds, loaded.model, loaded.space, *cell, a->trial, attempt, a->out,
                                  a->close_up, a->azimuth)
-                      : runPlanTrial(loaded.s, loaded.sim_options, loaded.plan, *cell, a->trial, attempt, a->out);
+                      : runPlanTrial(loaded.s, loaded.sim_options, loaded.model, *cell, a->trial, attempt, a->out);
     // The line dualpick run writes to trials.jsonl for this trial.
     std::printf("%s\n", toJson(trialFromJson(t.record, "trial " + std::to_string(a->trial))).dump().c_str());
     spdlog::info("trial {} {}: {}; wrote {}", a->trial, cell->instance->name,

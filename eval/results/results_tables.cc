@@ -362,6 +362,18 @@ std::string foundationTable(const std::string& results_dir) {
          << " | KDL NR_JL: " << percent(ik.number(a, {"kdl", "success_rate"})) << ", "
          << ms(1e-3 * ik.number(a, {"kdl", "mean_ms"})) << " |\n";
   }
+  const ResultFile& demo = sources.add(ResultFile(results_dir, "foundation/demo_summary.json"));
+  double worst = 0.0, rms = 0.0, final_error = 0.0;
+  int moves = 0, reached = 0;
+  for (const auto& m : demo.at({"motions"})) {
+    ++moves;
+    reached += m.at("ok").get<bool>();
+    worst = std::max(worst, demo.number(m, {"max_tracking_error_rad"}));
+    rms = std::max(rms, demo.number(m, {"rms_tracking_error_rad"}));
+    final_error = std::max(final_error, demo.number(m, {"final_error_rad"}));
+  }
+  md << "| `demo` | dual-arm motions reached; tracking error, worst max / rms / final | " << reached << "/" << moves
+     << "; " << rad(worst) << " / " << rad(rms) << " / " << format("%.1e rad", final_error) << " | |\n";
   const ResultFile& col = sources.add(ResultFile(results_dir, "collision/bench_collision.json"));
   md << "| `bench collision` | robot against obstacles, per query | " << us(col.number({"ours_s_per_query"}))
      << " | FCL DynamicAABBTree: " << us(col.number({"fcl_s_per_query"})) << " |\n";
@@ -370,6 +382,32 @@ std::string foundationTable(const std::string& results_dir) {
   md << "| `bench collision` | distances agreeing within 0.1 mm | " << format("%.0f", col.number({"agree"})) << "/"
      << format("%.0f", col.number({"compared"})) << " | |\n";
   return md.str() + sources.markdown();
+}
+
+// ---- reproduce: how long scripts/reproduce.sh took, step by step ----
+std::string minutes(double s) { return format("%.0f min", s / 60.0); }
+
+std::string reproduceTimeLine(const std::string& results_dir) {
+  const ResultFile f(results_dir, "reproduce.json");
+  const Provenance& p = f.provenance();
+  double watering_can = kNaN;
+  for (const auto& step : f.at({"steps"}))
+    if (step.at("name") == "run_watering_can_sim") watering_can = f.number(step, {"seconds"});
+  return "The last full run (`" + p.command + "`, commit " + p.commit + ", " + p.date.substr(0, 10) + ") took " +
+         minutes(f.number({"total_s"})) + " with " + format("%.0f", f.number({"jobs"})) +
+         " jobs on " + f.at({"machine"}).get<std::string>() + "; its main-job step, `watering_can_sim`, took " +
+         seconds(watering_can) + ". `docs/results.md` lists every step's time (`results/reproduce.json`).\n";
+}
+
+std::string reproduceTable(const std::string& results_dir) {
+  const ResultFile f(results_dir, "reproduce.json");
+  std::ostringstream md;
+  md << "| step | time |\n| --- | --- |\n";
+  for (const auto& step : f.at({"steps"}))
+    md << "| " << step.at("name").get<std::string>() << " | " << seconds(f.number(step, {"seconds"})) << " |\n";
+  md << "| **all steps** | **" << minutes(f.number({"total_s"})) << "** |\n\nOn " << f.at({"machine"}).get<std::string>()
+     << ", " << format("%.0f", f.number({"jobs"})) << " jobs.\n\n" << f.sourceLine();
+  return md.str();
 }
 
 const std::string kOpen = "<!-- results:";
@@ -439,8 +477,12 @@ const std::vector<ResultsTable>& resultsTables() {
        &graspTransferTable},
       {"perception", "detection, IoU, pose and times on held-out and real-mesh scenes (results/perception/)",
        &perceptionTable},
-      {"foundation", "simulation, IK and collision benchmarks (results/foundation/, results/collision/)",
+      {"foundation", "simulation, IK, collision and demo (results/foundation/, results/collision/)",
        &foundationTable},
+      {"reproduce_time", "one line: how long the last scripts/reproduce.sh took (results/reproduce.json)",
+       &reproduceTimeLine},
+      {"reproduce", "every step of the last scripts/reproduce.sh and its time (results/reproduce.json)",
+       &reproduceTable},
   };
   return list;
 }
