@@ -2,7 +2,7 @@
 # Regenerates every result file the READMEs publish (results/), then the READMEs' results tables.
 #
 #   scripts/reproduce.sh            the full run: rewrites results/ and the READMEs' tables
-#                                   (about 50 minutes on 2 cores)
+#                                   (results/reproduce.json has the last run's time per step)
 #   scripts/reproduce.sh --quick    a reduced run of every step (under 10 minutes on 2 cores) into
 #                                   build/results-quick/ (results/ is not touched) and prints its tables
 #   --out DIR                       write the results there instead
@@ -85,8 +85,8 @@ for category in watering_can drill; do
     --scenario "scenarios/${category}_sim.yaml" "${transfer[@]}" --json "$out/grasp_transfer/$category.json"
 done
 step bench_perception "$bin" bench perception "${perception[@]}" --json "$out/perception/bench_perception.json"
-step demo "$bin" demo --no-video --out "$root/build/reproduce-demo"
-cp "$root/build/reproduce-demo/summary.json" "$out/foundation/demo_summary.json"
+step demo "$bin" demo --no-video --out build/reproduce-demo
+cp build/reproduce-demo/summary.json "$out/foundation/demo_summary.json"
 
 for scenario in scenarios/*.yaml; do
   name="$(basename "$scenario" .yaml)"
@@ -115,8 +115,8 @@ write_timing() {  # OUT/reproduce.json: each step's seconds, with the provenance
 
 if [ "$out" = results ]; then
   step video "$bin" video scenarios/watering_can_sim.yaml --trial 0 -o "$root/build/reproduce-trial0.mp4"
-  # The README's picture: trial 0 of the can scenario as both hands lift it.
-  step picture ffmpeg -y -loglevel error -ss 00:00:12 -i "$root/build/reproduce-trial0.mp4" -frames:v 1 \
+  # The README's picture: trial 0 of the can scenario during its hold, the can lifted.
+  step picture ffmpeg -y -loglevel error -sseof -1.5 -i "$root/build/reproduce-trial0.mp4" -frames:v 1 \
     -vf scale=480:-1 "$root/docs/trial.png"
   write_timing
   step readme "$bin" report readme --root "$root"

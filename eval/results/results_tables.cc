@@ -393,10 +393,10 @@ std::string reproduceTimeLine(const std::string& results_dir) {
   double watering_can = kNaN;
   for (const auto& step : f.at({"steps"}))
     if (step.at("name") == "run_watering_can_sim") watering_can = f.number(step, {"seconds"});
-  return "The last full run (`" + p.command + "`, commit " + p.commit + ", " + p.date.substr(0, 10) + ") took " +
+  return "The last run of `" + p.command + "` (commit " + p.commit + ", " + p.date.substr(0, 10) + ") took " +
          minutes(f.number({"total_s"})) + " with " + format("%.0f", f.number({"jobs"})) +
          " jobs on " + f.at({"machine"}).get<std::string>() + "; its main-job step, `watering_can_sim`, took " +
-         seconds(watering_can) + ". `docs/results.md` lists every step's time (`results/reproduce.json`).\n";
+         format("%.0f s", watering_can) + ". `docs/results.md` lists every step's time (`results/reproduce.json`).\n";
 }
 
 std::string reproduceTable(const std::string& results_dir) {
@@ -404,7 +404,7 @@ std::string reproduceTable(const std::string& results_dir) {
   std::ostringstream md;
   md << "| step | time |\n| --- | --- |\n";
   for (const auto& step : f.at({"steps"}))
-    md << "| " << step.at("name").get<std::string>() << " | " << seconds(f.number(step, {"seconds"})) << " |\n";
+    md << "| " << step.at("name").get<std::string>() << " | " << format("%.0f s", f.number(step, {"seconds"})) << " |\n";
   md << "| **all steps** | **" << minutes(f.number({"total_s"})) << "** |\n\nOn " << f.at({"machine"}).get<std::string>()
      << ", " << format("%.0f", f.number({"jobs"})) << " jobs.\n\n" << f.sourceLine();
   return md.str();
