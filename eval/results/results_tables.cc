@@ -134,7 +134,7 @@ std::string picksTable(const std::string& results_dir) {
   for (const auto& name : subdirectoriesWith(results_dir, "picks", "summary.json")) {
     const ResultFile& s = sources.add(ResultFile(results_dir, "picks/" + name + "/summary.json"));
     const double n = s.number({"trials"});
-    md << "| [`" << name << "`](results/picks/" << name << "/report.md) | " << ofN(s.number({"success_rate"}), n)
+    md << "| `" << name << "` | " << ofN(s.number({"success_rate"}), n)
        << " | " << ofN(s.number({"functional_success_rate"}), n) << " | "
        << percent(s.number({"first_attempt_success_rate"})) << " | "
        << times(s.number({"speed", "realtime_factor_median"})) << " | "

@@ -46,7 +46,7 @@ TEST_F(ResultsTablesTest, FillsABlockFromTheResultsAndKeepsTheRest) {
   const std::string filled = fillResultsBlocks(kText, "README.md", results());
   EXPECT_EQ(filled.find("stale table"), std::string::npos);
   EXPECT_EQ(filled.rfind("# Title\n\nBefore.\n<!-- results:picks -->\n", 0), 0u);
-  EXPECT_NE(filled.find("| [`cans`](results/picks/cans/report.md) | 23/24 (96 %) |"), std::string::npos) << filled;
+  EXPECT_NE(filled.find("| `cans` | 23/24 (96 %) |"), std::string::npos) << filled;
   EXPECT_NE(filled.find("11.5x"), std::string::npos);
   EXPECT_NE(filled.find("- `results/picks/cans/summary.json`: `dualpick run scenarios/cans.yaml` (commit abc123, 2026-12-24)"),
             std::string::npos)
