@@ -9,6 +9,7 @@ add_library(dualpick_eval_run STATIC
   run/batch.cc
   run/regression.cc
   run/provenance.cc
+  run/files.cc
   ${CMAKE_CURRENT_BINARY_DIR}/build_commit.cc
 )
 # The commit every result file names (run/provenance.h): looked up on every build, the source

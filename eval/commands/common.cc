@@ -1,11 +1,11 @@
 #include "commands/common.h"
 
+#include "run/files.h"
 #include "run/provenance.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace dualpick::eval {
@@ -14,18 +14,7 @@ sim::SimOptions simOptionsFrom(const std::string& path) {
   return path.empty() ? sim::SimOptions{} : sim::loadSimOptions(path);
 }
 
-void writeJson(const std::string& path, const nlohmann::json& value) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-    out << value.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-}
+void writeJson(const std::string& path, const nlohmann::json& value) { writeFileAtomically(path, value.dump(2) + "\n"); }
 
 void writeResult(const std::string& path, const nlohmann::json& value) { writeJson(path, stamped(value)); }
 

@@ -11,6 +11,7 @@
 
 #include "commands/commands.h"
 #include "results/results_tables.h"
+#include "run/files.h"
 
 namespace dualpick::eval {
 
@@ -26,15 +27,6 @@ std::string readText(const std::string& path) {
   return s.str();
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  }
-  fs::rename(tmp, path);
-}
 
 // README.md, docs/results.md and every models/*/README.md under `root` (those that exist).
 std::vector<std::string> defaultFiles(const std::string& root) {
@@ -83,15 +75,13 @@ Runner setupReport(CLI::App& app) {
 
   return [r, readme, t, tables, names]() {
     if (t->parsed()) {
+      for (const auto& n : tables->names)
+        if (std::none_of(resultsTables().begin(), resultsTables().end(), [&](const auto& table) { return n == table.name; }))
+          throw std::invalid_argument("report tables: unknown table '" + n + "' (tables: " + names + ")");
       for (const auto& table : resultsTables()) {
         if (!tables->names.empty() && std::find(tables->names.begin(), tables->names.end(), table.name) == tables->names.end())
           continue;
         std::cout << "## " << table.name << "\n\n" << table.make(tables->results) << "\n";
-      }
-      for (const auto& n : tables->names) {
-        bool known = false;
-        for (const auto& table : resultsTables()) known = known || n == table.name;
-        if (!known) throw std::invalid_argument("report tables: unknown table '" + n + "' (tables: " + names + ")");
       }
       return 0;
     }
@@ -110,7 +100,7 @@ Runner setupReport(CLI::App& app) {
         spdlog::error("{}: its results tables differ from what {} gives (run: dualpick report readme)", file, results);
         ++stale;
       } else {
-        writeText(file, filled);
+        writeFileAtomically(file, filled);
         spdlog::info("{}: results tables rewritten from {}", file, results);
       }
     }

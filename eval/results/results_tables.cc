@@ -43,10 +43,9 @@ class ResultFile {
   // A field of `node` (a part of this file), named from the file's root in errors.
   const json& at(const json& node, std::initializer_list<const char*> keys) const {
     const json* j = &node;
-    std::string where;
     for (const char* k : keys) {
-      where += where.empty() ? k : std::string(".") + k;
-      if (!j->is_object() || !j->contains(k)) throw std::invalid_argument(name_ + ": field '" + where + "' is missing");
+      if (!j->is_object() || !j->contains(k))
+        throw std::invalid_argument(name_ + ": field '" + dotted(keys, k) + "' is missing");
       j = &(*j)[k];
     }
     return *j;
@@ -56,7 +55,7 @@ class ResultFile {
   double number(const json& node, std::initializer_list<const char*> keys) const {
     const json& j = at(node, keys);
     if (j.is_null()) return kNaN;
-    if (!j.is_number()) throw std::invalid_argument(name_ + ": a field of '" + *std::prev(keys.end()) + "' is not a number");
+    if (!j.is_number()) throw std::invalid_argument(name_ + ": field '" + dotted(keys) + "' is not a number");
     return j.get<double>();
   }
   const std::string& name() const { return name_; }
@@ -68,6 +67,16 @@ class ResultFile {
   }
 
  private:
+  // "a.b.c": the keys up to and including `last` (all of them when null).
+  static std::string dotted(std::initializer_list<const char*> keys, const char* last = nullptr) {
+    std::string where;
+    for (const char* k : keys) {
+      where += (where.empty() ? "" : ".") + std::string(k);
+      if (k == last) break;
+    }
+    return where;
+  }
+
   std::string name_;
   json json_;
   Provenance provenance_;

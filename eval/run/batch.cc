@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <stdexcept>
 
+#include "run/files.h"
 #include "run/provenance.h"
 #include "run/report.h"
 #include "run/summary.h"
@@ -15,19 +15,6 @@ namespace dualpick::eval {
 namespace fs = std::filesystem;
 
 namespace {
-
-void writeAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-}
 
 void sortByTrial(std::vector<TrialRecord>& records) {
   std::stable_sort(records.begin(), records.end(),
@@ -87,10 +74,10 @@ void writeBatchResults(const std::string& dir, const Batch& batch, bool write_tr
   if (write_trials) {
     std::string text;
     for (const auto& r : batch.records) text += toJson(r).dump() + "\n";
-    writeAtomically((fs::path(dir) / "trials.jsonl").string(), text);
+    writeFileAtomically((fs::path(dir) / "trials.jsonl").string(), text);
   }
   const nlohmann::json summary = stamped(summarise(batch.scenario, batch.records));
-  writeAtomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+  writeFileAtomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
   writeReport(dir, batch.scenario, batch.records, summary);
 }
 

@@ -4,13 +4,13 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "run/files.h"
 #include "run/provenance.h"
 #include "run/summary.h"
 
@@ -38,17 +38,6 @@ std::string count(const json& inst, const char* k) {
   return std::to_string(inst[k].get<int>()) + "/" + std::to_string(inst["trials"].get<int>());
 }
 
-void writeText(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw std::runtime_error("cannot write '" + path + "': " + ec.message());
-}
 
 // The seed's Table I for planning batches (task plan): per problem the success rate and the
 // planner's time, mean ± std as the seed prints it.
@@ -210,7 +199,7 @@ void writeReport(const std::string& dir, const std::string& scenario_name, const
   const std::filesystem::path d(dir);
   writePng((d / "success_per_instance.png").string(), successPlot(summary));
   writePng((d / "runtime_per_component.png").string(), runtimePlot(summary));
-  writeText((d / "report.md").string(), reportMarkdown(scenario_name, records, summary));
+  writeFileAtomically((d / "report.md").string(), reportMarkdown(scenario_name, records, summary));
 }
 
 }  // namespace dualpick::eval

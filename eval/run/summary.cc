@@ -89,10 +89,6 @@ json componentJson(const std::string& name, const std::vector<TrialRecord>& reco
   return j;
 }
 
-}  // namespace
-
-namespace {
-
 json median(std::vector<double> v) {
   if (v.empty()) return nullptr;
   std::sort(v.begin(), v.end());

@@ -103,6 +103,27 @@ TEST(SummaryTest, AnOrientationIsGroupedByIndexEvenWithNoisyYaws) {
   EXPECT_EQ(o["+0.27"]["attempts_until_success"], 2);
 }
 
+TEST(SummaryTest, SpeedIsSimulatedOverWallTimeOverTheTrialsThatSimulated) {
+  std::vector<TrialRecord> rs;
+  const double sim[] = {10.0, 20.0, 30.0, 0.0};  // the last one never simulated (a robot's trial)
+  const double wall[] = {1.0, 4.0, 2.0, 5.0};
+  for (int i = 0; i < 4; ++i) {
+    rs.push_back(trial(i, "a", 0, i + 1, true));
+    rs.back().sim_time_s = sim[i];
+    rs.back().wall_s = wall[i];
+    rs.back().times_s["pipeline"] = 0.1 * (i + 1);
+  }
+  const json speed = summarise("s", rs)["speed"];
+  EXPECT_NEAR(speed["sim_s"].get<double>(), 60.0, kTol);
+  EXPECT_NEAR(speed["wall_s"].get<double>(), 7.0, kTol);
+  EXPECT_NEAR(speed["realtime_factor"].get<double>(), 60.0 / 7.0, kTol);
+  EXPECT_NEAR(speed["realtime_factor_median"].get<double>(), 10.0, kTol);  // of 10, 5, 15
+  EXPECT_NEAR(speed["pipeline_s_median"].get<double>(), 0.25, kTol);      // of all four
+  const json none = summarise("s", {})["speed"];
+  EXPECT_TRUE(none["realtime_factor"].is_null());
+  EXPECT_TRUE(none["pipeline_s_median"].is_null());
+}
+
 TEST(SummaryTest, YawKeysHaveNoNegativeZero) {
   EXPECT_EQ(yawKey(-0.0), "+0.00");
   EXPECT_EQ(yawKey(-0.25), "-0.25");
