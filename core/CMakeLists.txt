@@ -23,6 +23,7 @@ add_library(dualpick_core
   objects/instance_builder.cc
   objects/watering_can.cc
   objects/drill.cc
+  objects/spray_bottle.cc
   objects/ray_cast.cc
   objects/training_clouds.cc
 )

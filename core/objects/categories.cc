@@ -6,6 +6,7 @@ namespace dualpick::objects {
 
 ObjectInstance generateWateringCan(const GenerateOptions& options, Split split, int index);
 ObjectInstance generateDrill(const GenerateOptions& options, Split split, int index);
+ObjectInstance generateSprayBottle(const GenerateOptions& options, Split split, int index);
 
 const char* toString(Split split) { return split == Split::kTrain ? "train" : "test"; }
 
@@ -22,6 +23,9 @@ const std::vector<Category>& categories() {
        &generateWateringCan, 12, "symmetric_chamfer", {{{0.08, 0.065}, {0.0, 0.0}}}, {{{0.0, 0.016}, {0.0, 0.016}}}},
       {"drill", "drills: pistol drills and two-handed drills with a side handle", &generateDrill, 24, "coverage",
        {{{0.0, 0.0}, {0.0, 0.0}}}, {{{0.0, 0.034}, {0.015, 0.0}}}, {false, true}},
+      {"spray_bottle", "spray bottles: elliptic bottles with a neck, a trigger head, a nozzle and a sprung trigger; "
+                       "hollow plastic, partly filled",
+       &generateSprayBottle, 12, "symmetric_chamfer", {{{0.0, 0.0}, {0.0, 0.0}}}, {{{0.0, 0.0}, {0.0, 0.0}}}},
   };
   return list;
 }

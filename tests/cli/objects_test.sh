@@ -11,7 +11,7 @@ failures=0
 fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 
 out="$("$bin" objects list 2>/dev/null)" || fail "list exited non-zero"
-for c in watering_can drill; do grep -q "^$c " <<<"$out" || fail "list does not name $c"; done
+for c in watering_can drill spray_bottle; do grep -q "^$c " <<<"$out" || fail "list does not name $c"; done
 
 for run in a b; do
   "$bin" objects generate --category drill --split test --count 2 --out "$tmp/$run" >/dev/null 2>&1 || fail "generate ($run)"
@@ -33,7 +33,7 @@ expect_error() {
   if [ "$rc" -eq 0 ] || [ "$rc" -ge 128 ]; then fail "$name: exit code $rc"; return; fi
   grep -qF -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $(tail -1 <<<"$msg")"
 }
-expect_error "unknown category" "spray_bottle" "$bin" objects generate --category spray_bottle --out "$tmp/x"
+expect_error "unknown category" "teapot" "$bin" objects generate --category teapot --out "$tmp/x"
 expect_error "missing mesh" "$tmp/none.stl" "$bin" objects import "$tmp/none.stl" --category drill --mass 1.5 --out "$tmp/x"
 printf 'not a mesh\n' > "$tmp/junk.stl"
 expect_error "unreadable mesh" "$tmp/junk.stl" "$bin" objects import "$tmp/junk.stl" --category drill --mass 1.5 --out "$tmp/x"

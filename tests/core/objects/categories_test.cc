@@ -17,7 +17,8 @@ namespace dualpick::objects {
 namespace {
 
 constexpr double kGraspReach = 0.14;      // m: palm origin to the grasped region's centre (the SVH seats a bar 12.5 cm out)
-constexpr double kSurfaceReach = 0.10;    // m: palm origin (the palm's base) to the object's surface
+constexpr double kSurfaceReach = 0.11;    // m: palm origin (the palm's base) to the object's surface (a spray bottle's
+                                          // neck stands clear of the rest: its SVH palm base is 10.3-10.5 cm off)
 constexpr double kContactTol = 0.01;      // m: the palm's bar contact point to the handle surface
 constexpr double kPregraspBackoff = 0.05; // m: the pre-grasp is at least this much farther from the surface
 constexpr double kCoverageTol = 0.004;    // m: surface to collision model (blend fillets stick out a little)
@@ -25,7 +26,7 @@ constexpr double kVolumeRelTol = 0.02;    // the surface's enclosed volume vs th
 
 struct MassRange {
   const char* category;
-  double lo, hi;  // kg, plausible real masses: cans 0.3-1.5 empty, drills 1-3
+  double lo, hi;  // kg, plausible real masses: cans 0.3-1.5 empty, drills 1-3, spray bottles 0.3-0.9
 };
 
 void PrintTo(const MassRange& r, std::ostream* os) { *os << r.category; }
@@ -180,14 +181,15 @@ TEST_P(CategoryTest, SameSeedGivesByteIdenticalFilesAndOtherSeedsDiffer) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, CategoryTest,
-                         ::testing::Values(MassRange{"watering_can", 0.3, 1.5}, MassRange{"drill", 1.0, 3.0}),
+                         ::testing::Values(MassRange{"watering_can", 0.3, 1.5}, MassRange{"drill", 1.0, 3.0},
+                                           MassRange{"spray_bottle", 0.3, 0.9}),
                          [](const ::testing::TestParamInfo<MassRange>& p) { return std::string(p.param.category); });
 
 TEST(Categories, RegistryNamesAndErrors) {
-  ASSERT_EQ(categories().size(), 2u);
+  ASSERT_EQ(categories().size(), 3u);
   EXPECT_STREQ(category("drill").name, "drill");
   try {
-    category("spray_bottle");
+    category("teapot");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("watering_can"), std::string::npos) << e.what();

@@ -313,7 +313,7 @@ TEST_F(ShapeSpaceIo, SaveRefusesAnInconsistentModelAndKeepsTheOldFile) {
 // The committed models (models/shape_spaces, written by `dualpick train shape-space`) load and
 // evaluate: a format change that would orphan them fails here.
 TEST(CommittedShapeSpaces, LoadAndEvaluate) {
-  for (const std::string name : {"watering_can", "drill"}) {
+  for (const std::string name : {"watering_can", "drill", "spray_bottle"}) {
     const std::string path = std::string(dualpick::test::kModelsDir) + "/shape_spaces/" + name + ".json";
     const ShapeSpaceModel m = loadShapeSpace(path);
     EXPECT_EQ(m.category, name);
