@@ -13,6 +13,8 @@ add_library(dualpick_sim
   rest_check.cc
   partial_cloud.cc
   pick_check.cc
+  floating_hand.cc
+  grasp_learning.cc
   scene_generator.cc
 )
 add_library(dualpick::sim ALIAS dualpick_sim)

@@ -62,6 +62,63 @@ class Writer {
       : model_(model), layout_(layout), o_(options) {}
 
   std::string write(const std::string& extra_worldbody, const std::string& extra_assets) {
+    writeHead(extra_assets);
+    out_ << "    <camera name=\"overview\" pos=\"2.3 -1.6 2.0\" xyaxes=\"0.57 0.82 0 -0.38 0.27 0.88\" fovy=\"50\"/>\n"
+         << "    <camera name=\"front\" pos=\"2.6 0 1.5\" xyaxes=\"0 1 0 -0.25 0 0.97\" fovy=\"45\"/>\n";
+    writeTable();
+    for (const int j : model_.links()[0].child_joints) writeBody(j, 2);
+    writeGeoms(0, 2);
+    out_ << extra_worldbody << "  </worldbody>\n";
+    writeContactExcludes(-1);
+    writeEqualities(-1);
+    writeActuators(-1);
+    out_ << "</mujoco>\n";
+    return out_.str();
+  }
+
+  // The hand below `root_link` on a free body ("hand_mount") welded to a mocap body
+  // ("hand_target"), both at the world origin, and a table whose top centre is the origin.
+  std::string writeFloatingHand(int root_link, double weld_timeconst, const std::string& extra_worldbody,
+                                const std::string& extra_assets) {
+    writeHead(extra_assets);
+    const auto& t = o_.table;
+    out_ << "    <camera name=\"overview\" pos=\"0.55 -0.55 0.45\" xyaxes=\"0.71 0.71 0 -0.38 0.38 0.84\" fovy=\"45\"/>\n";
+    if (t.enabled)
+      out_ << "    <geom name=\"table_top\" type=\"box\" size=\"0.4 0.4 " << num(0.5 * t.thickness) << "\" pos=\"0 0 "
+           << num(-0.5 * t.thickness) << "\" material=\"table_mat\" contype=\"" << ContactBits::kWorld
+           << "\" conaffinity=\"15\"/>\n";
+    // The wrist flange the weld pulls: MuJoCo needs mass on a free body; 0.3 kg about the SVH's.
+    out_ << "    <body name=\"hand_mount\">\n      <freejoint name=\"hand_mount_joint\"/>\n"
+         << "      <inertial pos=\"0 0 0\" mass=\"0.3\" diaginertia=\"0.0003 0.0003 0.0003\"/>\n";
+    writeGeoms(root_link, 3);
+    for (const int j : model_.links()[root_link].child_joints) writeBody(j, 3);
+    out_ << "    </body>\n"
+         << "    <body name=\"hand_target\" mocap=\"true\"/>\n"
+         << extra_worldbody << "  </worldbody>\n";
+    writeContactExcludes(root_link);
+    out_ << "  <equality>\n    <weld name=\"hand_weld\" body1=\"hand_mount\" body2=\"hand_target\" solref=\""
+         << num(weld_timeconst) << " 1\"/>\n";
+    writeEqualities(root_link, false);
+    out_ << "  </equality>\n";
+    writeActuators(root_link);
+    out_ << "</mujoco>\n";
+    return out_.str();
+  }
+
+ private:
+  // Whether link l is `root` or below it; root < 0: every link.
+  bool below(int l, int root) const {
+    if (root < 0) return true;
+    for (int k = l; k >= 0;) {
+      if (k == root) return true;
+      const int j = model_.links()[k].parent_joint;
+      if (j < 0) return false;
+      k = model_.joints()[j].parent_link;
+    }
+    return false;
+  }
+
+  void writeHead(const std::string& extra_assets) {
     checkMasses();
     const auto& c = o_.contacts;
     out_ << "<mujoco model=\"" << model_.name() << "\">\n"
@@ -98,19 +155,15 @@ class Writer {
          << "    <light name=\"fill\" pos=\"-1 1 3\" dir=\"0.3 -0.2 -1\" directional=\"true\" diffuse=\"0.35 0.35 0.35\""
             " castshadow=\"false\"/>\n"
          << "    <geom name=\"floor\" type=\"plane\" size=\"6 6 0.1\" material=\"floor_mat\" contype=\""
-         << ContactBits::kWorld << "\" conaffinity=\"" << ContactBits::kWorld << "\"/>\n"
-         << "    <camera name=\"overview\" pos=\"2.3 -1.6 2.0\" xyaxes=\"0.57 0.82 0 -0.38 0.27 0.88\" fovy=\"50\"/>\n"
-         << "    <camera name=\"front\" pos=\"2.6 0 1.5\" xyaxes=\"0 1 0 -0.25 0 0.97\" fovy=\"45\"/>\n";
-    writeTable();
-    for (const int j : model_.links()[0].child_joints) writeBody(j, 2);
-    writeGeoms(0, 2);
-    out_ << extra_worldbody << "  </worldbody>\n";
-    writeContactExcludes();
-    writeEqualities();
-    writeActuators();
-    out_ << "</mujoco>\n";
-    return out_.str();
+         << ContactBits::kWorld << "\" conaffinity=\"" << ContactBits::kWorld << "\"" << floorPosition() << "/>\n";
   }
+
+  // The floating hand's world has its table top at z = 0 and the floor at -height.
+  std::string floor_pos_;
+  std::string floorPosition() const { return floor_pos_; }
+
+ public:
+  void setFloorBelow(double depth) { floor_pos_ = " pos=\"0 0 " + num(-depth) + "\""; }
 
  private:
   const char* solver() const {
@@ -236,15 +289,16 @@ class Writer {
 
   // Links two or fewer moving joints apart in different collision groups (a shoulder against
   // the torso) touch by construction: exclude them. MuJoCo already filters parent and child.
-  void writeContactExcludes() {
+  void writeContactExcludes(int root) {
     std::set<std::pair<std::string, std::string>> pairs;
     const auto& links = model_.links();
     for (size_t l = 0; l < links.size(); ++l) {
-      if (links[l].collisions.empty()) continue;
+      if (links[l].collisions.empty() || !below(static_cast<int>(l), root)) continue;
       int moving = 0;
       for (int j = links[l].parent_joint; j >= 0; j = links[model_.joints()[j].parent_link].parent_joint) {
         if (model_.joints()[j].movable() && ++moving > 2) break;
         const int ancestor = model_.joints()[j].parent_link;
+        if (!below(ancestor, root) || ancestor == root) break;  // the root is the mount's body
         if (links[ancestor].collisions.empty() || layout_.link_group[ancestor] == layout_.link_group[l]) continue;
         pairs.insert({links[ancestor].name, links[l].name});
       }
@@ -255,22 +309,24 @@ class Writer {
     out_ << "  </contact>\n";
   }
 
-  void writeEqualities() {
+  void writeEqualities(int root, bool own_section = true) {
     std::ostringstream eq;
     for (const auto& joint : model_.joints()) {
-      if (!joint.mimic) continue;
+      if (!joint.mimic || !below(joint.child_link, root)) continue;
       eq << "    <joint name=\"mimic_" << joint.name << "\" joint1=\"" << joint.name << "\" joint2=\""
          << model_.joints()[joint.mimic->master_joint].name << "\" polycoef=\"" << num(joint.mimic->offset) << " "
          << num(joint.mimic->multiplier) << " 0 0 0\" solref=\"" << num(o_.actuators.mimic_solref_timeconst)
          << " 1\"/>\n";
     }
-    if (!eq.str().empty()) out_ << "  <equality>\n" << eq.str() << "  </equality>\n";
+    if (!own_section) out_ << eq.str();
+    else if (!eq.str().empty()) out_ << "  <equality>\n" << eq.str() << "  </equality>\n";
   }
 
-  void writeActuators() {
+  void writeActuators(int root) {
     out_ << "  <actuator>\n";
     auto servo = [&](int joint_index, bool hand) {
       const auto& joint = model_.joints()[joint_index];
+      if (!below(joint.child_link, root)) return;
       const ServoOptions& s = servoFor(joint_index);
       const double effort = hand ? o_.actuators.hand_effort : joint.effort;
       const double scale = hand ? 1.0 : joint.effort / 147.0;
@@ -296,6 +352,16 @@ class Writer {
 std::string writeMjcf(const kinematics::RobotModel& model, const RobotLayout& layout, const SimOptions& options,
                       const std::string& extra_worldbody, const std::string& extra_assets) {
   return Writer(model, layout, options).write(extra_worldbody, extra_assets);
+}
+
+std::string writeFloatingHandMjcf(const kinematics::RobotModel& model, const RobotLayout& layout,
+                                  const SimOptions& options, const std::string& hand_root_link, double weld_timeconst,
+                                  const std::string& extra_worldbody, const std::string& extra_assets) {
+  if (!model.hasLink(hand_root_link))
+    throw std::runtime_error("URDF '" + model.source() + "': no hand root link '" + hand_root_link + "'");
+  Writer writer(model, layout, options);
+  writer.setFloorBelow(options.table.height);
+  return writer.writeFloatingHand(model.linkIndex(hand_root_link), weld_timeconst, extra_worldbody, extra_assets);
 }
 
 }  // namespace dualpick::sim

@@ -105,23 +105,63 @@ ObjectMjcf objectMjcf(const objects::ObjectInstance& instance, const std::string
            << faceList(hull.triangles) << "\"/>\n";
   }
 
+  // Parts of a trigger go into a child body on a spring-loaded slide joint; the rest is the
+  // object's rigid body. A trigger naming no part is a generator bug.
+  std::vector<int> part_trigger(instance.collision.size(), -1);
+  for (size_t t = 0; t < instance.triggers.size(); ++t) {
+    bool found = false;
+    for (size_t k = 0; k < instance.collision.size(); ++k)
+      if (instance.collision[k].name == instance.triggers[t].part) part_trigger[k] = static_cast<int>(t), found = true;
+    if (!found) throw std::invalid_argument(what + ": trigger part '" + instance.triggers[t].part + "' is no collision part");
+  }
+  double trigger_mass = 0.0;
+  for (const auto& t : instance.triggers) trigger_mass += t.mass;
+  if (!(trigger_mass < instance.mass)) throw std::invalid_argument(what + ": its triggers weigh as much as the whole");
+  const auto partGeom = [&](size_t k, const std::string& pad) {
+    body << pad << "<geom name=\"" << p << instance.collision[k].name << "_" << k << "\" type=\"mesh\" mesh=\"" << p
+         << "part" << k << "\" contype=\"1\" conaffinity=\"15\" condim=\"" << options.condim << "\" friction=\""
+         << options.friction << "\" group=\"" << options.collision_group << "\" rgba=\"" << options.collision_rgba
+         << "\" mass=\"0\"/>\n";
+  };
+
   const Eigen::Vector3d pos = T_world_object.translation();
   const Eigen::Quaterniond q(T_world_object.linear());
+  const double body_mass = instance.mass - trigger_mass;
+  const Eigen::Matrix3d I_body = I * (body_mass / instance.mass);
   body << "    <body name=\"" << body_name << "\" pos=\"" << num(pos.x()) << " " << num(pos.y()) << " " << num(pos.z())
        << "\" quat=\"" << num(q.w()) << " " << num(q.x()) << " " << num(q.y()) << " " << num(q.z()) << "\">\n"
        << "      <freejoint name=\"" << p << "joint\"/>\n"
        << "      <inertial pos=\"" << num(instance.com.x()) << " " << num(instance.com.y()) << " " << num(instance.com.z())
-       << "\" mass=\"" << num(instance.mass) << "\" fullinertia=\"" << num(I(0, 0)) << " " << num(I(1, 1)) << " "
-       << num(I(2, 2)) << " " << num(I(0, 1)) << " " << num(I(0, 2)) << " " << num(I(1, 2)) << "\"/>\n";
+       << "\" mass=\"" << num(body_mass) << "\" fullinertia=\"" << num(I_body(0, 0)) << " " << num(I_body(1, 1)) << " "
+       << num(I_body(2, 2)) << " " << num(I_body(0, 1)) << " " << num(I_body(0, 2)) << " " << num(I_body(1, 2)) << "\"/>\n";
   if (options.visual && !instance.surface.empty()) {
     body << "      <geom name=\"" << p << "surface\" type=\"mesh\" mesh=\"" << p << "surface\" contype=\"0\" conaffinity=\"0\""
          << " group=\"" << options.visual_group << "\" rgba=\"" << options.rgba << "\" mass=\"0\"/>\n";
   }
-  for (size_t k = 0; k < instance.collision.size(); ++k) {
-    body << "      <geom name=\"" << p << instance.collision[k].name << "_" << k << "\" type=\"mesh\" mesh=\"" << p
-         << "part" << k << "\" contype=\"1\" conaffinity=\"15\" condim=\"" << options.condim << "\" friction=\""
-         << options.friction << "\" group=\"" << options.collision_group << "\" rgba=\"" << options.collision_rgba
-         << "\" mass=\"0\"/>\n";
+  for (size_t k = 0; k < instance.collision.size(); ++k)
+    if (part_trigger[k] < 0) partGeom(k, "      ");
+  for (size_t t = 0; t < instance.triggers.size(); ++t) {
+    const objects::TriggerJoint& trigger = instance.triggers[t];
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (size_t k = 0; k < instance.collision.size(); ++k)
+      if (part_trigger[k] == static_cast<int>(t))
+        for (const auto& point : instance.collision[k].points) centre += point, ++count;
+    centre /= std::max(count, 1);
+    // A small solid the size of a trigger (2 cm): its inertia only has to be positive and plausible.
+    const double inertia = trigger.mass * 0.02 * 0.02 / 6.0;
+    const std::string name = p + "trigger" + std::to_string(t);
+    body << "      <body name=\"" << name << "\">\n"
+         << "        <joint name=\"" << name << "\" type=\"slide\" axis=\"" << num(trigger.axis.x()) << " "
+         << num(trigger.axis.y()) << " " << num(trigger.axis.z()) << "\" limited=\"true\" range=\"0 "
+         << num(trigger.travel) << "\" stiffness=\"" << num(trigger.stiffness) << "\" springref=\""
+         << num(-trigger.preload / trigger.stiffness) << "\" damping=\"" << num(trigger.damping) << "\"/>\n"
+         << "        <inertial pos=\"" << num(centre.x()) << " " << num(centre.y()) << " " << num(centre.z())
+         << "\" mass=\"" << num(trigger.mass) << "\" diaginertia=\"" << num(inertia) << " " << num(inertia) << " "
+         << num(inertia) << "\"/>\n";
+    for (size_t k = 0; k < instance.collision.size(); ++k)
+      if (part_trigger[k] == static_cast<int>(t)) partGeom(k, "        ");
+    body << "      </body>\n";
   }
   body << "    </body>\n";
   out.assets = assets.str();

@@ -50,7 +50,9 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
   for (int k = 0; k < d->ncon; ++k) {
     const mjContact& con = d->contact[k];
     const int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
-    const int other = b1 == object ? b2 : b2 == object ? b1 : -1;
+    // The object's own subtree: a trigger is a child body on a slide joint.
+    const bool on1 = inSubtree(m, b1, object), on2 = inSubtree(m, b2, object);
+    const int other = on1 && !on2 ? b2 : on2 && !on1 ? b1 : -1;
     if (other < 0) continue;
     const bool left = inSubtree(m, other, left_root), right = inSubtree(m, other, right_root);
     c.left_contact = c.left_contact || left;

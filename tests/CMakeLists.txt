@@ -27,6 +27,7 @@ dualpick_test(kinect_noise_test sim/kinect_noise_test.cc dualpick::sim)
 dualpick_test(image_io_test sim/image_io_test.cc dualpick::sim)
 
 dualpick_test(object_mjcf_test sim/object_mjcf_test.cc dualpick::sim)
+dualpick_test(floating_hand_test sim/floating_hand_test.cc dualpick::sim)
 dualpick_test(mesh_import_test core/objects/mesh_import_test.cc dualpick::sim)
 dualpick_test(convex_decomposition_test core/objects/convex_decomposition_test.cc dualpick::core)
 
@@ -35,6 +36,7 @@ add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inp
                                     $<TARGET_FILE:dualpick> ${DUALPICK_MODELS_DIR}/centauro/centauro_upper_body.urdf)
 set_tests_properties(cli_bad_input PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 dualpick_test(categories_test core/objects/categories_test.cc dualpick::core)
+dualpick_test(spray_bottle_test core/objects/spray_bottle_test.cc dualpick::sim)
 dualpick_test(triangle_mesh_test core/objects/triangle_mesh_test.cc dualpick::core)
 dualpick_test(sdf_test core/objects/sdf_test.cc dualpick::core)
 dualpick_test(ray_cast_test core/objects/ray_cast_test.cc dualpick::core)

@@ -103,6 +103,12 @@ ObjectInstance generateDrill(const GenerateOptions& options, Split split, int in
   }
   o.functional = {{"trigger", T_trigger.translation(), trigger_half.norm(), {}}, {"grip", grip_centre, 0.5 * gl, {}}};
   if (two_handed) o.functional.push_back({"side_handle", 0.5 * (side_a + side_b), 0.5 * (side_b - side_a).norm(), {}});
+  // The trigger slides into the grip along its own -x (perpendicular to the grip, away from the
+  // chuck) by a real drill's 8 mm, against a spring of about 1.5 N at rest and 5.5 N pulled.
+  objects::TriggerJoint trigger;
+  trigger.part = "trigger";
+  trigger.axis = -T_trigger.linear().col(0);
+  o.triggers.push_back(trigger);
   return o;
 }
 

@@ -1,5 +1,6 @@
 #include "dualpick/core/objects/object_io.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -133,6 +134,10 @@ void writeInstance(const std::string& dir, const ObjectInstance& o) {
     }
     functional.push_back(region);
   }
+  json triggers = json::array();
+  for (const auto& t : o.triggers)
+    triggers.push_back({{"part", t.part}, {"axis", vec(t.axis)}, {"travel", t.travel}, {"stiffness", t.stiffness},
+                        {"preload", t.preload}, {"mass", t.mass}, {"damping", t.damping}});
   json inertia = json::array();
   for (int r = 0; r < 3; ++r) inertia.push_back(vec(o.inertia.row(r).transpose()));
   const json j = {{"name", o.name},
@@ -147,7 +152,8 @@ void writeInstance(const std::string& dir, const ObjectInstance& o) {
                   {"inertia", inertia},
                   {"collision", parts},
                   {"grasps", {{"left", grasp(o.left)}, {"right", grasp(o.right)}}},
-                  {"functional", functional}};
+                  {"functional", functional},
+                  {"triggers", triggers}};
   writeText(dir + "/" + o.name + ".json", j.dump(1) + "\n");
   writeObj(dir + "/" + o.name + ".obj", o.surface);
 }
@@ -207,6 +213,29 @@ ObjectInstance readInstance(const std::string& json_path) {
       for (const auto& p : path) region.path.push_back(r.vector(p, "functional." + region.name + ".path"));
     }
     o.functional.push_back(region);
+  }
+  if (j.contains("triggers")) {  // optional: rigid objects have none
+    const json& triggers = j.at("triggers");
+    if (!triggers.is_array()) r.fail("triggers", "must be a list");
+    for (size_t i = 0; i < triggers.size(); ++i) {
+      const std::string path = "triggers[" + std::to_string(i) + "]";
+      TriggerJoint t;
+      t.part = r.text(triggers[i], "part", path + ".");
+      t.axis = r.vector(r.at(triggers[i], "axis", path + "."), path + ".axis");
+      if (!(std::abs(t.axis.norm() - 1.0) < 1e-6)) r.fail(path + ".axis", "must be a unit vector");
+      t.travel = r.number(triggers[i], "travel", path + ".");
+      t.stiffness = r.number(triggers[i], "stiffness", path + ".");
+      t.preload = r.number(triggers[i], "preload", path + ".");
+      t.mass = r.number(triggers[i], "mass", path + ".");
+      t.damping = r.number(triggers[i], "damping", path + ".");
+      if (!(t.travel > 0) || !(t.stiffness > 0) || !(t.preload >= 0) || !(t.mass > 0) || !(t.mass < o.mass) ||
+          !(t.damping >= 0))
+        r.fail(path, "needs travel, stiffness and mass > 0 (mass below the object's), preload and damping >= 0");
+      bool found = false;
+      for (const auto& part : o.collision) found = found || part.name == t.part;
+      if (!found) r.fail(path + ".part", "names no collision part ('" + t.part + "')");
+      o.triggers.push_back(t);
+    }
   }
   const std::string surface = r.text(j, "surface", "");
   o.surface = readObj((std::filesystem::path(json_path).parent_path() / surface).string());

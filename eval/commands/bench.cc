@@ -12,6 +12,7 @@ Runner setupBenchGraspTransfer(CLI::App& app);
 Runner setupBenchPerception(CLI::App& app);
 Runner setupBenchGraspExecution(CLI::App& app);
 Runner setupBenchCollision(CLI::App& app);
+Runner setupBenchGraspSampling(CLI::App& app);
 
 namespace {
 
@@ -37,6 +38,9 @@ const std::vector<Benchmark>& benchmarks() {
        &setupBenchGraspExecution},
       {"collision", "The planner's distance query (CollisionChecker) vs FCL's broad phase on reach configurations",
        &setupBenchCollision},
+      {"grasp-sampling", "Motions sampled around each instance's grasp (RA-L III-D) run in the floating hand: "
+                         "collided / held / functional",
+       &setupBenchGraspSampling},
   };
   return list;
 }

@@ -128,7 +128,7 @@ TEST_F(RosRobotTest, ReportsTheSimulatedRobotsJointsAndExecutesADualArmMotion) {
 TEST_F(RosRobotTest, ClosesAndOpensBothHandsToTheirPostures) {
   FakeRobot fake({"--no-camera"});
   auto robot = connect();
-  EXPECT_EQ(robot->handPostures(robot::Arm::kRight), (std::vector<std::string>{"open", "pinch", "power"}));
+  EXPECT_EQ(robot->handPostures(robot::Arm::kRight), (std::vector<std::string>{"open", "pinch", "pistol", "power"}));
   const auto closed = robot->closeHand(robot::Arm::kLeft, "power", 0.5);
   ASSERT_EQ(closed.status, robot::HandStatus::kSucceeded) << closed.reason;
   const auto hand = robot->handState(robot::Arm::kLeft);

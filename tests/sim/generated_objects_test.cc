@@ -21,14 +21,14 @@ TEST_P(GeneratedObjectsTest, EveryInstanceCompilesAndRestsOnTheTable) {
     for (const auto& o : objects::generateSplit(category, objects::GenerateOptions{}, split)) {
       SCOPED_TRACE(o.name);
       const ModelPtr m = loadModelFromXmlString(standaloneMjcf(o), o.name);
-      EXPECT_EQ(m->nbody, 2);  // world and the object
+      EXPECT_EQ(m->nbody, 2 + static_cast<int>(o.triggers.size()));  // world, the object and its triggers
       const RestResult rest = checkRestsOnTable(o);  // drift < 2 mm over 2 s, tilt < 0.02 rad
       EXPECT_TRUE(rest.ok) << rest.reason;
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Families, GeneratedObjectsTest, ::testing::Values("watering_can", "drill"),
+INSTANTIATE_TEST_SUITE_P(Families, GeneratedObjectsTest, ::testing::Values("watering_can", "drill", "spray_bottle"),
                          [](const ::testing::TestParamInfo<const char*>& p) { return std::string(p.param); });
 
 }  // namespace

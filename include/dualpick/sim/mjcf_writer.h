@@ -23,4 +23,13 @@ struct ContactBits {
 std::string writeMjcf(const kinematics::RobotModel& model, const RobotLayout& layout, const SimOptions& options,
                       const std::string& extra_worldbody = "", const std::string& extra_assets = "");
 
+// One hand alone (sim::FloatingHand): the links below `hand_root_link` with the robot's finger
+// joints, couplings, actuators and contact parameters, on a free body "hand_mount" welded (time
+// constant `weld_timeconst`, s) to a mocap body "hand_target", both at the origin; a table top
+// whose upper face is the plane z = 0 about the origin. Throws std::runtime_error naming a
+// missing link.
+std::string writeFloatingHandMjcf(const kinematics::RobotModel& model, const RobotLayout& layout,
+                                  const SimOptions& options, const std::string& hand_root_link, double weld_timeconst,
+                                  const std::string& extra_worldbody = "", const std::string& extra_assets = "");
+
 }  // namespace dualpick::sim

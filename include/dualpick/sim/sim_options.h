@@ -87,6 +87,10 @@ struct HandOptions {
                  {"right_hand_Index_Finger_Proximal", 0.9}, {"right_hand_Index_Finger_Distal", 0.9},
                  {"right_hand_Middle_Finger_Proximal", 0.9}, {"right_hand_Middle_Finger_Distal", 0.9},
                  {"right_hand_Ring_Finger", 0.9}, {"right_hand_Pinky", 0.9}, {"right_hand_Finger_Spread", 0.4}}},
+      {"pistol", {{"right_hand_Thumb_Flexion", 0.85}, {"right_hand_Thumb_Opposition", 0.9},
+                  {"right_hand_Index_Finger_Proximal", 0.45}, {"right_hand_Index_Finger_Distal", 0.3},
+                  {"right_hand_Middle_Finger_Proximal", 0.9}, {"right_hand_Middle_Finger_Distal", 0.9},
+                  {"right_hand_Ring_Finger", 0.9}, {"right_hand_Pinky", 0.9}, {"right_hand_Finger_Spread", 0.4}}},
       {"pinch", {{"right_hand_Thumb_Flexion", 0.6}, {"right_hand_Thumb_Opposition", 1.0},
                  {"right_hand_Index_Finger_Proximal", 0.6}, {"right_hand_Index_Finger_Distal", 0.5}}}};
   double close_time = 0.8;    // s to ramp from the current to the target posture

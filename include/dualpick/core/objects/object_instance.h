@@ -61,6 +61,20 @@ struct FunctionalRegion {
   double distanceToCore(const Eigen::Vector3d& p) const;
 };
 
+// A spring-loaded trigger: the collision parts named `part` form a body that slides along `axis`
+// (object frame, unit: the way a finger pulls it) by up to `travel` from its rest, pushed back by
+// a spring (`stiffness`, with `preload` at rest). The simulation makes it a slide joint; a grasp
+// is functional when the index finger closing further depresses it (sim::FloatingHand).
+struct TriggerJoint {
+  std::string part = "trigger";
+  Eigen::Vector3d axis = -Eigen::Vector3d::UnitX();
+  double travel = 0.008;      // m
+  double stiffness = 500.0;   // N/m
+  double preload = 1.5;       // N at rest
+  double mass = 0.01;         // kg of the moving part (taken out of the object's)
+  double damping = 1.0;       // N s/m
+};
+
 struct ObjectInstance {
   std::string name;      // unique, e.g. "watering_can_train_03"
   std::string category;  // registry name
@@ -79,6 +93,8 @@ struct ObjectInstance {
 
   HandGrasp left, right;
   std::vector<FunctionalRegion> functional;
+  // Drills and spray bottles: the trigger (empty: the object is one rigid body).
+  std::vector<TriggerJoint> triggers;
 };
 
 }  // namespace dualpick::objects
