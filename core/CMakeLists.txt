@@ -30,7 +30,7 @@ add_library(dualpick_core
 add_library(dualpick::core ALIAS dualpick_core)
 target_include_directories(dualpick_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_include_directories(dualpick_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(dualpick_core PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} nlohmann_json::nlohmann_json dualpick_warnings)
+target_link_libraries(dualpick_core PUBLIC Eigen3::Eigen PRIVATE ${urdfdom_LIBRARIES} nlohmann_json::nlohmann_json yaml-cpp dualpick_warnings)
 target_compile_definitions(dualpick_core PUBLIC DUALPICK_MODELS_DIR="${DUALPICK_MODELS_DIR}")
 
 # Mesh import (assimp), convex decomposition (Bullet's HACD) and convex hulls (qhull_r).
@@ -69,6 +69,7 @@ target_sources(dualpick_core PRIVATE
   shape/bar_refinement.cc
   shape/shape_training.cc
   shape/shape_space_io.cc
+  shape/grasp_file.cc
 )
 
 # Perception (D6.4 §3.2): the RefineNet-style segmentation network (libtorch, CPU), contours

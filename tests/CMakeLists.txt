@@ -45,6 +45,8 @@ dualpick_test(partial_cloud_test sim/partial_cloud_test.cc dualpick::sim)
 dualpick_test(generated_objects_test sim/generated_objects_test.cc dualpick::sim)
 add_test(NAME cli_objects COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/objects_test.sh $<TARGET_FILE:dualpick> ${DUALPICK_ASSETS_DIR})
 set_tests_properties(cli_objects PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
+add_test(NAME cli_train_grasps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_grasps_test.sh $<TARGET_FILE:dualpick> ${DUALPICK_MODELS_DIR})
+set_tests_properties(cli_train_grasps PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 dualpick_test(inverse_kinematics_test core/kinematics/inverse_kinematics_test.cc dualpick::core)
 dualpick_test(collision_checker_test core/collision/collision_checker_test.cc dualpick::core)
 dualpick_test(costs_test core/planning/costs_test.cc dualpick::core)
@@ -62,6 +64,7 @@ dualpick_test(shape_space_test core/shape/shape_space_test.cc dualpick::core)
 dualpick_test(object_detector_test core/pipeline/object_detector_test.cc dualpick::pipeline)
 dualpick_test(shape_training_test core/shape/shape_training_test.cc dualpick::core)
 dualpick_test(shape_space_io_test core/shape/shape_space_io_test.cc dualpick::core nlohmann_json::nlohmann_json)
+dualpick_test(grasp_file_test core/shape/grasp_file_test.cc dualpick::core)
 
 # hardware: the options and safety checks need no ROS; RosRobot runs against the fake robot
 # node on a private loopback master that with_rosmaster.sh starts (no other set-up needed).

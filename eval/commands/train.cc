@@ -16,6 +16,7 @@
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/shape/shape_space.h"
+#include "commands/shape_space_training.h"
 
 namespace dualpick::eval {
 namespace {
@@ -51,29 +52,16 @@ Runner setupShapeSpace(CLI::App& app) {
       ->check(CLI::Range(3, 1000));
 
   return [a]() {
-    const Clock::time_point start = Clock::now();
     const objects::Category& category = objects::category(a->category);  // throws listing the names
     if (a->generate.train_count == 0) a->generate.train_count = category.shape_space_instances;
     a->options.canonical_choice = shape::canonicalChoiceFromString(
         a->canonical_choice.empty() ? category.shape_space_canonical : a->canonical_choice);
     const std::vector<objects::ObjectInstance> split =
         objects::generateSplit(category, a->generate, objects::Split::kTrain);
-    std::vector<shape::TrainingInstance> data;
-    for (const auto& o : split) {
-      const Clock::time_point t0 = Clock::now();
-      data.push_back(trainingInstance(o, toMatrix(objects::fullCloud(o.surface))));
-      spdlog::info("{}: full cloud {} points ({:.2f} s)", o.name, data.back().cloud.rows(),
-                   std::chrono::duration<double>(Clock::now() - t0).count());
-    }
-    const double data_seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    a->options.progress = [&data](int i, const std::string& name, double seconds) {
-      if (seconds > 0.0)
-        spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, data.size(), name, seconds);
-      else
-        spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, data.size(), name);
-    };
-    const shape::TrainResult r = shape::trainShapeSpace(category.name, data, a->options);
-    if (!r.ok()) throw std::runtime_error("train shape-space: " + r.reason);
+    const TrainedShapeSpace t = trainShapeSpaceOn(category, split, a->options);
+    const std::vector<shape::TrainingInstance>& data = t.data;
+    const shape::TrainResult& r = t.result;
+    const double data_seconds = t.data_seconds;
     const shape::ShapeSpaceModel& m = r.model;
 
     const std::filesystem::path parent = std::filesystem::path(a->out).parent_path();
@@ -116,13 +104,40 @@ Runner setupShapeSpace(CLI::App& app) {
 
 }  // namespace
 
+TrainedShapeSpace trainShapeSpaceOn(const objects::Category& category, const std::vector<objects::ObjectInstance>& split,
+                                    shape::ShapeSpaceOptions options) {
+  const Clock::time_point start = Clock::now();
+  TrainedShapeSpace t;
+  for (const auto& o : split) {
+    const Clock::time_point t0 = Clock::now();
+    t.data.push_back(trainingInstance(o, toMatrix(objects::fullCloud(o.surface))));
+    spdlog::info("{}: full cloud {} points ({:.2f} s)", o.name, t.data.back().cloud.rows(),
+                 std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  t.data_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const auto& data = t.data;
+  options.progress = [&data](int i, const std::string& name, double seconds) {
+    if (seconds > 0.0)
+      spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, data.size(), name, seconds);
+    else
+      spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, data.size(), name);
+  };
+  t.result = shape::trainShapeSpace(category.name, t.data, options);
+  if (!t.result.ok()) throw std::runtime_error("train shape-space: " + t.result.reason);
+  return t;
+}
+
 Runner setupTrainSegmentation(CLI::App& app);  // train_segmentation.cc
+Runner setupTrainGrasps(CLI::App& app);        // train_grasps.cc
 
 Runner setupTrain(CLI::App& app) {
   app.require_subcommand(1);
   auto runners = std::make_shared<std::map<CLI::App*, Runner>>();
   CLI::App* sub = app.add_subcommand("shape-space", "Train a category's shape space (CPD, PCA-EM, grasp regression)");
   (*runners)[sub] = setupShapeSpace(*sub);
+  CLI::App* grasps = app.add_subcommand(
+      "grasps", "Learn a category's grasps in the floating hand from its canonical motions (RA-L III-D)");
+  (*runners)[grasps] = setupTrainGrasps(*grasps);
   CLI::App* seg = app.add_subcommand("segmentation", "Train the segmentation network on make-data scenes");
   (*runners)[seg] = setupTrainSegmentation(*seg);
   return [runners]() {

@@ -30,5 +30,11 @@ std::vector<FloatingHandResult> executeMotions(const std::shared_ptr<const Float
 
 // The index of the best functional result (highest score, the earliest on ties); -1: none.
 int bestFunctional(const std::vector<FloatingHandResult>& results);
+// The index of the functional result whose motion lies nearest to `around` (translation of the
+// pivot in m plus rotation in rad times `metres_per_radian`); -1: none. Why: the floating hand
+// knows no arm, and the canonical motion was designed where the robot's arms reach; the
+// functional grasp nearest to it keeps that.
+int nearestFunctional(const std::vector<FloatingHandResult>& results, const std::vector<GraspMotion>& motions,
+                      const GraspMotion& around, const Eigen::Vector3d& pivot, double metres_per_radian = 0.1);
 
 }  // namespace dualpick::sim

@@ -1,0 +1,22 @@
+// Training a category's shape space on given instances (their full clouds, their HandGrasps as
+// the control poses): what `train shape-space` and `train grasps` share.
+#pragma once
+
+#include <vector>
+
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/shape/shape_space.h"
+
+namespace dualpick::eval {
+
+struct TrainedShapeSpace {
+  std::vector<shape::TrainingInstance> data;
+  shape::TrainResult result;
+  double data_seconds = 0.0;  // s making the full clouds
+};
+
+// Throws std::runtime_error with the training's reason when it fails.
+TrainedShapeSpace trainShapeSpaceOn(const objects::Category& category, const std::vector<objects::ObjectInstance>& instances,
+                                    shape::ShapeSpaceOptions options);
+
+}  // namespace dualpick::eval
