@@ -70,4 +70,20 @@ int bestFunctional(const std::vector<FloatingHandResult>& results) {
   return best;
 }
 
+int nearestFunctional(const std::vector<FloatingHandResult>& results, const std::vector<GraspMotion>& motions,
+                      const GraspMotion& around, const Eigen::Vector3d& pivot, double metres_per_radian) {
+  if (results.size() != motions.size())
+    throw std::invalid_argument("nearestFunctional: " + std::to_string(results.size()) + " results for " +
+                                std::to_string(motions.size()) + " motions");
+  int best = -1;
+  double nearest = 0.0;
+  for (size_t k = 0; k < results.size(); ++k) {
+    if (!results[k].functional) continue;
+    const Eigen::Isometry3d delta = motions[k].T_object_grasp * around.T_object_grasp.inverse();
+    const double d = (delta * pivot - pivot).norm() + metres_per_radian * Eigen::AngleAxisd(delta.linear()).angle();
+    if (best < 0 || d < nearest) best = static_cast<int>(k), nearest = d;
+  }
+  return best;
+}
+
 }  // namespace dualpick::sim
