@@ -47,6 +47,13 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
   const Eigen::Isometry3d T_world_object = bodyPose(robot, body);
   c.lift_height = T_world_object.translation().z() - rest_z;
   c.nearest_hand_contact.assign(instance.functional.size(), std::numeric_limits<double>::infinity());
+  // The functional region of each hand's part (-1: the part has none).
+  const auto regionOf = [&](const std::string& part) {
+    for (std::size_t r = 0; r < instance.functional.size(); ++r)
+      if (instance.functional[r].name == part) return static_cast<int>(r);
+    return -1;
+  };
+  const int left_region = regionOf(instance.left.region), right_region = regionOf(instance.right.region);
   for (int k = 0; k < d->ncon; ++k) {
     const mjContact& con = d->contact[k];
     const int b1 = m->geom_bodyid[con.geom1], b2 = m->geom_bodyid[con.geom2];
@@ -59,6 +66,13 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
     c.right_contact = c.right_contact || right;
     if (!left && !right) continue;
     const Eigen::Vector3d p_object = T_world_object.inverse() * Eigen::Vector3d(con.pos[0], con.pos[1], con.pos[2]);
+    const auto onPart = [&](int region) {
+      if (region < 0) return true;
+      const objects::FunctionalRegion& f = instance.functional[static_cast<std::size_t>(region)];
+      return f.distanceToCore(p_object) <= f.radius + options.region_margin;
+    };
+    c.left_on_part = c.left_on_part || (left && onPart(left_region));
+    c.right_on_part = c.right_on_part || (right && onPart(right_region));
     for (std::size_t r = 0; r < instance.functional.size(); ++r)
       c.nearest_hand_contact[r] = std::min(c.nearest_hand_contact[r], instance.functional[r].distanceToCore(p_object));
   }
@@ -76,7 +90,9 @@ PickCheck checkPick(const MujocoRobot& robot, const std::string& body, const obj
   if (c.lift_height < options.min_lift)
     why += "lifted " + std::to_string(c.lift_height) + " m < " + std::to_string(options.min_lift) + " m; ";
   if (!c.left_contact) why += "left hand not on the object; ";
+  else if (!c.left_on_part) why += "left hand not on the " + instance.left.region + "; ";
   if (!c.right_contact) why += "right hand not on the object; ";
+  else if (!c.right_on_part) why += "right hand not on the " + instance.right.region + "; ";
   c.success = why.empty();
   c.functional_success = c.success && c.regions_touched.size() == instance.functional.size();
   if (c.success && !c.functional_success) why = "functional regions touched " + std::to_string(c.regions_touched.size()) +

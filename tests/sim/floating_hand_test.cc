@@ -143,6 +143,24 @@ TEST(GraspSamplingTest, SamplesStayWithinRaLsBounds) {
   EXPECT_THROW(sampleMotions(around, pivot, o, 7), std::invalid_argument);
 }
 
+TEST(GraspSamplingTest, NearestAndBestFunctional) {
+  GraspMotion around;
+  std::vector<GraspMotion> motions(4, around);
+  motions[1].T_object_grasp.translation() = Eigen::Vector3d(0.03, 0, 0);
+  motions[2].T_object_grasp.translation() = Eigen::Vector3d(0.01, 0, 0);
+  motions[3].T_object_grasp.linear() = Eigen::AngleAxisd(0.15, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  std::vector<FloatingHandResult> results(4);
+  EXPECT_EQ(nearestFunctional(results, motions, around, Eigen::Vector3d::Zero()), -1);
+  EXPECT_EQ(bestFunctional(results), -1);
+  for (const int k : {1, 2, 3}) results[static_cast<size_t>(k)].functional = results[static_cast<size_t>(k)].held = true;
+  results[1].slip = 0.0;
+  results[2].slip = results[3].slip = 0.01;
+  // 0.01 m against 0.15 rad x 0.1 m/rad: the shifted one is nearer; the one that slipped least scores best.
+  EXPECT_EQ(nearestFunctional(results, motions, around, Eigen::Vector3d::Zero()), 2);
+  EXPECT_EQ(bestFunctional(results), 1);
+  EXPECT_THROW(nearestFunctional(results, {around}, around, Eigen::Vector3d::Zero()), std::invalid_argument);
+}
+
 TEST(GraspSamplingTest, ExecutionIsTheSameOnOneAndTwoThreads) {
   const objects::ObjectInstance o = objects::category("watering_can").generate({}, objects::Split::kTrain, 1);
   GraspMotion around;

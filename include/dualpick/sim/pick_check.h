@@ -1,5 +1,6 @@
 // Success of a pick in the simulation: the object lifted >= min_lift above where it rested and
-// touched by both hands, and functionally: every functional region of the object
+// each hand on the part it grasped (a contact within that part's functional region, e.g. a can's
+// handle; a part without a region, like a pistol drill's body: any contact), and functionally: every functional region of the object
 // (objects::FunctionalRegion: a drill's trigger, a can's handles) touched by a robot hand.
 // Reads the world's state; does not step it. Not thread-safe (reads one MujocoRobot).
 #pragma once
@@ -23,6 +24,8 @@ struct PickCheck {
   std::string reason;            // why not, when not
   double lift_height = 0.0;      // m, object origin above its resting height
   bool left_contact = false, right_contact = false;
+  // Each hand touches the part of its grasp (instance.left / right.region; see above).
+  bool left_on_part = false, right_on_part = false;
   std::vector<std::string> regions_touched;
   // Per functional region (instance.functional's order): the distance of the nearest hand
   // contact with the object from the region's core (FunctionalRegion::distanceToCore; m,
