@@ -15,6 +15,7 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/grasp_learning_run.h"
 #include "commands/shape_space_training.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/shape/grasp_file.h"
@@ -28,26 +29,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 constexpr int kOutcomes = 5;  // sim::GraspOutcome's values
-
-nlohmann::json poseJson(const Eigen::Isometry3d& T) {
-  const Eigen::Quaterniond q(T.linear());
-  return {{"position", {T.translation().x(), T.translation().y(), T.translation().z()}},
-          {"quaternion", {q.w(), q.x(), q.y(), q.z()}}};
-}
-
-Eigen::Isometry3d poseFrom(const nlohmann::json& j, const std::string& file) {
-  try {
-    const auto p = j.at("position"), q = j.at("quaternion");
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>())
-                     .normalized()
-                     .toRotationMatrix();
-    T.translation() = Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
-    return T;
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("learning record '" + file + "': bad pose: " + e.what());
-  }
-}
 
 // The canonical motion file from the model's own canonical grasps (the family's design moved
 // into canonical space by training).
@@ -84,32 +65,6 @@ shape::CanonicalGrasps initialGrasps(const shape::ShapeSpaceModel& m, const std:
     g.variants.push_back(v);
   }
   return g;
-}
-
-struct HandRecord {
-  std::array<int, kOutcomes> outcomes{};
-  int best = -1;  // index of the kept sample; -1: none functional (the transferred motion kept)
-  double best_score = 0.0;
-  std::string transferred_outcome, transferred_reason;
-  sim::GraspMotion learned;
-  double sim_s = 0.0;
-};
-
-nlohmann::json handJson(const HandRecord& r) {
-  return {{"sampled", r.outcomes[0] + r.outcomes[1] + r.outcomes[2] + r.outcomes[3] + r.outcomes[4]},
-          {"collided", r.outcomes[0]},
-          {"not_lifted", r.outcomes[1]},
-          {"slipped", r.outcomes[2]},
-          {"held", r.outcomes[3] + r.outcomes[4]},
-          {"functional", r.outcomes[4]},
-          {"learned", r.best >= 0},
-          {"best_sample", r.best},
-          {"best_score", r.best_score},
-          {"transferred", r.transferred_outcome},
-          {"transferred_reason", r.transferred_reason},
-          {"pregrasp", poseJson(r.learned.T_object_pregrasp)},
-          {"grasp", poseJson(r.learned.T_object_grasp)},
-          {"sim_s", r.sim_s}};
 }
 
 }  // namespace
@@ -191,6 +146,12 @@ Runner setupTrainGrasps(CLI::App& app) {
     }
     makeDirectories(a->out + "/instances");
     makeDirectories(a->out + "/pictures");
+    LearnOptions learn_options;
+    learn_options.sampling = a->sampling;
+    learn_options.jobs = a->jobs;
+    learn_options.seed = a->seed;
+    learn_options.select = a->select;
+    learn_options.pictures = a->out + "/pictures";
 
     nlohmann::json rows = nlohmann::json::array();
     std::array<std::array<int, kOutcomes>, 2> totals{};
@@ -211,60 +172,13 @@ Runner setupTrainGrasps(CLI::App& app) {
         spdlog::info("{}: kept from {}", o.name, record);
       } else {
         const Clock::time_point t0 = Clock::now();
-        const shape::CanonicalVariant& v = grasps.variant(model.grasp_variants[i]);
-        const shape::AnchoredGrasp moved =
-            shape::warpGrasp(model.field(model.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), v.anchored(),
-                             model.rotation_radius);
-        const shape::ControlPoses hands = shape::handPoses(moved);
-        row = {{"instance", o.name}, {"variant", v.name}};
-        for (const bool right : {false, true}) {
-          const shape::CanonicalHandMotion& h = right ? v.right : v.left;
-          sim::GraspMotion around;
-          around.T_object_pregrasp = right ? hands.right_pregrasp : hands.left_pregrasp;
-          around.T_object_grasp = right ? hands.right_grasp : hands.left_grasp;
-          around.posture = h.posture;
-          around.trigger = h.function == shape::GraspFunction::kTrigger;
-          if (h.function == shape::GraspFunction::kRegion) around.region = h.region;
-          const Eigen::Vector3d anchor = (right ? moved.anchors.right_grasp : moved.anchors.left_grasp).translation();
-          sim::FloatingHandOptions fo;
-          fo.hand = right ? robot::Arm::kRight : robot::Arm::kLeft;
-          const auto world = sim::FloatingHandWorld::compile(o, {}, fo);
-          const auto motions = sim::sampleMotions(around, anchor, a->sampling, a->seed + 2 * i + (right ? 1 : 0));
-          const auto results = sim::executeMotions(world, motions, a->jobs);
-          HandRecord r;
-          for (const auto& res : results) ++r.outcomes[static_cast<std::size_t>(res.outcome)], r.sim_s += res.sim_time;
-          r.transferred_outcome = sim::toString(results[0].outcome);
-          r.transferred_reason = results[0].reason;
-          r.best = a->select == "score" ? sim::bestFunctional(results)
-                                        : sim::nearestFunctional(results, motions, around, anchor);
-          r.learned = motions[r.best >= 0 ? static_cast<std::size_t>(r.best) : 0];
-          if (r.best >= 0) r.best_score = results[static_cast<std::size_t>(r.best)].score();
-          sim::FloatingHand replay(world);
-          replay.execute(r.learned);
-          sim::writePngRgb(a->out + "/pictures/" + o.name + "_" + (right ? "right" : "left") + ".png", 480, 360,
-                           replay.render(480, 360));
-          row[right ? "right" : "left"] = handJson(r);
-          row[right ? "right" : "left"]["region"] = h.region;
-          row[right ? "right" : "left"]["function"] = shape::toString(h.function);
-          row[right ? "right" : "left"]["anchor_in_palm"] = {
-              (around.T_object_grasp.inverse() * anchor).x(), (around.T_object_grasp.inverse() * anchor).y(),
-              (around.T_object_grasp.inverse() * anchor).z()};
-          spdlog::info("{} {} hand on '{}' ({}): {} sampled, {} collided, {} held, {} functional; transferred: {}{}", o.name,
-                       right ? "right" : "left", h.region, shape::toString(h.function), results.size(), r.outcomes[0],
-                       r.outcomes[3] + r.outcomes[4], r.outcomes[4], r.transferred_outcome,
-                       r.best >= 0 ? "; learned sample " + std::to_string(r.best) : "; none functional: kept the transferred");
-        }
+        row = learnInstance(model, i, o, grasps, learn_options);
         row["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
         writeFileAtomically(record, row.dump(1) + "\n");
       }
-      // The instance's control poses become the learned ones (their anchors fixed in the palm).
+      applyRecord(row, o, true, record);
       for (const bool right : {false, true}) {
         const nlohmann::json& h = row.at(right ? "right" : "left");
-        objects::HandGrasp& g = right ? o.right : o.left;
-        g.T_object_pregrasp = poseFrom(h.at("pregrasp"), record);
-        g.T_object_grasp = poseFrom(h.at("grasp"), record);
-        const auto& p = h.at("anchor_in_palm");
-        g.palm_contact = Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
         auto& t = totals[right ? 1 : 0];
         t[0] += h.at("collided").get<int>();
         t[1] += h.at("not_lifted").get<int>();
