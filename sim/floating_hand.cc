@@ -64,7 +64,7 @@ const char* toString(GraspOutcome outcome) {
 double FloatingHandResult::score() const {
   if (!held) return 0.0;
   const FloatingHandOptions o;
-  double s = 1.0 - 0.5 * (slip / o.max_slip + slip_angle / o.max_slip_angle);
+  double s = 1.0 - 0.5 * (slip / kSlipScale + slip_angle / kTurnScale);
   if (trigger_travel >= 0.0) s += std::max(0.0, trigger_travel - o.min_trigger_travel);
   return s;
 }
@@ -276,8 +276,7 @@ FloatingHandResult FloatingHand::execute(const GraspMotion& motion) {
     r.slip = (T_hand_object.translation() - T_hand_object0.translation()).norm();
     r.slip_angle = angleOf(T_hand_object0.linear().transpose() * T_hand_object.linear());
     r.lift = bodyPose(object_body_).translation().z() - rest_z;
-    r.held = r.lift >= o.min_lift_fraction * o.lift && !handObjectContacts().empty() && r.slip <= o.max_slip &&
-             r.slip_angle <= o.max_slip_angle;
+    r.held = r.lift >= o.min_lift_fraction * o.lift && !handObjectContacts().empty() && r.slip <= o.max_slip;
     if (r.lift < o.min_lift_fraction * o.lift) {
       r.outcome = GraspOutcome::kNotLifted;
       r.reason = "the object rose " + std::to_string(r.lift) + " m of the " + std::to_string(o.lift) + " m lift";

@@ -48,11 +48,12 @@ struct FloatingHandOptions {
   double lift = 0.10;            // m
   double lift_time = 0.5;        // s
   double hold_time = 2.0;        // s
-  // Held: the object rose at least this share of the lift, a hand link touches it, and over the
-  // hold its pose in the hand moved less than max_slip / max_slip_angle.
+  // Held: at the end of the hold the object is up by at least this share of the lift, a hand link
+  // touches it, and over the hold its origin moved in the hand by less than max_slip (sliding
+  // out). How much it turned in the hand is no criterion (a bottle held by its neck swings):
+  // that and the slip rank the held grasps (score()).
   double min_lift_fraction = 0.8;
-  double max_slip = 0.02;        // m
-  double max_slip_angle = 0.2;   // rad
+  double max_slip = 0.05;        // m
   // Collision before the motion: the open hand at the pre-grasp, or on the way to the grasp,
   // deeper than this into the object or the table (checked without dynamics).
   double max_penetration = 0.004;  // m
@@ -86,7 +87,8 @@ struct FloatingHandResult {
   double trigger_travel = -1.0;     // share of the travel the trigger moved; -1: no trigger
   double sim_time = 0.0;            // s simulated
   // A score for ranking functional grasps (higher is better): 1 minus the slip relative to
-  // max_slip and max_slip_angle, plus the trigger travel beyond the minimum.
+  // kSlipScale and the turn relative to kTurnScale, plus the trigger travel beyond the minimum.
+  static constexpr double kSlipScale = 0.02, kTurnScale = 0.2;  // m, rad
   double score() const;
 };
 
