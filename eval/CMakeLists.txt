@@ -41,6 +41,7 @@ add_executable(dualpick
   commands/bench_grasp_sampling.cc
   commands/train_grasps.cc
   commands/grasp_learning_run.cc
+  commands/bench_ral_table1.cc
   commands/trajopt_protocols.cc
   commands/bar_lift.cc
   commands/bench_grasp_transfer.cc

@@ -65,12 +65,12 @@ pick() {  # pick NAME SCENARIO [ARGS...]: a fresh batch into OUT/picks/NAME
 if [ "$quick" = 1 ]; then
   sim=(--steps 2000 --frames 5 --repeats 1); ik=(--poses 100); col=(--configurations 200)
   trajopt=(--runs 3 --time-limit 2); transfer=(--folds 1 --real-views 1); perception=(--frames 12 --real-frames 1)
-  trials=(--trials 3)
+  trials=(--trials 3); sampling=(--instances 2 --samples 6); learning=(--instances 2 --samples 6); ral=(--instances 4 --samples 6)
 else
-  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); trials=()
+  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); trials=(); sampling=(); learning=(); ral=()
 fi
 
-mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,perception,picks,reference}
+mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,grasp_learning,perception,picks,reference}
 [ "$out" = results ] || cp "$root/results/reference/seed_papers.json" "$out/reference/"
 
 step bench_sim "$bin" bench sim "${sim[@]}" --json "$out/foundation/bench_sim.json"
@@ -83,6 +83,18 @@ done
 for category in watering_can drill; do
   step "bench_grasp_transfer_$category" "$bin" bench grasp-transfer --category "$category" \
     --scenario "scenarios/${category}_sim.yaml" "${transfer[@]}" --json "$out/grasp_transfer/$category.json"
+done
+for category in watering_can drill spray_bottle; do
+  step "bench_grasp_sampling_$category" "$bin" bench grasp-sampling --category "$category" --jobs "$jobs" \
+    "${sampling[@]}" --json "$out/grasp_learning/sampling_$category.json"
+done
+# The learning as a report only: the committed shape spaces keep the families' grasps.
+step train_grasps_watering_can "$bin" train grasps --category watering_can --jobs "$jobs" --no-retrain \
+  "${learning[@]}" --out build/reproduce-learning/watering_can
+cp build/reproduce-learning/watering_can/report.json "$out/grasp_learning/learning_watering_can.json"
+for category in spray_bottle drill; do
+  step "bench_ral_table1_$category" "$bin" bench ral-table1 --category "$category" --jobs "$jobs" "${ral[@]}" \
+    --json "$out/grasp_learning/ral_table1_$category.json"
 done
 step bench_perception "$bin" bench perception "${perception[@]}" --json "$out/perception/bench_perception.json"
 step demo "$bin" demo --no-video --out build/reproduce-demo

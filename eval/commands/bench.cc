@@ -13,6 +13,7 @@ Runner setupBenchPerception(CLI::App& app);
 Runner setupBenchGraspExecution(CLI::App& app);
 Runner setupBenchCollision(CLI::App& app);
 Runner setupBenchGraspSampling(CLI::App& app);
+Runner setupBenchRalTable1(CLI::App& app);
 
 namespace {
 
@@ -41,6 +42,9 @@ const std::vector<Benchmark>& benchmarks() {
       {"grasp-sampling", "Motions sampled around each instance's grasp (RA-L III-D) run in the floating hand: "
                          "collided / held / functional",
        &setupBenchGraspSampling},
+      {"ral-table1", "RA-L 2018 Table I: leave-two-out, full and partial views, floating SVH; learned grasps vs the "
+                     "canonical motion moved without learning",
+       &setupBenchRalTable1},
   };
   return list;
 }

@@ -17,8 +17,6 @@
 namespace dualpick::eval {
 namespace {
 
-constexpr int kOutcomes = 5;  // sim::GraspOutcome's values
-
 // The function a hand's grasp serves on `o`: the SVH's grip grasp pulls the trigger; a hand on a
 // functional region closes round it; otherwise none.
 void functionFor(const objects::ObjectInstance& o, const objects::HandGrasp& g, bool right, sim::GraspMotion& m) {
@@ -62,7 +60,7 @@ Runner setupBenchGraspSampling(CLI::App& app) {
     const int count = a->instances > 0 ? a->instances : (split == objects::Split::kTrain ? generate.train_count : generate.test_count);
     if (!a->pictures.empty()) makeDirectories(a->pictures);
     nlohmann::json rows = nlohmann::json::array();
-    std::map<std::string, std::array<int, kOutcomes>> totals;
+    std::map<std::string, std::array<int, sim::kGraspOutcomeCount>> totals;
     std::map<std::string, int> instances_held, instances_functional;
     for (int i = 0; i < count; ++i) {
       const objects::ObjectInstance o = category.generate(generate, split, i);
@@ -80,7 +78,7 @@ Runner setupBenchGraspSampling(CLI::App& app) {
         functionFor(o, g, right, around);
         const auto motions = sim::sampleMotions(around, objects::graspAnchor(g), a->sampling, a->seed + 2 * i + (right ? 1 : 0));
         const auto results = sim::executeMotions(world, motions, a->jobs);
-        std::array<int, kOutcomes> n{};
+        std::array<int, sim::kGraspOutcomeCount> n{};
         int best_held = -1;
         double sim_s = 0.0;
         for (size_t k = 0; k < results.size(); ++k) {
@@ -92,7 +90,7 @@ Runner setupBenchGraspSampling(CLI::App& app) {
         const int best = sim::bestFunctional(results);
         const int held = n[3] + n[4];
         auto& t = totals[hand];
-        for (int k = 0; k < kOutcomes; ++k) t[static_cast<size_t>(k)] += n[static_cast<size_t>(k)];
+        for (int k = 0; k < sim::kGraspOutcomeCount; ++k) t[static_cast<size_t>(k)] += n[static_cast<size_t>(k)];
         instances_held[hand] += held > 0;
         instances_functional[hand] += n[4] > 0;
         const int shown = best >= 0 ? best : best_held;

@@ -11,8 +11,6 @@
 namespace dualpick::eval {
 namespace {
 
-constexpr int kOutcomes = 5;  // sim::GraspOutcome's values
-
 nlohmann::json poseJson(const Eigen::Isometry3d& T) {
   const Eigen::Quaterniond q(T.linear());
   return {{"position", {T.translation().x(), T.translation().y(), T.translation().z()}},
@@ -58,7 +56,7 @@ nlohmann::json learnInstance(const shape::ShapeSpaceModel& model, std::size_t i,
                            {"anchor_in_palm", {anchor_in_palm.x(), anchor_in_palm.y(), anchor_in_palm.z()}},
                            {"transferred_pregrasp", poseJson(around.T_object_pregrasp)},
                            {"transferred_grasp", poseJson(around.T_object_grasp)}};
-    std::array<int, kOutcomes> n{};
+    std::array<int, sim::kGraspOutcomeCount> n{};
     int best = -1;
     sim::GraspMotion kept = around;
     double sim_s = 0.0;

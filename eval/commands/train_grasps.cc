@@ -28,8 +28,6 @@ namespace dualpick::eval {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int kOutcomes = 5;  // sim::GraspOutcome's values
-
 // The canonical motion file from the model's own canonical grasps (the family's design moved
 // into canonical space by training).
 shape::CanonicalGrasps initialGrasps(const shape::ShapeSpaceModel& m, const std::vector<objects::ObjectInstance>& instances) {
@@ -154,7 +152,7 @@ Runner setupTrainGrasps(CLI::App& app) {
     learn_options.pictures = a->out + "/pictures";
 
     nlohmann::json rows = nlohmann::json::array();
-    std::array<std::array<int, kOutcomes>, 2> totals{};
+    std::array<std::array<int, sim::kGraspOutcomeCount>, 2> totals{};
     std::array<int, 2> learned_count{};
     double sim_total = 0.0;
     const std::size_t learn = a->instances > 0 ? std::min<std::size_t>(instances.size(), a->instances) : instances.size();

@@ -1,6 +1,9 @@
 # Canonical grasping motions of the spray_bottle category: palm frames (x palm normal, z fingers) in the
 # canonical instance's frame, written by `dualpick train grasps --init` from the family's design
 # of the instance named per variant. Every instance's grasp is learned from these.
+# The SVH's (right) motion was then redesigned by hand: the neck at the palm seat where the SVH
+# holds a post of its radius (x = r, z = 0.07 m along the fingers; docs/experiments/grasp-learning.md),
+# the palm 3 cm above the neck's middle, behind it, fingers round its right side.
 format_version: 1
 category: spray_bottle
 canonical_instance: spray_bottle_train_09
@@ -18,6 +21,6 @@ variants:
       region: neck
       posture: pistol
       function: trigger
-      pregrasp: {position: [-0.1367817177, 0.125, 0.2193126281], quaternion: [0.7071067812, 0.7071067812, -1.001432263e-18, 4.906538933e-18]}
-      grasp: {position: [-0.03678171775, 0.125, 0.2193126281], quaternion: [0.7071067812, 0.7071067812, -1.001432263e-18, 4.906538933e-18]}
-      anchor: [-0.01978171775, 0, 0.2193126281]
+      pregrasp: {position: [-0.1189359594, 0.07, 0.2493126281], quaternion: [0.7071067812, 0.7071067812, 0, 0]}
+      grasp: {position: [-0.0189359594, 0.07, 0.2493126281], quaternion: [0.7071067812, 0.7071067812, 0, 0]}
+      anchor: [-0.0189359594, 0, 0.2193126281]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# dualpick train grasps and bench grasp-sampling end to end on a few watering cans: the report
+# dualpick train grasps, bench grasp-sampling and bench ral-table1 end to end, small: the report
 # and per-instance records appear, --resume keeps finished instances, the same seed gives the
 # same records, bad grasp files and options give named errors and a non-zero exit.
 # Usage: train_grasps_test.sh DUALPICK MODELS_DIR
@@ -30,6 +30,13 @@ learn --out "$tmp/a" --resume >"$tmp/resume.log" 2>&1 || fail "--resume exited n
   fail "bench grasp-sampling exited non-zero"
 grep -q '"functional_rate"' "$tmp/s.json" || fail "bench grasp-sampling wrote no rates"
 
+"$bin" bench ral-table1 --category spray_bottle --instances 6 --samples 2 --json "$tmp/ral.json" >"$tmp/ral.log" 2>&1 ||
+  fail "bench ral-table1 exited non-zero: $(tail -1 "$tmp/ral.log")"
+for key in '"learned"' '"baseline"' '"grasp_rate"' '"functional_rate"' '"per_case"' '"ral"'; do
+  grep -q "$key" "$tmp/ral.json" || fail "ral-table1 JSON has no $key"
+done
+grep -q "RA-L 2018" "$tmp/ral.log" || fail "ral-table1 printed no RA-L row"
+
 expect_error() {
   local name="$1" needle="$2"; shift 2
   local msg rc
@@ -48,6 +55,8 @@ expect_error "anchor outside" "bounding box" learn --grasps "$tmp/outside.yaml" 
 expect_error "instances need no-retrain" "--no-retrain" "$bin" train grasps --category watering_can --instances 2 --out "$tmp/x"
 expect_error "init overwrites" "exists" "$bin" train grasps --category watering_can --init --grasps "$models/grasps/watering_can.yaml"
 expect_error "unknown category" "teapot" "$bin" train grasps --category teapot
+expect_error "ral-table1 category" "watering_can" "$bin" bench ral-table1 --category watering_can
+expect_error "ral-table1 odd count" "even" "$bin" bench ral-table1 --category drill --instances 7
 
 [ "$failures" -eq 0 ] && echo "all train grasps checks passed"
 exit $((failures > 0))

@@ -74,6 +74,7 @@ struct FloatingHandOptions {
 
 // How one execution ended; kHeld and kFunctional are successes.
 enum class GraspOutcome { kCollided, kNotLifted, kSlipped, kHeld, kFunctional };
+constexpr int kGraspOutcomeCount = 5;  // GraspOutcome's values (counters indexed by them)
 const char* toString(GraspOutcome outcome);
 
 struct FloatingHandResult {
