@@ -15,7 +15,6 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/grasp_learning_run.h"
-#include "commands/shape_space_training.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/pipeline/pick_pipeline.h"
@@ -60,6 +59,8 @@ Runner setupBenchRalTable1(CLI::App& app) {
     std::string category = "drill";
     LearnOptions learn;
     int instances = 12;
+    int folds = 0;  // 0: all
+
     std::string json;
     double yaw_error = 0.1;  // rad added to the true yaw as the registration's initial pose
   };
@@ -68,6 +69,8 @@ Runner setupBenchRalTable1(CLI::App& app) {
   app.add_option("--category", a->category, "drill | spray_bottle")->check(CLI::IsMember({"drill", "spray_bottle"}));
   app.add_option("--instances", a->instances, "Training instances of the protocol (even; RA-L: 12 drills, 14 bottles)")
       ->check(CLI::Range(6, 24));
+  app.add_option("--folds", a->folds, "Only the first N folds (a look; the table is over every fold)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--samples", a->learn.sampling.samples, "K motions sampled per training instance")->check(CLI::PositiveNumber);
   app.add_option("--jobs", a->learn.jobs, "Threads")->check(CLI::PositiveNumber);
   app.add_option("--seed", a->learn.seed, "Seed of the sampling and of the Kinect noise");
@@ -95,23 +98,28 @@ Runner setupBenchRalTable1(CLI::App& app) {
                                       grasps, a->learn));
     }
     const double learning_s = std::chrono::duration<double>(Clock::now() - start).count();
+    // The surface clouds, once: training data of every fold and the fully observed views.
+    std::vector<Eigen::MatrixXd> clouds;
+    for (const auto& o : instances) clouds.push_back(toMatrix(objects::fullCloud(o.surface)));
 
     std::map<std::string, std::map<std::string, Tally>> tally;  // method -> view -> tally
     nlohmann::json cases = nlohmann::json::array();
     double training_s = 0.0, registration_s = 0.0;
-    for (int fold = 0; 2 * fold < a->instances; ++fold) {
+    for (int fold = 0; 2 * fold < a->instances && (a->folds == 0 || fold < a->folds); ++fold) {
       for (const bool learned : {false, true}) {
-        std::vector<objects::ObjectInstance> train;
+        std::vector<shape::TrainingInstance> train;
         for (int i = 0; i < a->instances; ++i) {
           if (i / 2 == fold) continue;
           objects::ObjectInstance o = instances[static_cast<std::size_t>(i)];
           applyRecord(records[static_cast<std::size_t>(i)], o, learned, o.name);
-          train.push_back(o);
+          train.push_back(trainingInstance(o, clouds[static_cast<std::size_t>(i)]));
         }
         const Clock::time_point t0 = Clock::now();
         shape::ShapeSpaceOptions options;
         options.canonical_choice = shape::canonicalChoiceFromString(category.shape_space_canonical);
-        const shape::ShapeSpaceModel model = trainShapeSpaceOn(category, train, options).result.model;
+        const shape::TrainResult trained = shape::trainShapeSpace(category.name, train, options);
+        if (!trained.ok()) throw std::runtime_error("bench ral-table1: fold " + std::to_string(fold) + ": " + trained.reason);
+        const shape::ShapeSpaceModel& model = trained.model;
         training_s += std::chrono::duration<double>(Clock::now() - t0).count();
         const std::string method = learned ? "learned" : "baseline";
         for (int i = 2 * fold; i < 2 * fold + 2; ++i) {
@@ -123,7 +131,7 @@ Runner setupBenchRalTable1(CLI::App& app) {
             throw std::runtime_error("bench ral-table1: Kinect view of '" + o.name + "': " + view.reason);
           Eigen::Isometry3d T_initial = view.T_base_object;
           T_initial.linear() = T_initial.linear() * Eigen::AngleAxisd(a->yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-          const Eigen::MatrixXd full = transformed(view.T_base_object, toMatrix(objects::fullCloud(o.surface)));
+          const Eigen::MatrixXd full = transformed(view.T_base_object, clouds[static_cast<std::size_t>(i)]);
           const Eigen::MatrixXd partial = transformed(view.T_base_object, toMatrix(view.points_object));
           sim::FloatingHandOptions fo;
           fo.hand = robot::Arm::kRight;
@@ -182,7 +190,8 @@ Runner setupBenchRalTable1(CLI::App& app) {
                 registration_s);
     if (!a->json.empty()) {
       nlohmann::json out = {{"category", a->category},
-                            {"cases", 2 * a->instances},
+                            {"cases", tally["learned"]["full"].n + tally["learned"]["partial"].n},
+                            {"folds", a->folds == 0 ? a->instances / 2 : std::min(a->folds, a->instances / 2)},
                             {"instances", a->instances},
                             {"samples", a->learn.sampling.samples},
                             {"seed", a->learn.seed},

@@ -30,7 +30,7 @@ learn --out "$tmp/a" --resume >"$tmp/resume.log" 2>&1 || fail "--resume exited n
   fail "bench grasp-sampling exited non-zero"
 grep -q '"functional_rate"' "$tmp/s.json" || fail "bench grasp-sampling wrote no rates"
 
-"$bin" bench ral-table1 --category spray_bottle --instances 6 --samples 2 --json "$tmp/ral.json" >"$tmp/ral.log" 2>&1 ||
+"$bin" bench ral-table1 --category spray_bottle --instances 6 --folds 1 --samples 2 --json "$tmp/ral.json" >"$tmp/ral.log" 2>&1 ||
   fail "bench ral-table1 exited non-zero: $(tail -1 "$tmp/ral.log")"
 for key in '"learned"' '"baseline"' '"grasp_rate"' '"functional_rate"' '"per_case"' '"ral"'; do
   grep -q "$key" "$tmp/ral.json" || fail "ral-table1 JSON has no $key"
