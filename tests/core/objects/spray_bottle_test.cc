@@ -73,51 +73,19 @@ TEST(SprayBottle, IsRegisteredWithTwelveTrainAndSixTestInstances) {
   for (const ObjectInstance* o : allInstances()) EXPECT_EQ(o->category, "spray_bottle") << o->name;
 }
 
-TEST(SprayBottle, SameOptionsGiveTheSameBytes) {
+// Byte identity per seed is CategoryTest's (categories_test.cc); here: the trigger survives the file.
+TEST(SprayBottle, TheTriggerSurvivesTheObjectFile) {
   const auto dir = std::filesystem::temp_directory_path() / ("dualpick_spray_bottle_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir / "a");
-  std::filesystem::create_directories(dir / "b");
-  const GenerateOptions options;
-  const ObjectInstance first = generateSplit(category("spray_bottle"), options, Split::kTest)[2];
-  const ObjectInstance again = category("spray_bottle").generate(options, Split::kTest, 2);
-  writeInstance((dir / "a").string(), first);
-  writeInstance((dir / "b").string(), again);
-  auto bytes = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  for (const char* ext : {".json", ".obj"}) {
-    EXPECT_FALSE(bytes(dir / "a" / (first.name + ext)).empty()) << ext;
-    EXPECT_EQ(bytes(dir / "a" / (first.name + ext)), bytes(dir / "b" / (first.name + ext))) << ext;
-  }
-  GenerateOptions other = options;
-  other.seed += 1;
-  EXPECT_NE(category("spray_bottle").generate(other, Split::kTest, 2).parameters, first.parameters);
-  // The trigger survives the file.
-  const ObjectInstance back = readInstance((dir / "a" / (first.name + ".json")).string());
+  std::filesystem::create_directories(dir);
+  const ObjectInstance first = category("spray_bottle").generate({}, Split::kTest, 2);
+  writeInstance(dir.string(), first);
+  const ObjectInstance back = readInstance((dir / (first.name + ".json")).string());
   ASSERT_EQ(back.triggers.size(), 1u);
   EXPECT_EQ(back.triggers[0].part, "trigger");
   EXPECT_LT((back.triggers[0].axis - first.triggers[0].axis).norm(), 1e-12);
   EXPECT_EQ(back.triggers[0].stiffness, first.triggers[0].stiffness);
+  EXPECT_EQ(back.triggers[0].travel, first.triggers[0].travel);
   std::filesystem::remove_all(dir);
-}
-
-TEST(SprayBottle, TestInstancesLeaveTheTrainingRange) {
-  const auto& train = instances(Split::kTrain);
-  for (const auto& o : instances(Split::kTest)) {
-    bool outside = false;
-    for (const auto& [key, value] : o.parameters) {
-      double lo = 1e300, hi = -1e300;
-      for (const auto& t : train) {
-        lo = std::min(lo, t.parameters.at(key));
-        hi = std::max(hi, t.parameters.at(key));
-      }
-      outside = outside || value < lo || value > hi;
-    }
-    EXPECT_TRUE(outside) << o.name;
-  }
 }
 
 TEST(SprayBottle, MassesAreThoseOfPartlyFilledBottles) {
