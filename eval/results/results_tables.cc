@@ -347,6 +347,48 @@ std::string perceptionTable(const std::string& results_dir) {
   return md.str() + sources.markdown();
 }
 
+// ---- grasp learning: RA-L's Table I and the floating hand's sampling ----
+std::string graspLearningTable(const std::string& results_dir) {
+  std::ostringstream md;
+  Sources sources;
+  md << "| category | method | grasped, full | functional, full | grasped, partial | functional, partial |\n"
+     << "| --- | --- | --- | --- | --- | --- |\n";
+  for (const char* category : {"spray_bottle", "drill"}) {
+    const ResultFile& f =
+        sources.add(ResultFile(results_dir, std::string("grasp_learning/ral_table1_") + category + ".json"));
+    for (const char* method : {"learned", "baseline"}) {
+      md << "| " << category << " | " << method;
+      for (const char* view : {"full", "partial"}) {
+        const double n = f.number({method, view, "n"});
+        md << " | " << ofN(f.number({method, view, "grasp_rate"}), n) << " | "
+           << ofN(f.number({method, view, "functional_rate"}), n);
+      }
+      md << " |\n";
+    }
+    const double n = f.number({"ral", "n"});
+    md << "| " << category << " | RA-L 2018";
+    for (const char* view : {"full", "partial"})
+      md << " | " << ofN(f.number({"ral", view, "grasped"}) / n, n) << " | "
+         << ofN(f.number({"ral", view, "functional"}) / n, n);
+    md << " |\n";
+  }
+  md << "\nMotions sampled about the families' own grasps (`bench grasp-sampling`; a hand on a part without a "
+        "functional region, as the bottles' body, is held at best):\n\n"
+     << "| category | hand | motions | collided | held | functional | instances with a functional motion |\n"
+     << "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const char* category : {"watering_can", "drill", "spray_bottle"}) {
+    const ResultFile& f = sources.add(ResultFile(results_dir, std::string("grasp_learning/sampling_") + category + ".json"));
+    for (const char* hand : {"left", "right"}) {
+      const json& h = f.at({"summary", hand});
+      md << "| " << category << " | " << hand << " | " << format("%.0f", f.number(h, {"motions"})) << " | "
+         << percent(f.number(h, {"collided_rate"})) << " | " << percent(f.number(h, {"held_rate"})) << " | "
+         << percent(f.number(h, {"functional_rate"})) << " | " << format("%.0f", f.number(h, {"instances_functional"}))
+         << "/" << format("%.0f", f.number(h, {"instances"})) << " |\n";
+    }
+  }
+  return md.str() + sources.markdown();
+}
+
 // ---- foundation: simulation, IK and collision benchmarks ----
 std::string foundationTable(const std::string& results_dir) {
   std::ostringstream md;
@@ -486,6 +528,8 @@ const std::vector<ResultsTable>& resultsTables() {
        &graspTransferTable},
       {"perception", "detection, IoU, pose and times on held-out and real-mesh scenes (results/perception/)",
        &perceptionTable},
+      {"grasp_learning", "RA-L's Table I and the floating hand's sampled grasps per category (results/grasp_learning/)",
+       &graspLearningTable},
       {"foundation", "simulation, IK, collision and demo (results/foundation/, results/collision/)",
        &foundationTable},
       {"reproduce_time", "one line: how long the last scripts/reproduce.sh took (results/reproduce.json)",
