@@ -328,15 +328,20 @@ TEST(CommittedShapeSpaces, LoadAndEvaluate) {
 }
 
 TEST(CommittedShapeSpaces, TheHandsPlacesAlongTheirBars) {
-  // The generators put both can grasps at the middle of their handle's straight part, the drills'
-  // left hand 3/4 along the side handle (its middle, 1/4 of its length out); a drill's grip is
-  // held just under the trigger, at an end of the grip's straight part, which training drops.
+  // The cans' grasps are learned (train grasps) from a motion at the middle of each handle's
+  // straight part: the top handle's stays there; the rear handle's learned places spread more than
+  // ShapeSpaceOptions::max_bar_fraction_spread, so training keeps none (NaN) or a consistent one.
+  // The drills' (the families' own) left hand 3/4 along the side handle (its middle, 1/4 of its
+  // length out); a drill's grip is held just under the trigger, at an end of the grip's straight
+  // part, which training drops.
   constexpr double kMiddleTol = 0.05;
   const std::string dir = std::string(dualpick::test::kModelsDir) + "/shape_spaces/";
   const ShapeSpaceModel cans = loadShapeSpace(dir + "watering_can.json");
   ASSERT_EQ(cans.grasp_regressions.size(), 1u);
   EXPECT_NEAR(cans.grasp_regressions[0].bar_fraction[0], 0.5, kMiddleTol);
-  EXPECT_NEAR(cans.grasp_regressions[0].bar_fraction[1], 0.5, kMiddleTol);
+  const double rear = cans.grasp_regressions[0].bar_fraction[1];
+  const ShapeSpaceOptions defaults;
+  EXPECT_TRUE(std::isnan(rear) || (rear >= defaults.min_bar_fraction && rear <= defaults.max_bar_fraction)) << rear;
   const ShapeSpaceModel drills = loadShapeSpace(dir + "drill.json");
   for (const GraspRegression& g : drills.grasp_regressions) {
     EXPECT_TRUE(std::isnan(g.bar_fraction[1])) << g.variant << ": the grip";
