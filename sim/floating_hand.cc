@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dualpick/core/kinematics/forward_kinematics.h"
 #include "dualpick/sim/mjcf_writer.h"
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/sim_kinect.h"
@@ -63,9 +64,8 @@ const char* toString(GraspOutcome outcome) {
 
 double FloatingHandResult::score() const {
   if (!held) return 0.0;
-  const FloatingHandOptions o;
   double s = 1.0 - 0.5 * (slip / kSlipScale + slip_angle / kTurnScale);
-  if (trigger_travel >= 0.0) s += std::max(0.0, trigger_travel - o.min_trigger_travel);
+  if (trigger_travel >= 0.0) s += std::max(0.0, trigger_travel - min_trigger_travel);
   return s;
 }
 
@@ -82,18 +82,12 @@ std::shared_ptr<const FloatingHandWorld> FloatingHandWorld::compile(const object
   const std::string root = right ? sim.right_hand_root : sim.left_hand_root;
   const std::string palm = right ? "right_hand_palm" : "left_hand_palm";
   if (!w->robot.hasLink(palm)) throw std::runtime_error("URDF '" + w->robot.source() + "': no link '" + palm + "'");
-  // The palm in the hand's root frame: the fixed joints between them (a movable one would make
-  // the palm move with the fingers: not a palm).
-  Eigen::Isometry3d T_root_palm = Eigen::Isometry3d::Identity();
-  const int root_link = w->robot.linkIndex(root);
-  for (int l = w->robot.linkIndex(palm); l != root_link;) {
-    const int j = w->robot.links()[l].parent_joint;
-    if (j < 0) throw std::runtime_error("URDF: '" + palm + "' is not below '" + root + "'");
-    if (w->robot.joints()[j].movable())
-      throw std::runtime_error("URDF: joint '" + w->robot.joints()[j].name + "' moves the palm within the hand");
-    T_root_palm = w->robot.joints()[j].T_parent_joint * T_root_palm;
-    l = w->robot.joints()[j].parent_link;
-  }
+  // The palm is fixed in the hand (a joint between them would move it with the fingers).
+  if (w->robot.movableChainTo(palm) != w->robot.movableChainTo(root))
+    throw std::runtime_error("URDF '" + w->robot.source() + "': a joint moves '" + palm + "' within the hand below '" + root + "'");
+  const Eigen::VectorXd q0 = w->robot.zeroConfiguration();
+  const Eigen::Isometry3d T_root_palm = kinematics::linkPose(w->robot, q0, w->robot.linkIndex(root)).inverse() *
+                                        kinematics::linkPose(w->robot, q0, w->robot.linkIndex(palm));
   w->T_palm_mount = T_root_palm.inverse();
   w->T_world_object.translation().z() = -lowestCollisionPoint(instance) + kRestClearance;
   const ObjectMjcf object = objectMjcf(instance, "object", w->T_world_object);
@@ -112,12 +106,9 @@ FloatingHand::FloatingHand(std::shared_ptr<const FloatingHandWorld> world)
   mount_qpos_ = m->jnt_qposadr[m->body_jntadr[mount_body_]];
   object_qpos_ = m->jnt_qposadr[m->body_jntadr[object_body_]];
   mocap_ = m->body_mocapid[requireId(m, mjOBJ_BODY, "hand_target")];
+  is_hand_.assign(static_cast<size_t>(m->nbody), false);
   for (int b = 1; b < m->nbody; ++b)
-    for (int k = b; k > 0; k = m->body_parentid[k])
-      if (k == mount_body_) {
-        hand_bodies_.push_back(b);
-        break;
-      }
+    for (int k = b; k > 0 && !is_hand_[static_cast<size_t>(b)]; k = m->body_parentid[k]) is_hand_[static_cast<size_t>(b)] = k == mount_body_;
   const auto& joints = world_->options.hand == robot::Arm::kRight ? world_->layout.right_hand : world_->layout.left_hand;
   for (const int j : joints) {
     const auto& joint = world_->robot.joints()[j];
@@ -186,18 +177,13 @@ void FloatingHand::step(int steps) {
   }
 }
 
-double FloatingHand::deepestHandContact(bool with_table) const {
+double FloatingHand::deepestHandContact() const {
   const mjModel* m = model_.get();
   double deepest = 0.0;
-  const auto isHand = [&](int b) { return std::find(hand_bodies_.begin(), hand_bodies_.end(), b) != hand_bodies_.end(); };
   for (int k = 0; k < data_->ncon; ++k) {
     const mjContact& c = data_->contact[k];
-    const int b1 = m->geom_bodyid[c.geom1], b2 = m->geom_bodyid[c.geom2];
-    if (isHand(b1) == isHand(b2)) continue;
-    const int other = isHand(b1) ? b2 : b1;
-    const bool object = other != 0;  // the table top is a world geom
-    if (!object && !with_table) continue;
-    deepest = std::max(deepest, -c.dist);
+    if (is_hand_[static_cast<size_t>(m->geom_bodyid[c.geom1])] != is_hand_[static_cast<size_t>(m->geom_bodyid[c.geom2])])
+      deepest = std::max(deepest, -c.dist);
   }
   return deepest;
 }
@@ -205,7 +191,7 @@ double FloatingHand::deepestHandContact(bool with_table) const {
 std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> FloatingHand::handObjectContacts() const {
   const mjModel* m = model_.get();
   const Eigen::Isometry3d T_object_world = (bodyPose(object_body_)).inverse();
-  const auto isHand = [&](int b) { return std::find(hand_bodies_.begin(), hand_bodies_.end(), b) != hand_bodies_.end(); };
+  const auto isHand = [&](int b) { return is_hand_[static_cast<size_t>(b)]; };
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> out;
   for (int k = 0; k < data_->ncon; ++k) {
     const mjContact& c = data_->contact[k];
@@ -221,7 +207,7 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> FloatingHand::handObjec
 
 double FloatingHand::penetration(const Eigen::Isometry3d& T_object_palm) {
   reset(T_object_palm);
-  return deepestHandContact(true);
+  return deepestHandContact();
 }
 
 FloatingHandResult FloatingHand::execute(const GraspMotion& motion) {
@@ -230,6 +216,7 @@ FloatingHandResult FloatingHand::execute(const GraspMotion& motion) {
   const auto posture = postures.find(motion.posture);
   if (posture == postures.end()) throw std::invalid_argument("floating hand: no hand posture '" + motion.posture + "'");
   FloatingHandResult r;
+  r.min_trigger_travel = o.min_trigger_travel;
   // Collision of the open hand along the approach, without dynamics.
   for (int k = 0; k <= o.approach_checks; ++k) {
     const double s = o.approach_checks > 0 ? static_cast<double>(k) / o.approach_checks : 1.0;

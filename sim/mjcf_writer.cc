@@ -62,7 +62,7 @@ class Writer {
       : model_(model), layout_(layout), o_(options) {}
 
   std::string write(const std::string& extra_worldbody, const std::string& extra_assets) {
-    writeHead(extra_assets);
+    writeHead(extra_assets, 0.0);
     out_ << "    <camera name=\"overview\" pos=\"2.3 -1.6 2.0\" xyaxes=\"0.57 0.82 0 -0.38 0.27 0.88\" fovy=\"50\"/>\n"
          << "    <camera name=\"front\" pos=\"2.6 0 1.5\" xyaxes=\"0 1 0 -0.25 0 0.97\" fovy=\"45\"/>\n";
     writeTable();
@@ -80,7 +80,7 @@ class Writer {
   // ("hand_target"), both at the world origin, and a table whose top centre is the origin.
   std::string writeFloatingHand(int root_link, double weld_timeconst, const std::string& extra_worldbody,
                                 const std::string& extra_assets) {
-    writeHead(extra_assets);
+    writeHead(extra_assets, -o_.table.height);
     const auto& t = o_.table;
     out_ << "    <camera name=\"overview\" pos=\"0.55 -0.55 0.45\" xyaxes=\"0.71 0.71 0 -0.38 0.38 0.84\" fovy=\"45\"/>\n";
     if (t.enabled)
@@ -118,7 +118,8 @@ class Writer {
     return false;
   }
 
-  void writeHead(const std::string& extra_assets) {
+  // floor_z: the floor plane's height (the floating hand's world has its table top at z = 0).
+  void writeHead(const std::string& extra_assets, double floor_z) {
     checkMasses();
     const auto& c = o_.contacts;
     out_ << "<mujoco model=\"" << model_.name() << "\">\n"
@@ -155,17 +156,9 @@ class Writer {
          << "    <light name=\"fill\" pos=\"-1 1 3\" dir=\"0.3 -0.2 -1\" directional=\"true\" diffuse=\"0.35 0.35 0.35\""
             " castshadow=\"false\"/>\n"
          << "    <geom name=\"floor\" type=\"plane\" size=\"6 6 0.1\" material=\"floor_mat\" contype=\""
-         << ContactBits::kWorld << "\" conaffinity=\"" << ContactBits::kWorld << "\"" << floorPosition() << "/>\n";
+         << ContactBits::kWorld << "\" conaffinity=\"" << ContactBits::kWorld << "\" pos=\"0 0 " << num(floor_z) << "\"/>\n";
   }
 
-  // The floating hand's world has its table top at z = 0 and the floor at -height.
-  std::string floor_pos_;
-  std::string floorPosition() const { return floor_pos_; }
-
- public:
-  void setFloorBelow(double depth) { floor_pos_ = " pos=\"0 0 " + num(-depth) + "\""; }
-
- private:
   const char* solver() const {
     if (o_.physics.solver == "cg") return "CG";
     if (o_.physics.solver == "pgs") return "PGS";
@@ -359,9 +352,7 @@ std::string writeFloatingHandMjcf(const kinematics::RobotModel& model, const Rob
                                   const std::string& extra_worldbody, const std::string& extra_assets) {
   if (!model.hasLink(hand_root_link))
     throw std::runtime_error("URDF '" + model.source() + "': no hand root link '" + hand_root_link + "'");
-  Writer writer(model, layout, options);
-  writer.setFloorBelow(options.table.height);
-  return writer.writeFloatingHand(model.linkIndex(hand_root_link), weld_timeconst, extra_worldbody, extra_assets);
+  return Writer(model, layout, options).writeFloatingHand(model.linkIndex(hand_root_link), weld_timeconst, extra_worldbody, extra_assets);
 }
 
 }  // namespace dualpick::sim

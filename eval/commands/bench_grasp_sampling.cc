@@ -10,24 +10,12 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/grasp_learning_run.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/sim/grasp_learning.h"
 #include "dualpick/sim/image_io.h"
 
 namespace dualpick::eval {
-namespace {
-
-// The function a hand's grasp serves on `o`: the SVH's grip grasp pulls the trigger; a hand on a
-// functional region closes round it; otherwise none.
-void functionFor(const objects::ObjectInstance& o, const objects::HandGrasp& g, bool right, sim::GraspMotion& m) {
-  m.trigger = right && !o.triggers.empty();
-  if (m.trigger) return;
-  for (const auto& f : o.functional)
-    if (f.name == g.region) m.region = g.region;
-}
-
-}  // namespace
-
 Runner setupBenchGraspSampling(CLI::App& app) {
   struct Args {
     std::string category;
@@ -75,7 +63,7 @@ Runner setupBenchGraspSampling(CLI::App& app) {
         around.T_object_pregrasp = g.T_object_pregrasp;
         around.T_object_grasp = g.T_object_grasp;
         around.posture = g.posture;
-        functionFor(o, g, right, around);
+        setFunction(around, designedFunction(o, g, right), g.region);
         const auto motions = sim::sampleMotions(around, objects::graspAnchor(g), a->sampling, a->seed + 2 * i + (right ? 1 : 0));
         const auto results = sim::executeMotions(world, motions, a->jobs);
         std::array<int, sim::kGraspOutcomeCount> n{};

@@ -29,10 +29,6 @@
 namespace dualpick::eval {
 namespace {
 
-Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P) {
-  return (P * T.linear().transpose()).rowwise() + T.translation().transpose();
-}
-
 shape::ControlPoses groundTruth(const objects::ObjectInstance& o) {
   return {o.left.T_object_pregrasp, o.left.T_object_grasp, o.right.T_object_pregrasp, o.right.T_object_grasp};
 }

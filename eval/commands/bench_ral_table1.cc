@@ -48,10 +48,6 @@ struct Tally {
   }
 };
 
-Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P) {
-  return (P * T.linear().transpose()).rowwise() + T.translation().transpose();
-}
-
 }  // namespace
 
 Runner setupBenchRalTable1(CLI::App& app) {
@@ -156,8 +152,7 @@ Runner setupBenchRalTable1(CLI::App& app) {
             m.T_object_grasp = T_object_base * r.grasp_base.right_grasp;
             const shape::CanonicalHandMotion& h = grasps.variant(r.grasp_variant).right;
             m.posture = h.posture;
-            m.trigger = h.function == shape::GraspFunction::kTrigger;
-            if (h.function == shape::GraspFunction::kRegion) m.region = h.region;
+            setFunction(m, h.function, h.region);
             sim::FloatingHand hand(world);
             const sim::FloatingHandResult res = hand.execute(m);
             t.grasped += res.held;

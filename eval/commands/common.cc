@@ -38,6 +38,10 @@ Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points) {
   return M;
 }
 
+Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P) {
+  return (P * T.linear().transpose()).rowwise() + T.translation().transpose();
+}
+
 shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen::MatrixXd cloud) {
   shape::TrainingInstance t;
   t.name = o.name;

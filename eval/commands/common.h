@@ -26,6 +26,8 @@ double percentile(std::vector<double> v, double p);
 
 // Points as the rows of an N x 3 matrix.
 Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points);
+// The rows of P (N x 3 points) mapped by T.
+Eigen::MatrixXd transformed(const Eigen::Isometry3d& T, const Eigen::MatrixXd& P);
 // The shape-space training record of an instance: its name, `cloud` (object frame), its
 // HandGrasp control poses and their anchors (objects::graspAnchor).
 shape::TrainingInstance trainingInstance(const objects::ObjectInstance& instance, Eigen::MatrixXd cloud);

@@ -33,6 +33,18 @@ Eigen::Isometry3d poseFrom(const nlohmann::json& j, const std::string& source) {
 
 }  // namespace
 
+shape::GraspFunction designedFunction(const objects::ObjectInstance& o, const objects::HandGrasp& grasp, bool right) {
+  if (right && !o.triggers.empty()) return shape::GraspFunction::kTrigger;
+  for (const auto& f : o.functional)
+    if (f.name == grasp.region) return shape::GraspFunction::kRegion;
+  return shape::GraspFunction::kHold;
+}
+
+void setFunction(sim::GraspMotion& motion, shape::GraspFunction function, const std::string& region) {
+  motion.trigger = function == shape::GraspFunction::kTrigger;
+  motion.region = function == shape::GraspFunction::kRegion ? region : "";
+}
+
 nlohmann::json learnInstance(const shape::ShapeSpaceModel& model, std::size_t i, const objects::ObjectInstance& o,
                              const shape::CanonicalGrasps& grasps, const LearnOptions& options) {
   const shape::CanonicalVariant& v = grasps.variant(model.grasp_variants[i]);
@@ -46,8 +58,7 @@ nlohmann::json learnInstance(const shape::ShapeSpaceModel& model, std::size_t i,
     around.T_object_pregrasp = right ? hands.right_pregrasp : hands.left_pregrasp;
     around.T_object_grasp = right ? hands.right_grasp : hands.left_grasp;
     around.posture = h.posture;
-    around.trigger = h.function == shape::GraspFunction::kTrigger;
-    if (h.function == shape::GraspFunction::kRegion) around.region = h.region;
+    setFunction(around, h.function, h.region);
     const Eigen::Vector3d anchor = (right ? moved.anchors.right_grasp : moved.anchors.left_grasp).translation();
     const Eigen::Vector3d anchor_in_palm = around.T_object_grasp.inverse() * anchor;
     nlohmann::json hand = {{"region", h.region},

@@ -22,6 +22,12 @@ struct LearnOptions {
   std::string pictures;            // folder for <instance>_<hand>.png (the kept motion at its hold); empty: none
 };
 
+// The function the families' design gives a hand's grasp on `o`: the SVH (right) on an object with
+// a trigger pulls it; a hand on a functional region closes round it; otherwise it holds.
+shape::GraspFunction designedFunction(const objects::ObjectInstance& o, const objects::HandGrasp& grasp, bool right);
+// Sets `motion` to check `function` (a region's name for GraspFunction::kRegion).
+void setFunction(sim::GraspMotion& motion, shape::GraspFunction function, const std::string& region);
+
 // `i`: the instance's row in `model` (its latent and grasp variant). The record: per hand the
 // outcome counts, whether a functional motion was kept, its pre-grasp and grasp ("pregrasp",
 // "grasp": the kept or else the transferred motion; "transferred_pregrasp", "transferred_grasp")

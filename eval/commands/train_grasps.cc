@@ -19,10 +19,9 @@
 #include "commands/shape_space_training.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/shape/grasp_file.h"
-#include "run/files.h"
 #include "dualpick/sim/grasp_learning.h"
-#include "dualpick/sim/image_io.h"
 #include "dualpick/sim/sim_options.h"
+#include "run/files.h"
 
 namespace dualpick::eval {
 namespace {
@@ -52,12 +51,7 @@ shape::CanonicalGrasps initialGrasps(const shape::ShapeSpaceModel& m, const std:
       h.T_canonical_pregrasp = right ? hands.right_pregrasp : hands.left_pregrasp;
       h.T_canonical_grasp = right ? hands.right_grasp : hands.left_grasp;
       h.anchor = (right ? c.anchors.right_grasp : c.anchors.left_grasp).translation();
-      bool region = false;
-      for (const auto& f : o.functional) region = region || f.name == design.region;
-      // The SVH on a grip or neck pulls the trigger; a hand on a functional region closes round it.
-      h.function = right && !o.triggers.empty() ? shape::GraspFunction::kTrigger
-                   : region                       ? shape::GraspFunction::kRegion
-                                                  : shape::GraspFunction::kHold;
+      h.function = designedFunction(o, design, right);
       h.posture = h.function == shape::GraspFunction::kTrigger ? "pistol" : design.posture;
     }
     g.variants.push_back(v);

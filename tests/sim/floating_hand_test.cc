@@ -110,7 +110,9 @@ TEST_F(FloatingHandTest, TriggerOnAnObjectWithoutOneIsNotFunctional) {
   m.trigger = true;
   FloatingHand hand(FloatingHandWorld::compile(o, {}, leftHand()));
   const FloatingHandResult r = hand.execute(m);
+  ASSERT_TRUE(r.held) << r.reason;  // the family's top-handle grasp of this can holds it
   EXPECT_FALSE(r.functional);
+  EXPECT_NE(r.reason.find("has none"), std::string::npos) << r.reason;
 }
 
 TEST(GraspSamplingTest, SamplesStayWithinRaLsBounds) {

@@ -86,6 +86,7 @@ struct FloatingHandResult {
   double slip = 0.0;                // m, the object's motion in the hand over the hold
   double slip_angle = 0.0;          // rad
   double trigger_travel = -1.0;     // share of the travel the trigger moved; -1: no trigger
+  double min_trigger_travel = 0.5;  // the run's FloatingHandOptions::min_trigger_travel
   double sim_time = 0.0;            // s simulated
   // A score for ranking functional grasps (higher is better): 1 minus the slip relative to
   // kSlipScale and the turn relative to kTurnScale, plus the trigger travel beyond the minimum.
@@ -140,7 +141,8 @@ class FloatingHand {
   void placeHand(const Eigen::Isometry3d& T_object_palm, bool teleport);
   void setPosture(const std::map<std::string, double>& fractions, double blend);
   void step(int steps);
-  double deepestHandContact(bool with_table) const;
+  // m, the deepest contact of the hand with the object or the table (0: none).
+  double deepestHandContact() const;
   // Contacts of the hand with the object: (point, normal from the hand into the object), object frame.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> handObjectContacts() const;
   Eigen::Isometry3d bodyPose(int body) const;
@@ -149,7 +151,7 @@ class FloatingHand {
   ModelPtr model_;
   DataPtr data_;
   int object_body_ = -1, mount_body_ = -1, mount_qpos_ = -1, object_qpos_ = -1, mocap_ = -1;
-  std::vector<int> hand_bodies_;                       // every body of the hand (mount included)
+  std::vector<bool> is_hand_;                          // per body: part of the hand (mount included)
   std::vector<int> actuators_;                         // the hand's, in layout order
   std::vector<double> lower_, upper_, start_, goal_;   // per actuator
   std::vector<std::string> joint_names_;               // per actuator
