@@ -116,6 +116,14 @@ FloatingHand::FloatingHand(std::shared_ptr<const FloatingHandWorld> world)
     joint_names_.push_back(joint.name);
     lower_.push_back(joint.lower);
     upper_.push_back(joint.upper);
+    joint_qpos_.push_back(m->jnt_qposadr[requireId(m, mjOBJ_JOINT, joint.name)]);
+  }
+  for (const auto& joint : world_->robot.joints()) {
+    if (!joint.mimic) continue;
+    const auto master = std::find(joints.begin(), joints.end(), joint.mimic->master_joint);
+    if (master == joints.end()) continue;
+    coupled_.push_back({m->jnt_qposadr[requireId(m, mjOBJ_JOINT, joint.name)], static_cast<int>(master - joints.begin()),
+                        joint.mimic->offset, joint.mimic->multiplier});
   }
   start_.assign(actuators_.size(), 0.0);
   goal_.assign(actuators_.size(), 0.0);
@@ -146,7 +154,14 @@ void FloatingHand::placeHand(const Eigen::Isometry3d& T_object_palm, bool telepo
   }
 }
 
-void FloatingHand::reset(const Eigen::Isometry3d& T_object_palm) {
+const std::map<std::string, double>& FloatingHand::posture(const std::string& name) const {
+  const auto& postures = world_->options.hand == robot::Arm::kRight ? world_->sim.hands.right : world_->sim.hands.left;
+  const auto it = postures.find(name);
+  if (it == postures.end()) throw std::invalid_argument("floating hand: no hand posture '" + name + "'");
+  return it->second;
+}
+
+void FloatingHand::reset(const Eigen::Isometry3d& T_object_palm, const std::map<std::string, double>& shape) {
   mj_resetData(model_.get(), data_.get());
   const Eigen::Isometry3d& T = world_->T_world_object;
   const Eigen::Quaterniond q(T.linear());
@@ -154,10 +169,13 @@ void FloatingHand::reset(const Eigen::Isometry3d& T_object_palm) {
   for (int k = 0; k < 7; ++k) data_->qpos[object_qpos_ + k] = pose[k];
   placeHand(T_object_palm, true);
   for (size_t i = 0; i < actuators_.size(); ++i) {
-    const double open = lower_[i];
-    data_->ctrl[actuators_[i]] = open;
-    start_[i] = goal_[i] = open;
+    const auto it = shape.find(joint_names_[i]);
+    const double qi = lower_[i] + (it == shape.end() ? 0.0 : it->second) * (upper_[i] - lower_[i]);
+    data_->ctrl[actuators_[i]] = qi;
+    data_->qpos[joint_qpos_[i]] = qi;
+    start_[i] = goal_[i] = qi;
   }
+  for (const Coupled& c : coupled_) data_->qpos[c.qpos] = c.offset + c.multiplier * data_->qpos[joint_qpos_[static_cast<size_t>(c.master)]];
   mj_forward(model_.get(), data_.get());
 }
 
@@ -205,31 +223,30 @@ std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> FloatingHand::handObjec
   return out;
 }
 
-double FloatingHand::penetration(const Eigen::Isometry3d& T_object_palm) {
-  reset(T_object_palm);
+double FloatingHand::penetration(const Eigen::Isometry3d& T_object_palm, const std::string& shape) {
+  reset(T_object_palm, posture(shape));
   return deepestHandContact();
 }
 
 FloatingHandResult FloatingHand::execute(const GraspMotion& motion) {
   const FloatingHandOptions& o = world_->options;
-  const auto& postures = o.hand == robot::Arm::kRight ? world_->sim.hands.right : world_->sim.hands.left;
-  const auto posture = postures.find(motion.posture);
-  if (posture == postures.end()) throw std::invalid_argument("floating hand: no hand posture '" + motion.posture + "'");
+  const auto& closed = posture(motion.posture);
+  const auto& preshape = posture(motion.preshape);
   FloatingHandResult r;
   r.min_trigger_travel = o.min_trigger_travel;
   // Collision of the open hand along the approach, without dynamics.
   for (int k = 0; k <= o.approach_checks; ++k) {
     const double s = o.approach_checks > 0 ? static_cast<double>(k) / o.approach_checks : 1.0;
-    r.penetration = std::max(r.penetration, penetration(interpolate(motion.T_object_pregrasp, motion.T_object_grasp, s)));
+    r.penetration = std::max(r.penetration, penetration(interpolate(motion.T_object_pregrasp, motion.T_object_grasp, s), motion.preshape));
   }
   if (r.penetration > o.max_penetration) {
     r.outcome = GraspOutcome::kCollided;
-    r.reason = "the open hand enters the object or the table by " + std::to_string(r.penetration) + " m";
+    r.reason = "the hand (" + motion.preshape + ") enters the object or the table on the approach by " + std::to_string(r.penetration) + " m";
     return r;
   }
   const double dt = model_->opt.timestep;
   const auto steps = [&](double seconds) { return std::max(1, static_cast<int>(std::ceil(seconds / dt))); };
-  reset(motion.T_object_pregrasp);
+  reset(motion.T_object_pregrasp, preshape);
   step(steps(o.settle_time));
   const double rest_z = bodyPose(object_body_).translation().z();
   for (int k = 1, n = steps(o.approach_time); k <= n; ++k) {
@@ -241,7 +258,7 @@ FloatingHandResult FloatingHand::execute(const GraspMotion& motion) {
   };
   observe("grasp");
   for (int k = 1, n = steps(world_->sim.hands.close_time); k <= n; ++k) {
-    setPosture(posture->second, smoothstep(static_cast<double>(k) / n));
+    setPosture(closed, smoothstep(static_cast<double>(k) / n));
     step(1);
   }
   step(steps(world_->sim.hands.settle_time));

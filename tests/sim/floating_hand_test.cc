@@ -28,6 +28,24 @@ class FloatingHandTest : public ::testing::Test {
     o.hand = robot::Arm::kLeft;
     return o;
   }
+  // An upright post of radius r and height h on the table (origin at its foot).
+  static objects::ObjectInstance post(double r, double h) {
+    objects::ObjectInstance o;
+    o.name = "post";
+    o.category = "test";
+    objects::ConvexPart part;
+    part.name = "post";
+    for (int k = 0; k < 24; ++k)
+      for (const double z : {0.0, h}) part.points.emplace_back(r * std::cos(k * M_PI / 12), r * std::sin(k * M_PI / 12), z);
+    o.collision.push_back(part);
+    o.surface.vertices = part.points;
+    o.mass = 0.5;
+    o.com = Eigen::Vector3d(0, 0, h / 2);
+    const double ixx = o.mass * (3 * r * r + h * h) / 12;
+    o.inertia = Eigen::Vector3d(ixx, ixx, o.mass * r * r / 2).asDiagonal();
+    o.density = o.mass / (M_PI * r * r * h);
+    return o;
+  }
   static GraspMotion motionOf(const objects::HandGrasp& g) {
     GraspMotion m;
     m.T_object_pregrasp = g.T_object_pregrasp;
@@ -63,6 +81,27 @@ TEST_F(FloatingHandTest, HandInsideTheObjectCollides) {
   const FloatingHandResult r = hand.execute(m);
   EXPECT_EQ(r.outcome, GraspOutcome::kCollided) << r.reason;
   EXPECT_GT(r.penetration, FloatingHandOptions{}.max_penetration);
+}
+
+TEST_F(FloatingHandTest, ThePreshapeIsTheHandOnTheApproach) {
+  // The SVH's open thumb reaches out beside the index finger (its tip at about (0.016, 0.089,
+  // 0.023) in the palm frame); the thumb curled into the palm clears that place.
+  SimOptions sim;
+  sim.hands.right["tucked"] = {{"right_hand_Thumb_Opposition", 1.0}, {"right_hand_Thumb_Flexion", 1.0}};
+  const auto world = FloatingHandWorld::compile(post(0.01, 0.2), sim);
+  GraspMotion m;
+  m.T_object_grasp.translation() = Eigen::Vector3d(0.0, 0.0, 0.15) - Eigen::Vector3d(0.016, 0.089, 0.023);
+  m.T_object_pregrasp = m.T_object_grasp;
+  m.T_object_pregrasp.translation().x() -= 0.05;
+  FloatingHand hand(world);
+  EXPECT_GT(hand.penetration(m.T_object_grasp), FloatingHandOptions{}.max_penetration);
+  EXPECT_EQ(hand.penetration(m.T_object_grasp, "tucked"), 0.0);
+  EXPECT_EQ(hand.execute(m).outcome, GraspOutcome::kCollided);
+  m.preshape = "tucked";
+  const FloatingHandResult r = hand.execute(m);
+  EXPECT_NE(r.outcome, GraspOutcome::kCollided) << r.reason;
+  m.preshape = "fist";
+  EXPECT_THROW(hand.execute(m), std::invalid_argument);
 }
 
 TEST_F(FloatingHandTest, ClosingOnNothingLiftsNothing) {

@@ -33,6 +33,9 @@ struct GraspMotion {
   Eigen::Isometry3d T_object_pregrasp = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_object_grasp = Eigen::Isometry3d::Identity();
   std::string posture = "power";  // a posture of the hand (SimOptions::hands)
+  // The hand's shape on the approach (a posture, e.g. the thumb already opposed so that it passes
+  // under a drill's body); it is checked for collision as the open hand is.
+  std::string preshape = "open";
   // The function the grasp serves: pulling the object's trigger with the index finger, or else
   // closing round the functional region (objects::FunctionalRegion::name) named here; neither:
   // the grasp is never functional.
@@ -122,9 +125,10 @@ class FloatingHand {
   // Runs `motion` from a fresh state (object at rest, hand open at the pre-grasp). Throws
   // std::invalid_argument naming an unknown posture.
   FloatingHandResult execute(const GraspMotion& motion);
-  // The deepest contact of the open hand at palm pose T_object_palm with the object or table
-  // (m, >= 0; 0: none), from a fresh state, without dynamics.
-  double penetration(const Eigen::Isometry3d& T_object_palm);
+  // The deepest contact of the hand in posture `shape` (default open) at palm pose T_object_palm
+  // with the object or table (m, >= 0; 0: none), from a fresh state, without dynamics. Throws
+  // std::invalid_argument naming an unknown posture.
+  double penetration(const Eigen::Isometry3d& T_object_palm, const std::string& shape = "open");
   // An RGB picture of the current state (row 0 at the top), looking at the object from
   // `azimuth` degrees (MuJoCo's free camera). Throws std::runtime_error when GL fails.
   std::vector<std::uint8_t> render(int width, int height, double azimuth = 225.0);
@@ -137,7 +141,10 @@ class FloatingHand {
   const FloatingHandWorld& world() const { return *world_; }
 
  private:
-  void reset(const Eigen::Isometry3d& T_object_palm);
+  // A fresh state: the object at rest, the hand at T_object_palm in `shape` (fractions of the
+  // actuated joints' ranges, the coupled joints following), without dynamics.
+  void reset(const Eigen::Isometry3d& T_object_palm, const std::map<std::string, double>& shape = {});
+  const std::map<std::string, double>& posture(const std::string& name) const;
   void placeHand(const Eigen::Isometry3d& T_object_palm, bool teleport);
   void setPosture(const std::map<std::string, double>& fractions, double blend);
   void step(int steps);
@@ -155,6 +162,9 @@ class FloatingHand {
   std::vector<int> actuators_;                         // the hand's, in layout order
   std::vector<double> lower_, upper_, start_, goal_;   // per actuator
   std::vector<std::string> joint_names_;               // per actuator
+  std::vector<int> joint_qpos_;                        // per actuator
+  struct Coupled { int qpos, master; double offset, multiplier; };  // master: an actuator index
+  std::vector<Coupled> coupled_;
   std::vector<int> trigger_qpos_;                      // per instance trigger
   std::unique_ptr<SimKinect> camera_;
   std::function<void(const char* stage)> observer_;
