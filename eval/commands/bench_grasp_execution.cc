@@ -30,12 +30,12 @@ struct CellOutcome {
 };
 
 CellOutcome executeCell(WorldCache& worlds, const kinematics::RobotModel& model,
-                        const shape::ShapeSpaceModel* space, const objects::ObjectInstance& o, double yaw,
+                        const shape::ShapeSpaceModel* space, const objects::ObjectInstance& o, const Placement& place,
                         unsigned seed, const std::string& video_path, bool from_grasp,
                         const std::string& close_up) {
   const auto wall = std::chrono::steady_clock::now();
   const Scenario& s = worlds.scenario();
-  TrialWorld w = makeTrialWorld(worlds, o, yaw, seed);
+  TrialWorld w = makeTrialWorld(worlds, o, place, seed);
   sim::MujocoRobot& robot = *w.robot;
   CellOutcome out;
   auto finish = [&](std::string stage, std::string reason) {
@@ -140,6 +140,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
       throw std::runtime_error("--grasps " + a->grasps + ": scenario '" + a->scenario +
                                "' picks real meshes, which have no true grasps; use --grasps transferred");
     const sim::SimOptions so = simOptionsFrom(s.sim_options);
+    checkPlacements(s, so, a->scenario);
     const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(so.urdf));
     const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));
     const auto instances = scenarioInstances(s, a->scenario);
@@ -147,10 +148,11 @@ Runner setupBenchGraspExecution(CLI::App& app) {
     std::map<std::string, int> successes;
     int n = 0;
     for (const auto& o : instances)
-      for (const double yaw : s.yaws) {
+      for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) {
         if (a->cells > 0 && n >= a->cells) break;
         const int cell = n++;
         const unsigned seed = s.seed + static_cast<unsigned>(cell);
+        const Placement place = placementOf(s, k, seed);
         for (const char* kind : {"true", "transferred"}) {
           if (a->grasps != "both" && a->grasps != kind) continue;
           std::string video;
@@ -159,9 +161,9 @@ Runner setupBenchGraspExecution(CLI::App& app) {
             video = a->videos + "/" + o.name + "_" + std::to_string(cell) + "_" + kind + ".mp4";
           }
           const CellOutcome c =
-              executeCell(worlds, model, std::string(kind) == "true" ? nullptr : &space, o, yaw, seed, video, a->from_grasp, a->close_up);
+              executeCell(worlds, model, std::string(kind) == "true" ? nullptr : &space, o, place, seed, video, a->from_grasp, a->close_up);
           successes[kind] += c.success ? 1 : 0;
-          spdlog::info("{} yaw {:+.2f} {:>11} grasps: {} lift {:.3f} m, {:.1f} s simulated in {:.1f} s{}{}", o.name, yaw,
+          spdlog::info("{} at ({:.2f}, {:.2f}) yaw {:+.2f} {:>11} grasps: {} lift {:.3f} m, {:.1f} s simulated in {:.1f} s{}{}", o.name, place.x, place.y, place.yaw,
                        kind, c.success ? "success" : "failed at " + c.stage, c.lift, c.sim_s, c.wall_s,
                        c.reason.empty() ? "" : ": ", c.reason);
         }

@@ -161,6 +161,9 @@ ViewPlacement placementOf(const Args& a) {
   if (s.task != "pick" || s.category != a.category)
     throw std::runtime_error("--scenario '" + a.scenario + "': a pick scenario of category '" + s.category +
                              "' (task '" + s.task + "'), not of --category '" + a.category + "'");
+  if (s.placement)
+    throw std::runtime_error("--scenario '" + a.scenario + "': draws its placements from a region; the views here need "
+                             "a scenario with a fixed placement (x, y, yaw_offset, yaws)");
   p.sim = simOptionsFrom(s.sim_options);
   p.position_world = Eigen::Vector3d(s.x, s.y, p.sim.table.height);
   p.yaw_offset = s.yaw_offset;

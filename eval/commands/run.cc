@@ -97,14 +97,20 @@ struct TrialOutput {
 nlohmann::json trialHeader(const Scenario& s, const Cell& cell, int trial, int attempt, unsigned seed,
                            const std::string& problem_name = "") {
   const bool pick = cell.instance != nullptr;
-  return {{"trial", trial},
-          {"seed", seed},
-          {"scenario", s.name},
-          {"instance", pick ? cell.instance->name : problem_name},
-          {"category", pick ? s.category : "plan:" + s.plan.protocol},
-          {"yaw", pick ? s.yaws[static_cast<std::size_t>(cell.orientation)] : 0.0},
-          {"orientation", cell.orientation},
-          {"attempt", attempt}};
+  nlohmann::json header = {{"trial", trial},
+                           {"seed", seed},
+                           {"scenario", s.name},
+                           {"instance", pick ? cell.instance->name : problem_name},
+                           {"category", pick ? s.category : "plan:" + s.plan.protocol},
+                           {"yaw", pick ? s.yaws[static_cast<std::size_t>(cell.orientation)] : 0.0},
+                           {"orientation", cell.orientation},
+                           {"attempt", attempt}};
+  if (pick) {
+    const Placement p = placementOf(s, cell.orientation, seed);
+    if (s.placement) header["yaw"] = p.yaw;
+    header["placement"] = {{"x", p.x}, {"y", p.y}, {"yaw", p.yaw}};
+  }
+  return header;
 }
 
 nlohmann::json stagesJson(const pipeline::PickResult& r) {
@@ -126,9 +132,8 @@ TrialOutput runRobotTrial(const Scenario& s, robot::RobotInterface& robot, const
   const double start = robot.now();
   const unsigned seed = trialSeed(s.seed, trial);
   const objects::ObjectInstance& o = *cell.instance;
-  const double yaw = s.yaws[static_cast<std::size_t>(cell.orientation)];
-  spdlog::info("trial {}: {} at ({:.2f}, {:.2f}) yaw {:+.2f} (+{:.4f}) rad on the table", trial, o.name, s.x, s.y, yaw,
-               s.yaw_offset);
+  const Placement place = placementOf(s, cell.orientation, seed);
+  spdlog::info("trial {}: {} at ({:.2f}, {:.2f}) yaw {:+.4f} rad on the table", trial, o.name, place.x, place.y, place.yaw);
   pipeline::PickRequest request;
   request.category = s.category;
   pipeline::PickModels models;
@@ -245,9 +250,8 @@ TrialOutput runTrial(WorldCache& worlds, const kinematics::RobotModel& model,
   const unsigned seed = trialSeed(s.seed, trial);
   std::mt19937 rng(seed);
   const objects::ObjectInstance& o = *cell.instance;
-  const double yaw = s.yaws[static_cast<std::size_t>(cell.orientation)];
-
-  TrialWorld world = makeTrialWorld(worlds, o, yaw, seed);
+  const Placement place = placementOf(s, cell.orientation, seed);
+  TrialWorld world = makeTrialWorld(worlds, o, place, seed);
   sim::MujocoRobot& robot = *world.robot;
   const sim::SimOptions& so = robot.options();
   const Eigen::Isometry3d& T_base_object = world.T_base_object;
@@ -269,7 +273,7 @@ TrialOutput runTrial(WorldCache& worlds, const kinematics::RobotModel& model,
   std::unique_ptr<TrialVideo> video;
   if (!video_path.empty()) {
     if (close_up.empty()) {
-      video = std::make_unique<TrialVideo>(robot, video_path, Eigen::Vector3d(s.x, s.y, so.table.height + 0.15));
+      video = std::make_unique<TrialVideo>(robot, video_path, Eigen::Vector3d(place.x, place.y, so.table.height + 0.15));
     } else {  // 0.45 m from that hand's true grasp, from its own side
       const bool right = close_up == "right";
       const shape::ControlPoses truth = trueControlPoses(o, T_base_object);
@@ -363,6 +367,7 @@ struct LoadedScenario {
         space(pick() ? shape::loadShapeSpace(shapeSpacePath(s)) : shape::ShapeSpaceModel{}),
         instances(pick() ? scenarioInstances(s, path) : std::vector<objects::ObjectInstance>{}) {
     if (seed_override >= 0) s.seed = static_cast<unsigned>(seed_override);
+    if (pick()) checkPlacements(s, sim_options, path);
     for (const auto& o : instances)
       for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
     if (!pick()) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <set>
 #include <stdexcept>
 
@@ -55,7 +56,7 @@ Scenario loadScenario(const std::string& path) {
   s.name = std::filesystem::path(path).stem().string();
   r.checkKeys(root, "", {"name", "category", "split", "instances", "shape_space", "sim_options", "x", "y", "yaw_offset",
                          "yaws", "yaw_noise", "settle_time", "oracle_grasps", "protocol", "max_attempts", "trials", "seed", "pick",
-                         "task", "plan", "meshes"});
+                         "task", "plan", "meshes", "placement"});
   r.get(root, "name", "", s.name);
   r.get(root, "category", "", s.category);
   r.get(root, "split", "", s.split);
@@ -91,6 +92,25 @@ Scenario loadScenario(const std::string& path) {
   r.get(root, "y", "", s.y);
   r.get(root, "yaw_offset", "", s.yaw_offset);
   r.get(root, "yaws", "", s.yaws);
+  if (const YAML::Node p = root["placement"]) {
+    for (const char* fixed : {"x", "y", "yaw_offset", "yaws"})
+      if (root[fixed]) r.fail(fixed, "cannot be given with 'placement' (the region places every trial)");
+    r.checkKeys(p, "placement", {"x", "y", "yaw"});
+    PlacementRegion region;
+    const std::pair<const char*, std::array<double, 2>*> ranges[] = {{"x", &region.x}, {"y", &region.y}, {"yaw", &region.yaw}};
+    for (const auto& [key, range] : ranges) {
+      const std::string where = std::string("placement.") + key;
+      if (!p[key]) r.fail(where, "is missing: [min, max]");
+      std::vector<double> v;
+      r.get(p, key, "placement", v);
+      if (v.size() != 2) r.fail(where, "must be [min, max], has " + std::to_string(v.size()) + " values");
+      if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && v[0] <= v[1])) r.fail(where, "must be [min, max] with min <= max");
+      *range = {v[0], v[1]};
+    }
+    if (!(region.yaw[1] - region.yaw[0] <= 2.0 * M_PI + 1e-9)) r.fail("placement.yaw", "spans more than the whole circle");
+    s.placement = region;
+    s.yaws = {0.0};  // one cell per instance: the region turns it
+  }
   r.get(root, "yaw_noise", "", s.yaw_noise);
   r.get(root, "settle_time", "", s.settle_time);
   r.get(root, "oracle_grasps", "", s.oracle_grasps);
@@ -173,10 +193,27 @@ Scenario loadScenario(const std::string& path) {
   if (s.protocol == "attempts" && s.max_attempts < 1) r.fail("max_attempts", "must be >= 1");
   if (s.protocol == "trials" && s.trials < 1) r.fail("trials", "must be >= 1 with protocol 'trials'");
   if (s.yaws.empty()) r.fail("yaws", "is empty");
+  if (s.placement && s.protocol != "trials")
+    r.fail("placement", "draws a placement per trial: it needs protocol: trials (attempts repeat one placement)");
   if (!s.meshes.empty() && s.oracle_grasps) r.fail("oracle_grasps", "real meshes have no ground-truth grasps");
   if (s.split != "train" && s.split != "test") r.fail("split", "must be 'train' or 'test', is '" + s.split + "'");
   if (!(s.settle_time >= 0.0)) r.fail("settle_time", "must be >= 0");
   return s;
+}
+
+Placement placementOf(const Scenario& s, int orientation, unsigned trial_seed) {
+  if (!s.placement) return {s.x, s.y, s.yaw_offset + s.yaws.at(static_cast<std::size_t>(orientation))};
+  // Its own stream of the trial's seed: the noise and the planners draw from theirs.
+  std::seed_seq seq{trial_seed, 0x504c4143u};
+  std::mt19937 rng(seq);
+  const auto draw = [&](const std::array<double, 2>& range) {
+    return range[0] == range[1] ? range[0] : std::uniform_real_distribution<double>(range[0], range[1])(rng);
+  };
+  Placement p;
+  p.x = draw(s.placement->x);
+  p.y = draw(s.placement->y);
+  p.yaw = draw(s.placement->yaw);
+  return p;
 }
 
 }  // namespace dualpick::eval

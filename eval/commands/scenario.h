@@ -3,6 +3,8 @@
 // fills them from YAML, unknown keys and bad values are errors naming the file and the key.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,17 @@ struct ScenarioMesh {
   double mass = 0.0;        // kg, > 0 (meshes say nothing about their material)
 };
 
+// Placements drawn per trial, uniformly within these bounds: the object's origin at (x, y) on
+// the table top of the world, turned by yaw about the vertical (world frame, rad).
+struct PlacementRegion {
+  std::array<double, 2> x = {0.85, 0.85}, y = {0.0, 0.0}, yaw = {0.0, 0.0};
+};
+
+// Where one trial puts the object: the world's (x, y) on the table and its yaw.
+struct Placement {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+};
+
 struct Scenario {
   std::string name;                  // default: the file's stem
   // What a trial does: "pick" the pick loop on an object in the simulation; "plan" one problem
@@ -51,6 +64,9 @@ struct Scenario {
   double x = 0.85, y = 0.0;
   double yaw_offset = 0.0;
   std::vector<double> yaws = {0.25, 0.0, -0.25};
+  // ... or, instead of x, y, yaw_offset and yaws, a placement drawn per trial from this region
+  // (protocol "trials"; the draw is seeded by the trial's seed).
+  std::optional<PlacementRegion> placement;
   // Uniform noise (rad) on the yaw of the pose given to registration; < 0: registration starts
   // from the detector's pose instead (no ground truth enters the loop).
   double yaw_noise = 0.2;
@@ -69,5 +85,10 @@ struct Scenario {
 
 // Throws std::runtime_error "scenario 'PATH': ..." naming the key.
 Scenario loadScenario(const std::string& path);
+
+// The placement of a trial of cell `orientation` (an index into yaws) whose seed is
+// `trial_seed`: the scenario's fixed (x, y, yaw_offset + yaws[orientation]), or a draw from its
+// region. The same arguments give the same placement.
+Placement placementOf(const Scenario& scenario, int orientation, unsigned trial_seed);
 
 }  // namespace dualpick::eval

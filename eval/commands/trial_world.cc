@@ -62,11 +62,11 @@ pipeline::PickOptions pickOptionsFor(const Scenario& s, const sim::SimOptions& s
 }
 
 namespace {
-// The object's pose in the world: on the table at the scenario's (x, y), turned by yaw_offset + yaw.
-Eigen::Isometry3d objectPose(const Scenario& s, const sim::SimOptions& so, const objects::ObjectInstance& o, double yaw) {
+// The object's pose in the world: on the table at the placement.
+Eigen::Isometry3d objectPose(const Placement& p, const sim::SimOptions& so, const objects::ObjectInstance& o) {
   Eigen::Isometry3d T_world_object = Eigen::Isometry3d::Identity();
-  T_world_object.linear() = Eigen::AngleAxisd(s.yaw_offset + yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T_world_object.translation() = Eigen::Vector3d(s.x, s.y, so.table.height - sim::lowestCollisionPoint(o));
+  T_world_object.linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T_world_object.translation() = Eigen::Vector3d(p.x, p.y, so.table.height - sim::lowestCollisionPoint(o));
   return T_world_object;
 }
 }  // namespace
@@ -77,19 +77,42 @@ std::shared_ptr<const sim::CompiledWorld> WorldCache::world(const objects::Objec
     if (const auto it = worlds_.find(o.name); it != worlds_.end()) return it->second;
   }
   // Compiled outside the lock; two threads compiling one instance make the same world.
-  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kTargetBody, objectPose(scenario_, sim_options_, o, 0.0));
+  const sim::ObjectMjcf mjcf = sim::objectMjcf(o, kTargetBody, objectPose(placementOf(scenario_, 0, 0), sim_options_, o));
   auto compiled = sim::CompiledWorld::compile(sim_options_, mjcf.body, mjcf.assets);
   const std::lock_guard<std::mutex> lock(mutex_);
   return worlds_.emplace(o.name, std::move(compiled)).first->second;
 }
 
-TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& o, double yaw, unsigned seed) {
+void checkPlacements(const Scenario& s, const sim::SimOptions& so, const std::string& path) {
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    throw std::runtime_error("scenario '" + path + "': '" + key + "': " + what);
+  };
+  const sim::TableOptions& t = so.table;
+  const auto range = [](double lo, double hi) {
+    return "[" + std::to_string(lo) + ", " + std::to_string(hi) + "] m";
+  };
+  const std::string xs = range(t.front_x, t.front_x + t.depth), ys = range(-0.5 * t.width, 0.5 * t.width);
+  const auto check = [&](const std::string& key, double v, bool along_x) {
+    const bool on = along_x ? v >= t.front_x && v <= t.front_x + t.depth : std::abs(v) <= 0.5 * t.width;
+    if (!t.enabled) fail(key, "the world has no table to put the object on (sim options: table.enabled is false)");
+    if (!on) fail(key, std::to_string(v) + " m is off the table top, whose " + (along_x ? "x" : "y") + " spans " + (along_x ? xs : ys));
+  };
+  if (s.placement) {
+    for (const double x : s.placement->x) check("placement.x", x, true);
+    for (const double y : s.placement->y) check("placement.y", y, false);
+  } else {
+    check("x", s.x, true);
+    check("y", s.y, false);
+  }
+}
+
+TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& o, const Placement& placement, unsigned seed) {
   const Scenario& s = worlds.scenario();
   sim::KinectNoiseOptions noise = worlds.simOptions().kinect_noise;
   noise.seed = seed;
   TrialWorld w;
   w.robot = std::make_unique<sim::MujocoRobot>(worlds.world(o), noise);
-  w.robot->placeFreeBody(kTargetBody, objectPose(s, w.robot->options(), o, yaw));
+  w.robot->placeFreeBody(kTargetBody, objectPose(placement, w.robot->options(), o));
   w.robot->step(static_cast<int>(std::lround(s.settle_time / w.robot->model()->opt.timestep)));
   const Eigen::Isometry3d T_world_base = w.robot->T_world_base();
   w.T_base_object = T_world_base.inverse() * sim::bodyPose(*w.robot, kTargetBody);

@@ -34,6 +34,11 @@ std::string shapeSpacePath(const Scenario& scenario);
 // `scenario_path` when none is left.
 std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& scenario, const std::string& scenario_path);
 
+// Throws std::runtime_error naming `scenario_path` and the key when a placement of the
+// scenario (its fixed (x, y), or its region's corners) is off the table top of `sim_options`
+// (or the world has no table).
+void checkPlacements(const Scenario& scenario, const sim::SimOptions& sim_options, const std::string& scenario_path);
+
 // The scenario's pick options for a robot whose base stands at T_world_base in the world the
 // sim options describe: the table in the base frame, the planner's and IK's seeds, the
 // network's weights file. The same for the simulation and for the real robot (whose world the
@@ -42,7 +47,7 @@ pipeline::PickOptions pickOptionsFor(const Scenario& scenario, const sim::SimOpt
                                      const Eigen::Isometry3d& T_world_base, unsigned seed);
 
 // A batch's worlds, one per instance, compiled on first use with the object at the scenario's
-// (x, y) and yaw_offset, and placed per trial: every trial of an instance is the same whichever
+// first placement, and placed per trial: every trial of an instance is the same whichever
 // trial (or thread) compiled its world. For one scenario and sim options. Thread-safe.
 class WorldCache {
  public:
@@ -58,8 +63,9 @@ class WorldCache {
   std::map<std::string, std::shared_ptr<const sim::CompiledWorld>> worlds_;  // by instance name
 };
 
-// The world of `instance` at the scenario's (x, y) and yaw_offset + yaw, after settle_time.
-TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& instance, double yaw, unsigned seed);
+// The world of `instance` at `placement` on the table, after settle_time.
+TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& instance, const Placement& placement,
+                          unsigned seed);
 
 // An mp4 of a trial from a scene camera beside the table, 30 fps of simulated time, each frame
 // labelled (the running stage). Detaches from the robot when destroyed; finish() writes it.

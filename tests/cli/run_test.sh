@@ -24,6 +24,23 @@ sed 's/^yaws: \[0.0\]/yaws: [0.0, 0.25]/; s/^max_attempts: 2/max_attempts: 1/' "
 "$bin" run "$tmp/two.yaml" --jobs 2 --out "$tmp/j2" >"$tmp/j2.log" 2>&1 || fail "run --jobs 2 exited non-zero: $(tail -3 "$tmp/j2.log")"
 [ "$(wc -l <"$tmp/j2/trials.jsonl")" -eq 2 ] || fail "--jobs 2 did not run both cells"
 [ "$(strip "$tmp/j1/trials.jsonl" | sort)" = "$(strip "$tmp/j2/trials.jsonl" | sort)" ] || fail "--jobs 2 ran different trials"
+# Placements drawn from a region: each trial its own, inside the region, the same for the same
+# trial seed.
+cat >"$tmp/region.yaml" <<YAML
+category: drill
+instances: [drill_test_00]
+placement: {x: [0.86, 0.94], y: [-0.05, 0.05], yaw: [-0.3, 0.3]}
+protocol: trials
+trials: 2
+seed: 3
+YAML
+"$bin" run "$tmp/region.yaml" --out "$tmp/r2" >"$tmp/r2.log" 2>&1 || fail "run region exited non-zero: $(tail -3 "$tmp/r2.log")"
+"$bin" run "$tmp/region.yaml" --trials 1 --out "$tmp/r1" >"$tmp/r1.log" 2>&1 || fail "run region (1 trial) exited non-zero"
+placements() { grep -o '"placement":{[^}]*}' "$1"; }
+[ "$(placements "$tmp/r2/trials.jsonl" | sort -u | wc -l)" -eq 2 ] || fail "region: the two trials share a placement: $(placements "$tmp/r2/trials.jsonl")"
+[ "$(placements "$tmp/r1/trials.jsonl")" = "$(placements "$tmp/r2/trials.jsonl" | head -1)" ] || fail "region: trial 0 placed differently"
+placements "$tmp/r2/trials.jsonl" | awk -F'[:,}]' '{ x=$3; y=$5; w=$7; if (x < 0.86 || x > 0.94 || y < -0.05 || y > 0.05 || w < -0.3 || w > 0.3) bad=1 }
+  END { exit bad }' || fail "region: a placement outside the region: $(placements "$tmp/r2/trials.jsonl")"
 # --resume: nothing left to run, the file is unchanged.
 cp "$tmp/a/trials.jsonl" "$tmp/before.jsonl"
 "$bin" run "$tmp/one.yaml" --out "$tmp/a" --resume >/dev/null 2>&1 || fail "resume exited non-zero"
@@ -50,6 +67,15 @@ bad_scenario "plan under task pick" "needs task: plan" 'plan:\n  protocol: table
 bad_scenario "unknown protocol" "plan.protocol" 'task: plan\nplan:\n  protocol: nope\n'
 bad_scenario "missing mesh" "meshes\[0\].file" 'category: drill\nmeshes:\n  - {file: no_such_mesh.stl, mass: 1.5}\n'
 bad_scenario "mesh without a mass" "meshes\[0\].mass" 'category: drill\nmeshes:\n  - {file: x.stl}\n'
+bad_scenario "placement and yaws" "cannot be given with 'placement'" \
+  'category: drill\nprotocol: trials\ntrials: 2\nyaws: [0.0]\nplacement: {x: [0.8, 0.9], y: [0, 0], yaw: [0, 1]}\n'
+bad_scenario "placement min over max" "placement.x" \
+  'category: drill\nprotocol: trials\ntrials: 2\nplacement: {x: [0.9, 0.8], y: [0, 0], yaw: [0, 1]}\n'
+bad_scenario "placement without yaw" "placement.yaw" 'category: drill\nprotocol: trials\ntrials: 2\nplacement: {x: [0.8, 0.9], y: [0, 0]}\n'
+bad_scenario "placement under attempts" "protocol: trials" 'category: drill\nplacement: {x: [0.8, 0.9], y: [0, 0], yaw: [0, 1]}\n'
+bad_scenario "object off the table" "off the table top" 'category: drill\nx: 5.0\n'
+bad_scenario "region off the table" "placement.y" \
+  'category: drill\nprotocol: trials\ntrials: 2\nplacement: {x: [0.8, 0.9], y: [-2, 0], yaw: [0, 1]}\n'
 expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
 # A world file is looked for next to the scenario, not in the working directory.
 printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"
