@@ -39,6 +39,7 @@ add_executable(dualpick
   commands/bench_trajopt.cc
   commands/bench_collision.cc
   commands/bench_grasp_sampling.cc
+  commands/bench_reach.cc
   commands/train_grasps.cc
   commands/grasp_learning_run.cc
   commands/bench_ral_table1.cc

@@ -47,6 +47,8 @@ add_test(NAME cli_objects COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/objects_t
 set_tests_properties(cli_objects PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 add_test(NAME cli_train_grasps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_grasps_test.sh $<TARGET_FILE:dualpick> ${DUALPICK_MODELS_DIR})
 set_tests_properties(cli_train_grasps PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
+add_test(NAME cli_bench_reach COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_reach_test.sh $<TARGET_FILE:dualpick>)
+set_tests_properties(cli_bench_reach PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 dualpick_test(inverse_kinematics_test core/kinematics/inverse_kinematics_test.cc dualpick::core)
 dualpick_test(collision_checker_test core/collision/collision_checker_test.cc dualpick::core)
 dualpick_test(costs_test core/planning/costs_test.cc dualpick::core)

@@ -14,6 +14,7 @@ Runner setupBenchGraspExecution(CLI::App& app);
 Runner setupBenchCollision(CLI::App& app);
 Runner setupBenchGraspSampling(CLI::App& app);
 Runner setupBenchRalTable1(CLI::App& app);
+Runner setupBenchReach(CLI::App& app);
 
 namespace {
 
@@ -45,6 +46,9 @@ const std::vector<Benchmark>& benchmarks() {
       {"ral-table1", "RA-L 2018 Table I: leave-two-out, full and partial views, floating SVH; learned grasps vs the "
                      "canonical motion moved without learning",
        &setupBenchRalTable1},
+      {"reach", "Where on the table the robot can work: collision-free IK of the true grasps over a grid of placements "
+                "(x, y, yaw), with and without turns about the bars; optionally executed",
+       &setupBenchReach},
   };
   return list;
 }

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# dualpick bench reach on a small grid: the JSON has every cell with its counts, the heat map is
+# written, the IK with turns about the bars reaches at least what the baseline reaches, and a bad
+# grid is refused naming the option. Usage: bench_reach_test.sh DUALPICK
+set -u
+bin="$1"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+"$bin" bench reach --category watering_can --x 0.85 1.0 0.15 --y -0.1 0.1 0.2 --yaws 1.5708 0 --instances 1 \
+  --json "$tmp/reach.json" --png "$tmp/reach.png" >"$tmp/log" 2>&1 || fail "bench reach exited non-zero: $(tail -3 "$tmp/log")"
+[ -s "$tmp/reach.png" ] || fail "no heat map"
+python3 - "$tmp/reach.json" <<'PY' || fail "reach.json: $(cat "$tmp/reach.json" | head -c 300)"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert len(r["cells"]) == 8, len(r["cells"])
+assert r["n"] == 8 and 0 <= r["ik_reachable"] <= 8
+assert r["ik_reachable"] >= r["ik_reachable_without_bar_turns"]
+assert sum(c["ik_reachable"] for c in r["cells"]) == r["ik_reachable"]
+for c in r["cells"]:
+    assert c["instances"] == 1 and c["ik_reachable"] + sum(c["ik_failures"].values()) == 1, c
+assert "provenance" in r
+PY
+# The cans are reached turned to the robot (yaw pi/2) near the middle, not facing sideways.
+python3 -c "
+import json, sys
+r = json.load(open('$tmp/reach.json'))
+turned = sum(c['ik_reachable'] for c in r['cells'] if abs(c['yaw'] - 1.5708) < 1e-6)
+sideways = sum(c['ik_reachable'] for c in r['cells'] if abs(c['yaw']) < 1e-6)
+sys.exit(0 if turned > sideways else 1)" || fail "reach: the turned cans are not reached more often than the sideways ones"
+
+expect_error() {
+  local name="$1" needle="$2"; shift 2
+  local msg
+  if msg="$("$bin" "$@" 2>&1)"; then fail "$name: exited 0"; return; fi
+  grep -q -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $msg"
+}
+expect_error "grid max under min" "--x" bench reach --category watering_can --x 1.0 0.9 0.05
+expect_error "grid off the table" "off the table top" bench reach --category watering_can --y -2.0 0.0 0.5
+expect_error "unknown category" "spoon" bench reach --category spoon
+
+[ "$failures" -eq 0 ] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
