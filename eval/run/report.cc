@@ -153,6 +153,7 @@ std::string reportMarkdown(const std::string& scenario_name, const std::vector<T
 
   md << "\n## Plots\n\n![success rate per instance](success_per_instance.png)\n\n"
      << "![runtime per component](runtime_per_component.png)\n";
+  if (hasPlacementMap(records)) md << "\n![success per placement](success_map.png)\n";
   return md.str();
 }
 
@@ -194,11 +195,64 @@ Canvas runtimePlot(const json& s) {
   return barChart(bars, o);
 }
 
+namespace {
+bool placementOf(const TrialRecord& r, double& x, double& y) {
+  const json& p = r.extra.is_object() && r.extra.contains("placement") ? r.extra["placement"] : json();
+  if (!p.is_object() || !p.contains("x") || !p.contains("y") || !p["x"].is_number() || !p["y"].is_number()) return false;
+  x = p["x"].get<double>();
+  y = p["y"].get<double>();
+  return true;
+}
+}  // namespace
+
+bool hasPlacementMap(const std::vector<TrialRecord>& records) {
+  std::set<std::pair<double, double>> places;
+  double x = 0.0, y = 0.0;
+  for (const auto& r : records)
+    if (placementOf(r, x, y)) places.insert({x, y});
+  return places.size() > 1;
+}
+
+Canvas successMap(const std::vector<TrialRecord>& records, const std::string& title) {
+  constexpr int kSize = 420, kMargin = 50, kDot = 4;
+  double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9, x = 0.0, y = 0.0;
+  for (const auto& r : records)
+    if (placementOf(r, x, y)) x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  const double span = std::max({x1 - x0, y1 - y0, 0.05}) * 1.1;  // m over kSize pixels, square
+  const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+  std::vector<std::string> stages;
+  for (const auto& r : records)
+    if (!r.success && std::find(stages.begin(), stages.end(), r.failed_stage) == stages.end()) stages.push_back(r.failed_stage);
+  Canvas c(kSize + 2 * kMargin, kSize + 2 * kMargin + 20 * static_cast<int>(stages.size() + 2));
+  c.text(10, 10, title, {0, 0, 0});
+  c.fill(kMargin, kMargin, kMargin + kSize, kMargin + kSize, {235, 225, 205});  // the table top
+  for (const auto& r : records) {
+    if (!placementOf(r, x, y)) continue;
+    const int px = kMargin + static_cast<int>(std::lround((0.5 - (y - cy) / span) * kSize));
+    const int py = kMargin + static_cast<int>(std::lround((0.5 - (x - cx) / span) * kSize));
+    const Rgb colour = r.functional_success ? Rgb{40, 160, 60} : r.success ? Rgb{150, 210, 120} : Rgb{210, 50, 50};
+    c.fill(px - kDot, py - kDot, px + kDot + 1, py + kDot + 1, colour);
+    if (!r.success) {
+      const auto k = std::find(stages.begin(), stages.end(), r.failed_stage) - stages.begin();
+      c.text(px + kDot + 2, py - 5, std::to_string(k + 1), {120, 20, 20}, 2);
+    }
+  }
+  char axes[160];
+  std::snprintf(axes, sizeof axes, "world x %.2f-%.2f m up, y %.2f-%.2f m right to left", cx - 0.5 * span, cx + 0.5 * span,
+                cy - 0.5 * span, cy + 0.5 * span);
+  int ly = kMargin + kSize + 12;
+  c.text(10, ly, axes, {80, 80, 80});
+  c.text(10, ly += 20, "green: functional, light green: success, red: failed at", {80, 80, 80});
+  for (std::size_t k = 0; k < stages.size(); ++k) c.text(30, ly += 20, std::to_string(k + 1) + ": " + stages[k], {120, 20, 20});
+  return c;
+}
+
 void writeReport(const std::string& dir, const std::string& scenario_name, const std::vector<TrialRecord>& records,
                  const json& summary) {
   const std::filesystem::path d(dir);
   writePng((d / "success_per_instance.png").string(), successPlot(summary));
   writePng((d / "runtime_per_component.png").string(), runtimePlot(summary));
+  if (hasPlacementMap(records)) writePng((d / "success_map.png").string(), successMap(records, "success per placement: " + scenario_name));
   writeFileAtomically((d / "report.md").string(), reportMarkdown(scenario_name, records, summary));
 }
 

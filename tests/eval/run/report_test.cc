@@ -65,5 +65,32 @@ TEST(ReportTest, WritesTheMarkdownAndBothPlots) {
   fs::remove_all(dir);
 }
 
+// Trials at several places on the table get a success map: a square per trial at its place,
+// green for a functional success, red for a failure; trials at one place get none.
+TEST(ReportTest, SuccessMapShowsEachPlacement) {
+  auto records = test::syntheticTrials({1.0, 0.0}, 1, 2);
+  ASSERT_EQ(records.size(), 6u);  // two instances (always / never successful) at three yaws
+  EXPECT_FALSE(hasPlacementMap(records));
+  for (auto& r : records) r.extra["placement"] = {{"x", 0.9}, {"y", 0.0}, {"yaw", 0.0}};
+  EXPECT_FALSE(hasPlacementMap(records)) << "one place is no map";
+  for (std::size_t k = 0; k < records.size(); ++k)
+    records[k].extra["placement"] = {{"x", 0.9 + 0.02 * k}, {"y", 0.2 - 0.05 * k}, {"yaw", 1.0}};
+  ASSERT_TRUE(hasPlacementMap(records));
+  const Canvas map = successMap(records, "test");
+  const auto count = [&](Rgb colour) {
+    int n = 0;
+    for (int y = 0; y < map.height(); ++y)
+      for (int x = 0; x < map.width(); ++x) n += map.at(x, y) == colour;
+    return n;
+  };
+  const Rgb green{40, 160, 60}, light{150, 210, 120}, red{210, 50, 50};
+  int ok = 0, failed = 0;
+  for (const auto& r : records) (r.success ? ok : failed) += 1;
+  EXPECT_EQ(count(green) + count(light) > 0, ok > 0);
+  EXPECT_EQ(count(red) > 0, failed > 0);
+  const std::string md = reportMarkdown("watering_can_sim", records, summarise("watering_can_sim", records));
+  EXPECT_NE(md.find("](success_map.png)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dualpick::eval
