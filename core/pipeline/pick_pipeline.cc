@@ -420,6 +420,33 @@ Eigen::Isometry3d rootToBase(const kinematics::RobotModel& model, const PickOpti
   return kinematics::linkPoses(model, q)[static_cast<std::size_t>(model.linkIndex(o.base_link))];
 }
 
+// The approach's and the lift's planning options: the velocity limits scaled by approach_speed.
+planning::PlanningOptions slowOptions(const PickOptions& o) {
+  planning::PlanningOptions slow = o.planning;
+  slow.velocity_scale = o.approach_speed;
+  return slow;
+}
+
+// The torso joint's position in the model's coordinates; throws naming the option when the model
+// has no such movable joint.
+std::size_t torsoIndex(const kinematics::RobotModel& model, const PickOptions& o) {
+  if (!model.hasJoint(o.torso_joint) || model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))].q_index < 0)
+    throw std::invalid_argument("runPick: options.torso_joint '" + o.torso_joint + "' is not a movable joint of the model");
+  return static_cast<std::size_t>(model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))].q_index);
+}
+
+// Whether the robot turns from `from` to `to` (the torso alone) clear of itself and the table,
+// checked at torso_checks configurations along the way.
+bool turnIsFree(const kinematics::RobotModel& model, const PickOptions& o, const Eigen::Isometry3d& T_root_base,
+                const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
+  const auto checker = obstacles(model, o, T_root_base, nullptr);
+  for (int k = 1; k <= std::max(1, o.torso_checks); ++k) {
+    const Eigen::VectorXd q = from + (to - from) * (static_cast<double>(k) / std::max(1, o.torso_checks));
+    if (checker->minDistance(kinematics::linkPoses(model, q)) <= 0.0) return false;
+  }
+  return true;
+}
+
 robot::JointTrajectory holdTrajectory(const Eigen::VectorXd& q, double seconds) {
   robot::JointTrajectory t;
   t.joint_names = armJoints();
@@ -459,8 +486,7 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
   FreeIk solveFree(model, o, T_root_base);
   planning::Termination termination;
   termination.time_limit_s = o.planning_time_limit_s;
-  planning::PlanningOptions slow = o.planning;
-  slow.velocity_scale = o.approach_speed;
+  const planning::PlanningOptions slow = slowOptions(o);
   // From where the arms are: a loaded arm may have settled a little off the pre-grasp (0.06-0.07
   // rad on one joint, real_cans), beyond what a trajectory may start from.
   const Eigen::VectorXd q_at = armsOf(model, fullConfiguration(model, robot.jointState()))
@@ -623,10 +649,13 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const GraspTargets targets =
       pressed(request.oracle_grasps ? *request.oracle_grasps : graspTargets(r.registration, o.nominal_bar_radius), o.press);
 
-  // IK: both pre-grasps near the current configuration, the grasps from there, the lift above.
+  // IK: both pre-grasps near the current configuration, the grasps from there, the lift above;
+  // else with the torso turned (options.torso_yaws).
   t = trial.start(Stage::kIk);
   const GraspConfigurations ik = solveGraspIk(model, targets, q_now, o);
+  const Eigen::VectorXd& q_plan = ik.q_start;  // the torso turned, when the IK turned it
   if (!trial.record(Stage::kIk, t, ik.failure.empty(), ik.failure)) return r;
+  r.torso_turn = ik.torso_turn;
   r.q_pregrasp = ik.q_pregrasp;
   r.q_grasp = ik.q_grasp;
   r.q_lift = ik.q_lift;
@@ -642,7 +671,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   reach.joints = armJoints();
   reach.start = armsOf(model, q_now);
   reach.goal = r.q_pregrasp;
-  reach.fixed_q = q_now;
+  reach.fixed_q = q_plan;
   reach.obstacles = reach_obstacles.get();
   planning::Termination termination;
   termination.time_limit_s = o.planning_time_limit_s;
@@ -652,8 +681,17 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   r.times_s["pipeline"] = since(pipeline_start);
   if (!planned) return r;
 
-  // Approach: execute the reach, then the rest from the pre-grasp.
+  // Approach: turn the torso (when the IK did), execute the reach, then the rest from the pre-grasp.
   t = trial.start(Stage::kApproach);
+  if (q_plan != q_now) {
+    const std::size_t torso = torsoIndex(model, o);
+    const auto i = static_cast<Eigen::Index>(torso);
+    const robot::ExecutionResult turned = robot.execute(planning::timePlan(
+        {o.torso_joint}, {q_now.segment(i, 1), q_plan.segment(i, 1)},
+        Eigen::VectorXd::Constant(1, model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))].velocity), slowOptions(o)));
+    if (!trial.record(Stage::kApproach, t, turned.ok(), "torso turn: " + turned.reason)) return r;
+    r.stages.pop_back();
+  }
   const robot::ExecutionResult reached = robot.execute(plan.trajectory);
   if (!trial.record(Stage::kApproach, t, reached.ok(), "reach: " + reached.reason)) return r;
   r.stages.pop_back();
@@ -691,8 +729,10 @@ Eigen::Isometry3d turnedAboutBar(const Eigen::Isometry3d& pose, const Eigen::Iso
   return turn * pose;
 }
 
-GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const GraspTargets& targets,
-                                 const Eigen::VectorXd& q_now, const PickOptions& o) {
+namespace {
+// solveGraspIk with the torso where q_now has it.
+GraspConfigurations solveGraspIkAt(const kinematics::RobotModel& model, const GraspTargets& targets,
+                                   const Eigen::VectorXd& q_now, const PickOptions& o) {
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   // The turns to try, both hands', in order of the total turn (the stable sort keeps the
   // options' order among equals); the targets as given first.
@@ -729,6 +769,31 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
     if (out.failure.empty()) out.failure = failure;  // the targets as given: the one reported
   }
   return out;
+}
+}  // namespace
+
+GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const GraspTargets& targets,
+                                 const Eigen::VectorXd& q_now, const PickOptions& o) {
+  GraspConfigurations ik = solveGraspIkAt(model, targets, q_now, o);
+  ik.q_start = q_now;
+  if (ik.failure.empty() || o.torso_yaws.empty()) return ik;
+  const auto torso = static_cast<Eigen::Index>(torsoIndex(model, o));
+  std::vector<double> yaws = o.torso_yaws;
+  std::stable_sort(yaws.begin(), yaws.end(),
+                   [&](double a, double b) { return std::abs(a - q_now[torso]) < std::abs(b - q_now[torso]); });
+  const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
+  for (const double yaw : yaws) {
+    Eigen::VectorXd q = q_now;
+    q[torso] = yaw;
+    if (q == q_now || !turnIsFree(model, o, T_root_base, q_now, q)) continue;
+    GraspConfigurations turned = solveGraspIkAt(model, targets, q, o);
+    if (!turned.failure.empty()) continue;
+    turned.q_start = q;
+    turned.torso_turn = yaw - q_now[torso];
+    return turned;
+  }
+  ik.failure += " (nor with the torso turned to any of options.torso_yaws)";
+  return ik;
 }
 
 const std::vector<std::string>& plannedJoints() { return armJoints(); }

@@ -3,7 +3,8 @@
 // the loop's IK stage (solveGraspIk: both pre-grasps, grasps and the lift, collision-free) is
 // asked for its true grasps; with --execute the grasp is then executed from the pre-grasps
 // (approach, close, closure lift, hold) and checked. In the same run the baseline: the IK
-// without turning the hands about their bars (pick.bar_rolls empty), the ratio printed. Writes a
+// for the targets as given, the torso where it is (pick.bar_rolls and pick.torso_yaws empty),
+// the ratio printed. Writes a
 // heat map (one panel per yaw) and a JSON of every cell.
 #include <spdlog/spdlog.h>
 
@@ -157,6 +158,7 @@ Runner setupBenchReach(CLI::App& app) {
             const Eigen::VectorXd q_now = w.robot->robotPositions();
             pipeline::PickOptions plain = w.pick;
             plain.bar_rolls.clear();
+            plain.torso_yaws.clear();
             ++c.n;
             c.reachable_baseline += pipeline::solveGraspIk(model, targets, q_now, plain).failure.empty() ? 1 : 0;
             const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, q_now, w.pick);
@@ -166,6 +168,10 @@ Runner setupBenchReach(CLI::App& app) {
             }
             ++c.reachable;
             if (!a->execute) continue;
+            if (ik.torso_turn != 0.0) {
+              const auto torso = model.joints()[static_cast<std::size_t>(model.jointIndex(w.pick.torso_joint))].q_index;
+              w.robot->teleport({w.pick.torso_joint}, ik.q_start.segment(torso, 1));
+            }
             w.robot->teleport(pipeline::plannedJoints(), ik.q_pregrasp);
             w.robot->step(100);
             pipeline::PickResult r;
@@ -201,7 +207,7 @@ Runner setupBenchReach(CLI::App& app) {
       succeeded += c.succeeded;
       for (const auto& [f, k] : c.failures) failures[f] += k;
       nlohmann::json row = {{"x", c.placement.x}, {"y", c.placement.y}, {"yaw", c.placement.yaw}, {"instances", c.n},
-                            {"ik_reachable", c.reachable}, {"ik_reachable_without_bar_turns", c.reachable_baseline},
+                            {"ik_reachable", c.reachable}, {"ik_reachable_without_turns", c.reachable_baseline},
                             {"ik_failures", c.failures}};
       if (a->execute) row["executed"] = {{"n", c.executed}, {"succeeded", c.succeeded}};
       rows.push_back(row);
@@ -210,7 +216,7 @@ Runner setupBenchReach(CLI::App& app) {
     spdlog::info("bench reach, {}: {} placements x {} instances ({} x, {} y, {} yaws) in {:.0f} s", a->category,
                  cells.size(), instances.size(), xs.size(), ys.size(), yaws.size(), seconds);
     spdlog::info("collision-free IK for pre-grasps, grasps and lift: {}/{} ({:.0f} %); without turning the hands about "
-                 "their bars (baseline) {}/{}: ratio {:.2f}",
+                 "their bars or the torso (baseline) {}/{}: ratio {:.2f}",
                  reachable, n, 100.0 * reachable / std::max(n, 1), baseline, n, double(reachable) / std::max(baseline, 1));
     for (const auto& [f, k] : failures) spdlog::info("  IK failed at {}: {}", f, k);
     for (std::size_t w = 0; w < yaws.size(); ++w) {
@@ -232,7 +238,7 @@ Runner setupBenchReach(CLI::App& app) {
                             {"grid", {{"x", xs}, {"y", ys}, {"yaw", yaws}}},
                             {"n", n},
                             {"ik_reachable", reachable},
-                            {"ik_reachable_without_bar_turns", baseline},
+                            {"ik_reachable_without_turns", baseline},
                             {"ik_failures", failures},
                             {"executed", a->execute ? nlohmann::json{{"n", executed}, {"succeeded", succeeded}} : nlohmann::json()},
                             {"cells", rows},

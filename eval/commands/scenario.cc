@@ -148,7 +148,7 @@ Scenario loadScenario(const std::string& path) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
                             "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
-                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press"});
+                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -164,6 +164,7 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "weights", "pick", o.detection.weights);
     r.get(p, "ik_collision_retries", "pick", o.ik_collision_retries);
     r.get(p, "bar_rolls", "pick", o.bar_rolls);
+    r.get(p, "torso_yaws", "pick", o.torso_yaws);
     r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
     if (p["press"]) {
       std::vector<double> press;
@@ -187,6 +188,8 @@ Scenario loadScenario(const std::string& path) {
     if (o.ik_collision_retries < 0) r.fail("pick.ik_collision_retries", "must be >= 0");
     for (const double a : o.bar_rolls)
       if (!(std::abs(a) <= 1.0)) r.fail("pick.bar_rolls", "angles must be within [-1, 1] rad, has " + std::to_string(a));
+    for (const double a : o.torso_yaws)
+      if (!(std::abs(a) <= 1.5)) r.fail("pick.torso_yaws", "positions must be within [-1.5, 1.5] rad, has " + std::to_string(a));
     if (!(o.nominal_bar_radius >= 0.0 && o.nominal_bar_radius <= 0.05)) r.fail("pick.nominal_bar_radius", "must be in [0, 0.05] m");
   }
   if (s.protocol != "attempts" && s.protocol != "trials") r.fail("protocol", "must be 'attempts' or 'trials', is '" + s.protocol + "'");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # dualpick bench reach on a small grid: the JSON has every cell with its counts, the heat map is
-# written, the IK with turns about the bars reaches at least what the baseline reaches, and a bad
-# grid is refused naming the option. Usage: bench_reach_test.sh DUALPICK
+# written, the IK with turns about the bars reaches at least what the baseline reaches, a turn of
+# the torso reaches a can the arms alone do not (and the pick turns it), and a bad grid is refused
+# naming the option. Usage: bench_reach_test.sh DUALPICK
 set -u
 bin="$1"
 tmp="$(mktemp -d)"
@@ -17,7 +18,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 assert len(r["cells"]) == 8, len(r["cells"])
 assert r["n"] == 8 and 0 <= r["ik_reachable"] <= 8
-assert r["ik_reachable"] >= r["ik_reachable_without_bar_turns"]
+assert r["ik_reachable"] >= r["ik_reachable_without_turns"]
 assert sum(c["ik_reachable"] for c in r["cells"]) == r["ik_reachable"]
 for c in r["cells"]:
     assert c["instances"] == 1 and c["ik_reachable"] + sum(c["ik_failures"].values()) == 1, c
@@ -30,6 +31,34 @@ r = json.load(open('$tmp/reach.json'))
 turned = sum(c['ik_reachable'] for c in r['cells'] if abs(c['yaw'] - 1.5708) < 1e-6)
 sideways = sum(c['ik_reachable'] for c in r['cells'] if abs(c['yaw']) < 1e-6)
 sys.exit(0 if turned > sideways else 1)" || fail "reach: the turned cans are not reached more often than the sideways ones"
+
+# Turning the torso: a training can at (0.80, -0.20) turned to the robot is out of the left arm's
+# reach with the torso straight and within it turned by -0.2 rad; the grasp executed from there
+# holds it, and a pick at (0.90, -0.20) turns the torso and succeeds.
+cat >"$tmp/torso.yaml" <<YAML
+category: watering_can
+split: train
+instances: [watering_can_train_00]
+x: 0.90
+y: -0.20
+yaw_offset: 1.5708
+yaws: [0.0]
+yaw_noise: 0.0
+protocol: attempts
+max_attempts: 1
+pick:
+  torso_yaws: [0.2, -0.2, 0.4, -0.4]
+YAML
+"$bin" bench reach --category watering_can --scenario "$tmp/torso.yaml" --x 0.8 0.8 0.1 --y -0.2 -0.2 0.1 --yaws 1.5708 \
+  --instances 1 --execute --json "$tmp/torso.json" >"$tmp/torso.log" 2>&1 || fail "bench reach (torso) exited non-zero: $(tail -3 "$tmp/torso.log")"
+python3 -c "
+import json, sys
+r = json.load(open('$tmp/torso.json'))
+sys.exit(0 if r['ik_reachable'] == 1 and r['ik_reachable_without_turns'] == 0 and r['executed'] == {'n': 1, 'succeeded': 1} else 1)" ||
+  fail "torso: not reached only with the turn, or not held: $(head -c 400 "$tmp/torso.json")"
+"$bin" run "$tmp/torso.yaml" --out "$tmp/torso_run" >"$tmp/torso_run.log" 2>&1 || fail "run (torso) exited non-zero"
+grep -q '"success":true' "$tmp/torso_run/trials.jsonl" || fail "torso: the pick failed: $(grep -o '"reason":"[^"]*' "$tmp/torso_run/trials.jsonl")"
+grep -q '"torso_turn_rad":-0.2' "$tmp/torso_run/trials.jsonl" || fail "torso: the pick did not turn the torso"
 
 expect_error() {
   local name="$1" needle="$2"; shift 2

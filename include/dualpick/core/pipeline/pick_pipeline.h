@@ -65,6 +65,14 @@ struct PickOptions {
   // from the side at yaw +-0.25 rad put the elbow into the pelvis on every arm branch, while
   // 0.2-0.4 rad about the bar frees it.
   std::vector<double> bar_rolls = {0.0, 0.2, -0.2, 0.4, -0.4};  // rad
+  // When the IK finds no configuration with the torso where it is, it tries the torso turned to
+  // each of these positions (rad of torso_joint, nearest first; empty: the torso stays), the arms
+  // where they are; the turn is executed before the reach, after a collision check along it.
+  // Why: to one side of the table one arm's pre-grasp is out of its reach while the other has
+  // room to spare (bench reach).
+  std::vector<double> torso_yaws;
+  std::string torso_joint = "torso_yaw";
+  int torso_checks = 10;  // configurations checked for collision along the torso's turn
   // m: the radius assumed for a bar the registration did not fit (its axis lies this far behind
   // the palm contact along the palm normal; the categories' bars are 1-2 cm).
   double nominal_bar_radius = 0.015;
@@ -131,6 +139,7 @@ struct PickResult {
   shape::RegistrationResult registration;
   Eigen::VectorXd q_pregrasp, q_grasp, q_lift;  // over the planned arm joints
   std::array<double, 2> grasp_roll = {0.0, 0.0};  // rad the IK turned each hand about its bar (left, right)
+  double torso_turn = 0.0;  // rad the torso turned before the reach (PickOptions::torso_yaws)
 };
 
 // Borrowed models; all must outlive the pipeline.
@@ -146,11 +155,14 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
 
 // The IK stage: collision-free configurations (self and table) at both pre-grasps (from q_now,
 // all model coordinates), the grasps (from there) and the grasps raised by lift_height, over
-// plannedJoints(), for the targets as given or turned about their bars (options.bar_rolls);
-// `failure` names the first pose without one for the targets as given (empty on success).
+// plannedJoints(), for the targets as given or turned about their bars (options.bar_rolls),
+// with the torso where it is or else turned (options.torso_yaws); `failure` names the first
+// pose without one for the targets as given (empty on success).
 struct GraspConfigurations {
   std::string failure;
   Eigen::VectorXd q_pregrasp, q_grasp, q_lift;
+  Eigen::VectorXd q_start;  // all model coordinates: q_now, with the torso turned by torso_turn
+  double torso_turn = 0.0;  // rad
   std::array<double, 2> roll = {0.0, 0.0};  // rad each hand was turned about its bar (left, right)
   shape::ControlPoses poses;                // the control poses reached (base frame), turned by `roll`
 };

@@ -1,0 +1,14 @@
+# The six test cans anywhere in the region where both arms reach their true grasps
+# (results/reach/watering_can.json, `bench reach --scenario watering_can_sim.yaml`: the can turned
+# to the robot within +-0.4 rad, x 0.78-0.95 m, y -0.08-0.20 m), a placement drawn per trial, and
+# no ground truth in the loop: the network detector finds the can and registration starts from its
+# pose. 24 trials, each its own placement.
+category: watering_can
+split: train
+placement: {x: [0.78, 0.95], y: [-0.08, 0.20], yaw: [1.17, 1.97]}
+yaw_noise: -1
+protocol: trials
+trials: 24
+seed: 2
+pick:
+  detector: network
