@@ -2,9 +2,8 @@
 # true grasps (results/reach/drill.json, `bench reach --scenario drill_sim.yaml`: chuck away from
 # the robot within +-0.3 rad, x 0.82-0.97 m, y -0.08-0.18 m) on the desk-height table, a
 # placement drawn per trial, and no ground truth in the loop: the network detector finds the
-# drill and registration starts from its pose. 24 trials, each its own placement. Where the arms alone do not reach the grasps, the
-# torso turns (by up to 0.4 rad: on the training cans it lifts the reach of bench reach's
-# 3 x 3 x 3 grid from 19/54 to 26/54 placements).
+# drill and registration starts from its pose. 24 trials, each its own placement. Where the arms
+# alone do not reach the grasps, the torso turns (by up to 0.4 rad, as in watering_can_table.yaml).
 category: drill
 sim_options: worlds/desk_table.yaml
 split: test
