@@ -66,11 +66,12 @@ if [ "$quick" = 1 ]; then
   sim=(--steps 2000 --frames 5 --repeats 1); ik=(--poses 100); col=(--configurations 200)
   trajopt=(--runs 3 --time-limit 2); transfer=(--folds 1 --real-views 1); perception=(--frames 12 --real-frames 1)
   trials=(--trials 3); sampling=(--instances 2 --samples 6); learning=(--instances 2 --samples 6); ral=(--instances 4 --samples 6)
+  reach=(--instances 1 --x 0.8 1.0 0.1 --y -0.1 0.1 0.1 --yaws 0 1.5708)
 else
-  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); trials=(); sampling=(); learning=(); ral=()
+  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); trials=(); sampling=(); learning=(); ral=(); reach=()
 fi
 
-mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,grasp_learning,perception,picks,reference}
+mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,grasp_learning,perception,picks,reach,reference}
 [ "$out" = results ] || cp "$root/results/reference/seed_papers.json" "$out/reference/"
 
 step bench_sim "$bin" bench sim "${sim[@]}" --json "$out/foundation/bench_sim.json"
@@ -95,6 +96,10 @@ cp build/reproduce-learning/watering_can/report.json "$out/grasp_learning/learni
 for category in spray_bottle drill; do
   step "bench_ral_table1_$category" "$bin" bench ral-table1 --category "$category" --jobs "$jobs" "${ral[@]}" \
     --json "$out/grasp_learning/ral_table1_$category.json"
+done
+for category in watering_can drill; do
+  step "bench_reach_$category" "$bin" bench reach --category "$category" --scenario "scenarios/${category}_sim.yaml" \
+    --jobs "$jobs" "${reach[@]}" --json "$out/reach/$category.json" --png "$out/reach/$category.png"
 done
 step bench_perception "$bin" bench perception "${perception[@]}" --json "$out/perception/bench_perception.json"
 step demo "$bin" demo --no-video --out build/reproduce-demo
