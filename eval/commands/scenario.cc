@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "commands/trajopt_protocols.h"
+#include "dualpick/core/objects/categories.h"
 #include "dualpick/core/planning/planners.h"
 
 namespace dualpick::eval {
@@ -191,6 +192,13 @@ Scenario loadScenario(const std::string& path) {
     for (const double a : o.torso_yaws)
       if (!(std::abs(a) <= 1.5)) r.fail("pick.torso_yaws", "positions must be within [-1.5, 1.5] rad, has " + std::to_string(a));
     if (!(o.nominal_bar_radius >= 0.0 && o.nominal_bar_radius <= 0.05)) r.fail("pick.nominal_bar_radius", "must be in [0, 0.05] m");
+  }
+  if (s.task == "pick") {
+    try {
+      (void)objects::category(s.category);
+    } catch (const std::invalid_argument& e) {
+      r.fail("category", e.what());
+    }
   }
   if (s.protocol != "attempts" && s.protocol != "trials") r.fail("protocol", "must be 'attempts' or 'trials', is '" + s.protocol + "'");
   if (s.protocol == "attempts" && s.max_attempts < 1) r.fail("max_attempts", "must be >= 1");
