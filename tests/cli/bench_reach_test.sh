@@ -3,12 +3,8 @@
 # written, the IK with turns about the bars reaches at least what the baseline reaches, a turn of
 # the torso reaches a can the arms alone do not (and the pick turns it), and a bad grid is refused
 # naming the option. Usage: bench_reach_test.sh DUALPICK
-set -u
+source "$(dirname "$0")/one_cell.sh"
 bin="$1"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 
 "$bin" bench reach --category watering_can --x 0.85 1.0 0.15 --y -0.1 0.1 0.2 --yaws 1.5708 0 --instances 1 \
   --json "$tmp/reach.json" --png "$tmp/reach.png" >"$tmp/log" 2>&1 || fail "bench reach exited non-zero: $(tail -3 "$tmp/log")"
@@ -60,14 +56,8 @@ sys.exit(0 if r['ik_reachable'] == 1 and r['ik_reachable_without_turns'] == 0 an
 grep -q '"success":true' "$tmp/torso_run/trials.jsonl" || fail "torso: the pick failed: $(grep -o '"reason":"[^"]*' "$tmp/torso_run/trials.jsonl")"
 grep -q '"torso_turn_rad":-0.2' "$tmp/torso_run/trials.jsonl" || fail "torso: the pick did not turn the torso"
 
-expect_error() {
-  local name="$1" needle="$2"; shift 2
-  local msg
-  if msg="$("$bin" "$@" 2>&1)"; then fail "$name: exited 0"; return; fi
-  grep -q -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $msg"
-}
 expect_error "grid max under min" "--x" bench reach --category watering_can --x 1.0 0.9 0.05
 expect_error "grid off the table" "off the table top" bench reach --category watering_can --y -2.0 0.0 0.5
 expect_error "unknown category" "spoon" bench reach --category spoon
 
-[ "$failures" -eq 0 ] && echo "PASS" || { echo "$failures failure(s)"; exit 1; }
+finish

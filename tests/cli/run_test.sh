@@ -46,12 +46,6 @@ cp "$tmp/a/trials.jsonl" "$tmp/before.jsonl"
 "$bin" run "$tmp/one.yaml" --out "$tmp/a" --resume >/dev/null 2>&1 || fail "resume exited non-zero"
 cmp -s "$tmp/before.jsonl" "$tmp/a/trials.jsonl" || fail "resume changed trials.jsonl"
 
-expect_error() {
-  local name="$1" needle="$2"; shift 2
-  local msg
-  if msg="$("$bin" "$@" 2>&1)"; then fail "$name: exited 0"; return; fi
-  grep -q -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $msg"
-}
 # A bad scenario (YAML text) is refused with a message naming the key.
 bad_scenario() {
   local name="$1" needle="$2" yaml="$3"
