@@ -86,6 +86,7 @@ add_library(dualpick_perception
   perception/object_cloud.cc
   perception/pose_estimation.cc
   perception/template_yaw.cc
+  perception/free_space.cc
 )
 add_library(dualpick::perception ALIAS dualpick_perception)
 target_include_directories(dualpick_perception PUBLIC ${PROJECT_SOURCE_DIR}/include)

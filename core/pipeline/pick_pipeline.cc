@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "dualpick/core/collision/collision_checker.h"
+#include "dualpick/core/perception/free_space.h"
 #include "dualpick/core/kinematics/forward_kinematics.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/planning/checker_distance.h"
@@ -643,7 +644,23 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const robot::JointState state = robot.jointState();
   const Eigen::VectorXd q_now = fullConfiguration(model, state);
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
-  r.registration = shape::registerView(shape_model, d.points_base, T_initial, forCategory(o.registration, request.category));
+  const shape::RegistrationOptions registration = forCategory(o.registration, request.category);
+  r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration);
+  if (!request.T_base_object_prior && o.half_turn_check && r.registration.ok()) {
+    // The pose turned half round about the table normal, registered too; kept when the camera
+    // saw through its reconstruction clearly less.
+    Eigen::Isometry3d T_turned = T_initial;
+    T_turned.linear() = T_initial.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    shape::RegistrationResult turned = shape::registerView(shape_model, d.points_base, T_turned, registration);
+    r.free_space[0] = perception::freeSpaceViolations(r.registration.shape_base, frame.frame, o.free_space).fraction();
+    if (turned.ok()) {
+      r.free_space[1] = perception::freeSpaceViolations(turned.shape_base, frame.frame, o.free_space).fraction();
+      if (r.free_space[1] < o.half_turn_ratio * r.free_space[0]) {
+        r.registration = std::move(turned);
+        r.half_turned = true;
+      }
+    }
+  }
   const double grasp_registration_s = since(t);
   if (!trial.record(Stage::kGrasp, t, r.registration.ok(), r.registration.reason)) return r;
   const GraspTargets targets =

@@ -149,7 +149,7 @@ Scenario loadScenario(const std::string& path) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
                             "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
-                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws"});
+                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -166,6 +166,7 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "ik_collision_retries", "pick", o.ik_collision_retries);
     r.get(p, "bar_rolls", "pick", o.bar_rolls);
     r.get(p, "torso_yaws", "pick", o.torso_yaws);
+    r.get(p, "half_turn_check", "pick", o.half_turn_check);
     r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
     if (p["press"]) {
       std::vector<double> press;

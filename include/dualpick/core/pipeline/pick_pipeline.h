@@ -18,6 +18,7 @@
 #include "dualpick/core/kinematics/inverse_kinematics.h"
 #include "dualpick/core/kinematics/robot_model.h"
 #include "dualpick/core/perception/template_yaw.h"
+#include "dualpick/core/perception/free_space.h"
 #include "dualpick/core/pipeline/object_detector.h"
 #include "dualpick/core/planning/planners.h"
 #include "dualpick/core/shape/registration.h"
@@ -50,6 +51,14 @@ struct PickOptions {
   // unless the request gives the pose.
   perception::TemplateYawOptions template_yaw;
   shape::RegistrationOptions registration;
+  // When registration starts from the detector's pose (no prior in the request), it is also run
+  // from that pose turned half round, and the turned one is kept when the share of its
+  // reconstruction the camera saw through (perception/free_space.h) is below half_turn_ratio
+  // times the first one's. Why: the template fit of a partial view can take a can's front for
+  // its back (training cans on the table: 5 of 72 trials).
+  bool half_turn_check = true;
+  double half_turn_ratio = 0.7;
+  perception::FreeSpaceOptions free_space;
   // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
   // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight
   // default refuses reachable cans that it gets within only a few tenths of a millimetre.
@@ -140,6 +149,10 @@ struct PickResult {
   Eigen::VectorXd q_pregrasp, q_grasp, q_lift;  // over the planned arm joints
   std::array<double, 2> grasp_roll = {0.0, 0.0};  // rad the IK turned each hand about its bar (left, right)
   double torso_turn = 0.0;  // rad the torso turned before the reach (PickOptions::torso_yaws)
+  // PickOptions::half_turn_check: the share of each reconstruction's points the camera saw
+  // through (as registered, turned half round; -1: not checked), and whether the turned one won.
+  std::array<double, 2> free_space = {-1.0, -1.0};
+  bool half_turned = false;
 };
 
 // Borrowed models; all must outlive the pipeline.

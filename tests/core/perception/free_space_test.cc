@@ -1,0 +1,62 @@
+// freeSpaceViolations: surface points in front of what the camera measured are seen through;
+// points on or behind the measured surface, outside the image, behind the camera or on pixels
+// without depth are not.
+#include "dualpick/core/perception/free_space.h"
+
+#include <gtest/gtest.h>
+
+namespace dualpick::perception {
+namespace {
+
+// A camera at the base origin looking along +z at a wall 1 m away; the image's left half has no depth.
+robot::RgbdFrame wallFrame() {
+  robot::RgbdFrame f;
+  f.intrinsics.width = 64;
+  f.intrinsics.height = 48;
+  f.intrinsics.fx = f.intrinsics.fy = 50.0;
+  f.intrinsics.cx = 32.0;
+  f.intrinsics.cy = 24.0;
+  f.depth.assign(64 * 48, 1.0f);
+  for (int v = 0; v < 48; ++v)
+    for (int u = 0; u < 16; ++u) f.depth[static_cast<std::size_t>(v * 64 + u)] = 0.0f;
+  return f;
+}
+
+Eigen::MatrixXd rows(std::initializer_list<Eigen::Vector3d> points) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(points.size()), 3);
+  Eigen::Index i = 0;
+  for (const auto& p : points) m.row(i++) = p.transpose();
+  return m;
+}
+
+TEST(FreeSpaceTest, PointsBeforeTheMeasuredSurfaceAreSeenThrough) {
+  const robot::RgbdFrame f = wallFrame();
+  const FreeSpaceResult r = freeSpaceViolations(rows({{0.0, 0.0, 0.5},      // before the wall: seen through
+                                                      {0.1, 0.0, 0.7},      // before the wall
+                                                      {0.0, 0.0, 0.99},     // on the wall (within the margin)
+                                                      {0.0, 0.1, 1.5},      // behind it: occluded
+                                                      {-0.25, 0.0, 0.5},    // on a pixel without depth
+                                                      {5.0, 0.0, 1.0},      // outside the image
+                                                      {0.0, 0.0, -1.0}}),   // behind the camera
+                                                f);
+  EXPECT_EQ(r.points, 4);
+  EXPECT_EQ(r.violations, 2);
+  EXPECT_DOUBLE_EQ(r.fraction(), 0.5);
+}
+
+TEST(FreeSpaceTest, TheCameraPoseIsApplied) {
+  robot::RgbdFrame f = wallFrame();
+  f.T_base_camera.translation() = Eigen::Vector3d(0.0, 0.0, -1.0);  // the wall now at base z = 0
+  EXPECT_EQ(freeSpaceViolations(rows({{0.0, 0.0, -0.5}}), f).violations, 1);
+  EXPECT_EQ(freeSpaceViolations(rows({{0.0, 0.0, 0.5}}), f).violations, 0);
+}
+
+TEST(FreeSpaceTest, NoPointsNoViolationsAndABadFrameIsAnError) {
+  robot::RgbdFrame f = wallFrame();
+  EXPECT_EQ(freeSpaceViolations(Eigen::MatrixXd(0, 3), f).fraction(), 0.0);
+  f.depth.pop_back();
+  EXPECT_THROW(freeSpaceViolations(rows({{0.0, 0.0, 0.5}}), f), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dualpick::perception
