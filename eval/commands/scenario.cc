@@ -149,7 +149,7 @@ Scenario loadScenario(const std::string& path) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
                             "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
-                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check"});
+                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check", "free_space_margin"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -167,6 +167,7 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "bar_rolls", "pick", o.bar_rolls);
     r.get(p, "torso_yaws", "pick", o.torso_yaws);
     r.get(p, "half_turn_check", "pick", o.half_turn_check);
+    r.get(p, "free_space_margin", "pick", o.free_space.margin);
     r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
     if (p["press"]) {
       std::vector<double> press;
@@ -192,6 +193,7 @@ Scenario loadScenario(const std::string& path) {
       if (!(std::abs(a) <= 1.0)) r.fail("pick.bar_rolls", "angles must be within [-1, 1] rad, has " + std::to_string(a));
     for (const double a : o.torso_yaws)
       if (!(std::abs(a) <= 1.5)) r.fail("pick.torso_yaws", "positions must be within [-1.5, 1.5] rad, has " + std::to_string(a));
+    if (!(o.free_space.margin > 0.0 && o.free_space.margin <= 0.2)) r.fail("pick.free_space_margin", "must be in (0, 0.2] m");
     if (!(o.nominal_bar_radius >= 0.0 && o.nominal_bar_radius <= 0.05)) r.fail("pick.nominal_bar_radius", "must be in [0, 0.05] m");
   }
   if (s.task == "pick") {

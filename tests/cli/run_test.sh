@@ -68,6 +68,7 @@ bad_scenario "placement min over max" "placement.x" \
 bad_scenario "placement without yaw" "placement.yaw" 'category: drill\nprotocol: trials\ntrials: 2\nplacement: {x: [0.8, 0.9], y: [0, 0]}\n'
 bad_scenario "placement under attempts" "protocol: trials" 'category: drill\nplacement: {x: [0.8, 0.9], y: [0, 0], yaw: [0, 1]}\n'
 bad_scenario "torso beyond its range" "pick.torso_yaws" 'category: drill\npick:\n  torso_yaws: [2.0]\n'
+bad_scenario "free-space margin" "pick.free_space_margin" 'category: drill\npick:\n  free_space_margin: -1\n'
 bad_scenario "unknown category" "known: " 'category: spoon\n'
 bad_scenario "object off the table" "off the table top" 'category: drill\nx: 5.0\n'
 bad_scenario "region off the table" "placement.y" \
