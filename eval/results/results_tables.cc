@@ -389,6 +389,35 @@ std::string graspLearningTable(const std::string& results_dir) {
   return md.str() + sources.markdown();
 }
 
+// ---- reach: where on the table the arms reach the true grasps (bench reach) ----
+std::string reachTable(const std::string& results_dir) {
+  std::ostringstream md;
+  Sources sources;
+  md << "| category | world (scenario) | placements x instances | reached | without bar or torso turns | "
+        "reached per object yaw (rad: count, of n / yaws each) |\n| --- | --- | --- | --- | --- | --- |\n";
+  for (const char* category : {"watering_can", "drill"}) {
+    const ResultFile& f = sources.add(ResultFile(results_dir, std::string("reach/") + category + ".json"));
+    const double n = f.number({"n"});
+    std::map<double, std::pair<double, double>> by_yaw;  // yaw -> (reached, tried)
+    const json& cells = f.at({"cells"});
+    if (!cells.is_array()) throw std::invalid_argument(std::string("results/reach/") + category + ".json: field 'cells' is not a list");
+    for (const json& c : cells) {
+      auto& [reached, tried] = by_yaw[f.number(c, {"yaw"})];
+      reached += f.number(c, {"ik_reachable"});
+      tried += f.number(c, {"instances"});
+    }
+    std::string yaws;
+    for (const auto& [yaw, counts] : by_yaw)
+      if (counts.first > 0) yaws += (yaws.empty() ? "" : ", ") + format("%+.2f: ", yaw) + format("%.0f", counts.first);
+    const std::string scenario = f.at({"scenario"}).is_string() ? f.at({"scenario"}).get<std::string>() : "";
+    md << "| " << category << " | " << (scenario.empty() ? "defaults" : "`" + fs::path(scenario).filename().string() + "`")
+       << " | " << format("%.0f", n / std::max<double>(1.0, static_cast<double>(f.at({"instances"}).size()))) << " x "
+       << f.at({"instances"}).size() << " | " << ofN(f.number({"ik_reachable"}) / n, n) << " | "
+       << ofN(f.number({"ik_reachable_without_turns"}) / n, n) << " | " << (yaws.empty() ? "none" : yaws) << " |\n";
+  }
+  return md.str() + sources.markdown();
+}
+
 // ---- foundation: simulation, IK and collision benchmarks ----
 std::string foundationTable(const std::string& results_dir) {
   std::ostringstream md;
@@ -530,6 +559,8 @@ const std::vector<ResultsTable>& resultsTables() {
        &perceptionTable},
       {"grasp_learning", "RA-L's Table I and the floating hand's sampled grasps per category (results/grasp_learning/)",
        &graspLearningTable},
+      {"reach", "where on the table the arms reach the true grasps, per category and yaw (results/reach/)",
+       &reachTable},
       {"foundation", "simulation, IK, collision and demo (results/foundation/, results/collision/)",
        &foundationTable},
       {"reproduce_time", "one line: how long the last scripts/reproduce.sh took (results/reproduce.json)",
