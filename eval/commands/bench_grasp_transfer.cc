@@ -122,6 +122,12 @@ struct Case {
 };
 
 constexpr double kSeenRadius = 0.02;  // m, about a bar's section plus the Kinect noise
+constexpr int kMinSeenPoints = 5;     // observed points about a true contact that put its part in view
+
+// A partial view's visibility class: whether the view shows the part each hand takes.
+std::string visibility(const Case& c) {
+  return c.seen_points[0] >= kMinSeenPoints && c.seen_points[1] >= kMinSeenPoints ? "hands_parts_in_view" : "a_hands_part_hidden";
+}
 
 struct Observation {
   Eigen::MatrixXd full_base, partial_base;
@@ -143,14 +149,17 @@ struct Args {
   std::string scenario;  // views placed as this pick scenario places its objects
   std::string assets = DUALPICK_ASSETS_DIR;
   int real_views = 3;  // per real mesh (0: none)
+  int views_per_instance = 1;  // partial views of each held-out instance, the yaws cycled
   std::string views_dir;  // when set: every partial view written there as PCD (base frame)
 };
 
 // Where the views are taken: the object's origin in the world, its yaws (cycled) and the world.
+// Without a scenario the object turns through eight yaws round the circle: the Kinect sees it
+// from a ring of directions.
 struct ViewPlacement {
   Eigen::Vector3d position_world = sim::PartialCloudOptions{}.position_world;
   double yaw_offset = 0.0;
-  std::vector<double> yaws = {0.25, 0.0, -0.25};
+  std::vector<double> yaws = {0.0, M_PI / 4, M_PI / 2, 3 * M_PI / 4, M_PI, -3 * M_PI / 4, -M_PI / 2, -M_PI / 4};
   sim::SimOptions sim;
 };
 
@@ -337,7 +346,16 @@ nlohmann::json summariseReal(const std::vector<RealCase>& cases) {
 
 nlohmann::json summarise(const std::vector<Case>& cases) {
   nlohmann::json s = nlohmann::json::object();
-  for (const auto& [name, list] : groupBy(cases, [](const Case& c) { return c.group; })) {
+  // Every group, and its partial views split by whether they show the part each hand takes.
+  std::vector<Case> split;
+  for (const Case& c : cases)
+    if (c.group.size() >= 7 && c.group.compare(c.group.size() - 7, 7, "partial") == 0 && c.group.find("baseline") == std::string::npos) {
+      split.push_back(c);
+      split.back().group += "/" + visibility(c);
+    }
+  std::vector<Case> all = cases;
+  all.insert(all.end(), split.begin(), split.end());
+  for (const auto& [name, list] : groupBy(all, [](const Case& c) { return c.group; })) {
     const auto t = column(list, &Case::time_s), em = column(list, &Case::error_m), er = column(list, &Case::error_rad);
     const auto ch = column(list, &Case::chamfer_m), gm = column(list, &Case::grasp_error_m);
     const auto gr = column(list, &Case::grasp_error_rad), al = column(list, &Case::along_bar_m);
@@ -395,11 +413,13 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_flag("--test-only", a->test_only, "Only the test split (no cross-validation)");
   app.add_option("--scenario", a->scenario,
                  "Take the views where this pick scenario puts its objects (x, y, yaws, table, Kinect); "
-                 "default: x 0.9 on the 0.80 m table, yaws +0.25, 0, -0.25")
+                 "default: x 0.9 on the 0.80 m table, eight yaws round the circle (a ring of view directions)")
       ->check(CLI::ExistingFile);
   app.add_option("--assets", a->assets, "Real meshes: ASSETS/objects/... (rows skipped when absent)");
   app.add_option("--views-dir", a->views_dir,
                  "Write every partial view (base frame) to DIR/<instance>_<view>.pcd, to look at what the Kinect saw");
+  app.add_option("--views-per-instance", a->views_per_instance, "Partial views of each held-out instance (yaws cycled)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--real-views", a->real_views, "Views per real mesh, yaws cycled (0: none)")->check(CLI::NonNegativeNumber);
   return [a]() {
     const auto& category = objects::category(a->category);
@@ -437,16 +457,18 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                           {"inverse_error_rad_max", *std::max_element(tr.inverse_error_rad.begin(), tr.inverse_error_rad.end())}});
       for (const size_t i : held_idx) {
         training.back()["held_out"].push_back(held[i].name);
-        const double yaw = place.yaws[static_cast<std::size_t>(view_index) % place.yaws.size()];
-        const Observation obs = observe(held[i], held_clouds[i], place, yaw, a->seed + static_cast<unsigned>(view_index));
-        if (!a->views_dir.empty()) writeView(a->views_dir, held[i].name + "_" + std::to_string(view_index), obs.partial_base);
-        ++view_index;
-        evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, a->registration, cases);
-        const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
-        spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad (grasps {:.1f} mm / {:.3f} "
-                     "rad; along the bars {:.1f} mm, across {:.1f} mm; turned about palm x/y/z {:.3f}/{:.3f}/{:.3f} rad), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad; {}",
-                     prefix, held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.grasp_error_m,
-                     c.grasp_error_rad, 1e3 * c.along_bar_m, 1e3 * c.across_bar_m, c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z(), 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad, c.bars);
+        for (int v = 0; v < a->views_per_instance; ++v) {
+          const double yaw = place.yaws[static_cast<std::size_t>(view_index) % place.yaws.size()];
+          const Observation obs = observe(held[i], held_clouds[i], place, yaw, a->seed + static_cast<unsigned>(view_index));
+          if (!a->views_dir.empty()) writeView(a->views_dir, held[i].name + "_" + std::to_string(view_index), obs.partial_base);
+          ++view_index;
+          evaluate(tr.model, held[i], obs, yaw_error(rng), prefix, a->baseline, a->registration, cases);
+          const Case& c = cases[cases.size() - (a->baseline ? 2 : 1)];  // the partial registration
+          spdlog::info("{} {}: partial view {:.3f} s, control poses {:.1f} mm / {:.3f} rad (grasps {:.1f} mm / {:.3f} "
+                       "rad; along the bars {:.1f} mm, across {:.1f} mm; turned about palm x/y/z {:.3f}/{:.3f}/{:.3f} rad), chamfer {:.1f} mm, object pose {:.1f} mm / {:.3f} rad; {}",
+                       prefix, held[i].name, c.time_s, 1e3 * c.error_m, c.error_rad, 1e3 * c.grasp_error_m,
+                       c.grasp_error_rad, 1e3 * c.along_bar_m, 1e3 * c.across_bar_m, c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z(), 1e3 * c.chamfer_m, 1e3 * c.object_error_m, c.object_error_rad, c.bars);
+        }
       }
       return tr.model;
     };
