@@ -85,6 +85,11 @@ for category in watering_can drill; do
   step "bench_grasp_transfer_$category" "$bin" bench grasp-transfer --category "$category" \
     --scenario "scenarios/${category}_sim.yaml" "${transfer[@]}" --json "$out/grasp_transfer/$category.json"
 done
+# The ring of views: the test split, each can or drill seen from eight directions round it.
+for category in watering_can drill; do
+  step "bench_grasp_transfer_ring_$category" "$bin" bench grasp-transfer --category "$category" --test-only \
+    --views-per-instance "$([ "$quick" = 1 ] && echo 2 || echo 8)" --real-views 0 --json "$out/grasp_transfer/ring_$category.json"
+done
 for category in watering_can drill spray_bottle; do
   step "bench_grasp_sampling_$category" "$bin" bench grasp-sampling --category "$category" --jobs "$jobs" \
     "${sampling[@]}" --json "$out/grasp_learning/sampling_$category.json"
