@@ -428,22 +428,23 @@ planning::PlanningOptions slowOptions(const PickOptions& o) {
   return slow;
 }
 
-// The torso joint's position in the model's coordinates; throws naming the option when the model
-// has no such movable joint.
-std::size_t torsoIndex(const kinematics::RobotModel& model, const PickOptions& o) {
-  if (!model.hasJoint(o.torso_joint) || model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))].q_index < 0)
-    throw std::invalid_argument("runPick: options.torso_joint '" + o.torso_joint + "' is not a movable joint of the model");
-  return static_cast<std::size_t>(model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))].q_index);
+// The torso joint (options.torso_joint); throws naming the option when the model has no such
+// movable joint.
+const kinematics::Joint& torsoJoint(const kinematics::RobotModel& model, const PickOptions& o) {
+  if (model.hasJoint(o.torso_joint)) {
+    const kinematics::Joint& j = model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))];
+    if (j.q_index >= 0) return j;
+  }
+  throw std::invalid_argument("runPick: options.torso_joint '" + o.torso_joint + "' is not a movable joint of the model");
 }
 
 // Whether the robot turns from `from` to `to` (the torso alone) clear of itself and the table,
 // checked at torso_checks configurations along the way.
-bool turnIsFree(const kinematics::RobotModel& model, const PickOptions& o, const Eigen::Isometry3d& T_root_base,
+bool turnIsFree(const kinematics::RobotModel& model, const PickOptions& o, planning::CheckerDistance& checker,
                 const Eigen::VectorXd& from, const Eigen::VectorXd& to) {
-  const auto checker = obstacles(model, o, T_root_base, nullptr);
   for (int k = 1; k <= std::max(1, o.torso_checks); ++k) {
     const Eigen::VectorXd q = from + (to - from) * (static_cast<double>(k) / std::max(1, o.torso_checks));
-    if (checker->minDistance(kinematics::linkPoses(model, q)) <= 0.0) return false;
+    if (checker.minDistance(kinematics::linkPoses(model, q)) <= 0.0) return false;
   }
   return true;
 }
@@ -700,12 +701,11 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
 
   // Approach: turn the torso (when the IK did), execute the reach, then the rest from the pre-grasp.
   t = trial.start(Stage::kApproach);
-  if (q_plan != q_now) {
-    const std::size_t torso = torsoIndex(model, o);
-    const auto i = static_cast<Eigen::Index>(torso);
-    const robot::ExecutionResult turned = robot.execute(planning::timePlan(
-        {o.torso_joint}, {q_now.segment(i, 1), q_plan.segment(i, 1)},
-        Eigen::VectorXd::Constant(1, model.joints()[static_cast<std::size_t>(model.jointIndex(o.torso_joint))].velocity), slowOptions(o)));
+  if (ik.torso_turn != 0.0) {
+    const kinematics::Joint& torso = torsoJoint(model, o);
+    const robot::ExecutionResult turned = robot.execute(
+        planning::timePlan({o.torso_joint}, {q_now.segment(torso.q_index, 1), q_plan.segment(torso.q_index, 1)},
+                           Eigen::VectorXd::Constant(1, torso.velocity), slowOptions(o)));
     if (!trial.record(Stage::kApproach, t, turned.ok(), "torso turn: " + turned.reason)) return r;
     r.stages.pop_back();
   }
@@ -794,15 +794,15 @@ GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const Gras
   GraspConfigurations ik = solveGraspIkAt(model, targets, q_now, o);
   ik.q_start = q_now;
   if (ik.failure.empty() || o.torso_yaws.empty()) return ik;
-  const auto torso = static_cast<Eigen::Index>(torsoIndex(model, o));
+  const Eigen::Index torso = torsoJoint(model, o).q_index;
   std::vector<double> yaws = o.torso_yaws;
   std::stable_sort(yaws.begin(), yaws.end(),
                    [&](double a, double b) { return std::abs(a - q_now[torso]) < std::abs(b - q_now[torso]); });
-  const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
+  const auto checker = obstacles(model, o, rootToBase(model, o, q_now), nullptr);
   for (const double yaw : yaws) {
     Eigen::VectorXd q = q_now;
     q[torso] = yaw;
-    if (q == q_now || !turnIsFree(model, o, T_root_base, q_now, q)) continue;
+    if (q == q_now || !turnIsFree(model, o, *checker, q_now, q)) continue;
     GraspConfigurations turned = solveGraspIkAt(model, targets, q, o);
     if (!turned.failure.empty()) continue;
     turned.q_start = q;

@@ -3,16 +3,13 @@
 // the loop's IK stage (solveGraspIk: both pre-grasps, grasps and the lift, collision-free) is
 // asked for its true grasps; with --execute the grasp is then executed from the pre-grasps
 // (approach, close, closure lift, hold) and checked. In the same run the baseline: the IK
-// for the targets as given, the torso where it is (pick.bar_rolls and pick.torso_yaws empty),
-// the ratio printed. Writes a
+// for the targets as given, the torso where it is (the IK's first attempt), the ratio printed. Writes a
 // heat map (one panel per yaw) and a JSON of every cell.
 #include <spdlog/spdlog.h>
 
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <mutex>
-#include <thread>
 
 #include "commands/commands.h"
 #include "commands/common.h"
@@ -144,57 +141,42 @@ Runner setupBenchReach(CLI::App& app) {
     for (const double x : xs)
       for (const double y : ys)
         for (const double yaw : yaws) cells.push_back({{x, y, yaw}, 0, 0, 0, 0, 0, {}});
-    std::atomic<std::size_t> next{0};
+    std::vector<int> items(cells.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) items[k] = static_cast<int>(k);
     std::mutex log;
-    std::exception_ptr error;
-    const auto work = [&] {
-      try {
-        for (std::size_t k; (k = next++) < cells.size();) {
-          CellResult& c = cells[k];
-          for (const auto& o : instances) {
-            TrialWorld w = makeTrialWorld(worlds, o, c.placement, s.seed + static_cast<unsigned>(k));
-            const pipeline::GraspTargets targets =
-                pipeline::pressed(trueGraspTargets(o, w.T_base_object, w.pick.nominal_bar_radius), w.pick.press);
-            const Eigen::VectorXd q_now = w.robot->robotPositions();
-            pipeline::PickOptions plain = w.pick;
-            plain.bar_rolls.clear();
-            plain.torso_yaws.clear();
-            ++c.n;
-            c.reachable_baseline += pipeline::solveGraspIk(model, targets, q_now, plain).failure.empty() ? 1 : 0;
-            const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, q_now, w.pick);
-            if (!ik.failure.empty()) {
-              ++c.failures[failureKind(ik.failure)];
-              continue;
-            }
-            ++c.reachable;
-            if (!a->execute) continue;
-            if (ik.torso_turn != 0.0) {
-              const auto torso = model.joints()[static_cast<std::size_t>(model.jointIndex(w.pick.torso_joint))].q_index;
-              w.robot->teleport({w.pick.torso_joint}, ik.q_start.segment(torso, 1));
-            }
-            w.robot->teleport(pipeline::plannedJoints(), ik.q_pregrasp);
-            w.robot->step(100);
-            pipeline::PickResult r;
-            r.q_pregrasp = ik.q_pregrasp;
-            r.q_grasp = ik.q_grasp;
-            pipeline::executeGrasp(*w.robot, model, w.pick, r);
-            ++c.executed;
-            c.succeeded += r.completed && sim::checkPick(*w.robot, kTargetBody, o, w.rest_z).success ? 1 : 0;
-          }
-          const std::lock_guard<std::mutex> lock(log);
-          spdlog::debug("({:.2f}, {:.2f}) yaw {:+.2f}: IK {}/{} (without bar turns {}), executed {}/{}", c.placement.x,
-                        c.placement.y, c.placement.yaw, c.reachable, c.n, c.reachable_baseline, c.succeeded, c.executed);
+    runParallel(items, a->jobs, [&](int k) {
+      CellResult& c = cells[static_cast<std::size_t>(k)];
+      for (const auto& o : instances) {
+        TrialWorld w = makeTrialWorld(worlds, o, c.placement, s.seed + static_cast<unsigned>(k));
+        const pipeline::GraspTargets targets =
+            pipeline::pressed(trueGraspTargets(o, w.T_base_object, w.pick.nominal_bar_radius), w.pick.press);
+        const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, w.robot->robotPositions(), w.pick);
+        ++c.n;
+        if (!ik.failure.empty()) {
+          ++c.failures[failureKind(ik.failure)];
+          continue;
         }
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(log);
-        if (!error) error = std::current_exception();
-        next = cells.size();
+        ++c.reachable;
+        // The IK tries the targets as given, the torso where it is, first: the baseline.
+        c.reachable_baseline += ik.roll == std::array<double, 2>{0.0, 0.0} && ik.torso_turn == 0.0 ? 1 : 0;
+        if (!a->execute) continue;
+        if (ik.torso_turn != 0.0) {
+          const auto torso = model.joints()[static_cast<std::size_t>(model.jointIndex(w.pick.torso_joint))].q_index;
+          w.robot->teleport({w.pick.torso_joint}, ik.q_start.segment(torso, 1));
+        }
+        w.robot->teleport(pipeline::plannedJoints(), ik.q_pregrasp);
+        w.robot->step(100);
+        pipeline::PickResult r;
+        r.q_pregrasp = ik.q_pregrasp;
+        r.q_grasp = ik.q_grasp;
+        pipeline::executeGrasp(*w.robot, model, w.pick, r);
+        ++c.executed;
+        c.succeeded += r.completed && sim::checkPick(*w.robot, kTargetBody, o, w.rest_z).success ? 1 : 0;
       }
-    };
-    std::vector<std::thread> threads;
-    for (int t = 0; t < a->jobs; ++t) threads.emplace_back(work);
-    for (auto& t : threads) t.join();
-    if (error) std::rethrow_exception(error);
+      const std::lock_guard<std::mutex> lock(log);
+      spdlog::debug("({:.2f}, {:.2f}) yaw {:+.2f}: IK {}/{} (without turns {}), executed {}/{}", c.placement.x,
+                    c.placement.y, c.placement.yaw, c.reachable, c.n, c.reachable_baseline, c.succeeded, c.executed);
+    });
 
     int n = 0, reachable = 0, baseline = 0, executed = 0, succeeded = 0;
     std::map<std::string, int> failures;

@@ -4,9 +4,13 @@
 #include "run/provenance.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace dualpick::eval {
 
@@ -90,6 +94,32 @@ objects::ObjectInstance importRealMesh(const RealMesh& m, const std::string& fil
   io.up_axis = m.up;
   io.forward_axis = m.forward;
   return importedInstance(file, std::filesystem::path(file).stem().string(), m.category, io, {}, kRealMeshDensity, 0.0);
+}
+
+void runParallel(const std::vector<int>& items, int jobs, const std::function<void(int)>& work) {
+  if (jobs <= 1) {
+    for (const int item : items) work(item);
+    return;
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  std::vector<std::thread> workers;
+  for (int j = 0; j < jobs; ++j)
+    workers.emplace_back([&] {
+      for (std::size_t k = next++; k < items.size() && !failed; k = next++) {
+        try {
+          work(items[k]);
+        } catch (...) {
+          const std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          failed = true;
+        }
+      }
+    });
+  for (auto& w : workers) w.join();
+  if (error) std::rethrow_exception(error);
 }
 
 }  // namespace dualpick::eval

@@ -1,6 +1,7 @@
 // Helpers shared by the subcommands: options loading and result files.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ void writeJson(const std::string& path, const nlohmann::json& value);
 void writeResult(const std::string& path, const nlohmann::json& value);
 // Creates the directory (and parents); throws naming it on failure.
 void makeDirectories(const std::string& dir);
+// Runs work(item) for every item on `jobs` threads (jobs = 1: in this thread, in order). The
+// first exception a worker throws stops the others from taking new items and is rethrown here.
+void runParallel(const std::vector<int>& items, int jobs, const std::function<void(int)>& work);
 // The p-quantile (0..1) of v, linear between order statistics; NaN when v is empty.
 double percentile(std::vector<double> v, double p);
 

@@ -54,34 +54,6 @@ unsigned trialSeed(unsigned seed, int trial) {
   return out;
 }
 
-// Runs work(item) for every item on `jobs` threads (jobs = 1: in this thread, in order). The
-// first exception a worker throws stops the others from taking new items and is rethrown here.
-void runParallel(const std::vector<int>& items, int jobs, const std::function<void(int)>& work) {
-  if (jobs <= 1) {
-    for (const int item : items) work(item);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  std::vector<std::thread> workers;
-  for (int j = 0; j < jobs; ++j)
-    workers.emplace_back([&] {
-      for (std::size_t k = next++; k < items.size() && !failed; k = next++) {
-        try {
-          work(items[k]);
-        } catch (...) {
-          const std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-          failed = true;
-        }
-      }
-    });
-  for (auto& w : workers) w.join();
-  if (error) std::rethrow_exception(error);
-}
-
 // m:ss
 std::string clock(double seconds) {
   const auto s = static_cast<long long>(std::lround(std::max(0.0, seconds)));
