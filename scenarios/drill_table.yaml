@@ -1,5 +1,6 @@
 # The two-handed test drills of drill_sim.yaml anywhere in the region where both arms reach their
-# true grasps (results/reach/drill.json, `bench reach --scenario drill_sim.yaml`: chuck away from
+# true grasps (results/reach/drill.json, `bench reach --scenario drill_sim.yaml`, and the same on
+# training drills, docs/experiments/placements.md: chuck away from
 # the robot within +-0.3 rad, x 0.82-0.97 m, y -0.08-0.18 m) on the desk-height table, a
 # placement drawn per trial, and no ground truth in the loop: the network detector finds the
 # drill and registration starts from its pose. 24 trials, each its own placement. Where the arms

@@ -1,5 +1,6 @@
 # The six test cans anywhere in the region where both arms reach their true grasps
-# (results/reach/watering_can.json, `bench reach --scenario watering_can_sim.yaml`: the can turned
+# (results/reach/watering_can.json, `bench reach --scenario watering_can_sim.yaml`, and the same
+# on training cans, docs/experiments/placements.md: the can turned
 # to the robot within +-0.4 rad, x 0.78-0.95 m, y -0.08-0.20 m), a placement drawn per trial, and
 # no ground truth in the loop: the network detector finds the can and registration starts from its
 # pose. 24 trials, each its own placement. Where the arms alone do not reach the grasps, the
