@@ -24,6 +24,7 @@ add_library(dualpick_core
   objects/watering_can.cc
   objects/drill.cc
   objects/spray_bottle.cc
+  objects/primitives.cc
   objects/ray_cast.cc
   objects/training_clouds.cc
 )
@@ -87,6 +88,7 @@ add_library(dualpick_perception
   perception/pose_estimation.cc
   perception/template_yaw.cc
   perception/free_space.cc
+  perception/scene_obstacles.cc
 )
 add_library(dualpick::perception ALIAS dualpick_perception)
 target_include_directories(dualpick_perception PUBLIC ${PROJECT_SOURCE_DIR}/include)

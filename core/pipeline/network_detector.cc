@@ -1,13 +1,15 @@
 // The learned detector: the RefineNet-style segmenter labels the frame, the dominant object of
 // the category is kept (contours, eroded at depth edges), its cloud filtered (voxel grid,
 // statistical outliers) and its pose estimated (translation from the points and the table round
-// them, yaw from their principal axis and the category's asymmetry).
+// them, yaw from their principal axis and the category's asymmetry); the other objects' points
+// become the arms' obstacles.
 #include <chrono>
 #include <stdexcept>
 
 #include "dualpick/core/perception/dominant_object.h"
 #include "dualpick/core/perception/object_cloud.h"
 #include "dualpick/core/perception/pose_estimation.h"
+#include "dualpick/core/perception/scene_obstacles.h"
 #include "dualpick/core/perception/segmenter.h"
 #include "dualpick/core/pipeline/object_detector.h"
 
@@ -19,7 +21,7 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 
 class NetworkDetector final : public ObjectDetector {
  public:
-  explicit NetworkDetector(const DetectorOptions& o) : segmenter_(perception::Segmenter::load(o.weights)) {}
+  explicit NetworkDetector(const DetectorOptions& o) : options_(o), segmenter_(perception::Segmenter::load(o.weights)) {}
 
   Detection detect(const robot::RgbdFrame& frame, const std::string& category) override {
     Detection d;
@@ -46,6 +48,8 @@ class NetworkDetector final : public ObjectDetector {
       return d;
     }
     d.points_base = cloud.points_base;
+    d.obstacle_points_base = perception::sceneObstacles(s.labels, mask, frame, d.points_base, cloud.support_height,
+                                                        options_.obstacles);
     const Clock::time_point t2 = Clock::now();
     perception::PoseEstimationOptions po;
     po.camera_base = frame.T_base_camera.translation();
@@ -63,6 +67,7 @@ class NetworkDetector final : public ObjectDetector {
   }
 
  private:
+  DetectorOptions options_;
   perception::Segmenter segmenter_;
 };
 

@@ -55,11 +55,18 @@ Eigen::VectorXd armVelocityLimits(const kinematics::RobotModel& model) {
   return v;
 }
 
-// Self-collision, the table and (optionally) the reconstructed object.
+// Self-collision, the table, what else the detector saw on it (`scene`, base frame, one point
+// per voxel) and (optionally) the reconstructed object.
 std::unique_ptr<planning::CheckerDistance> obstacles(const kinematics::RobotModel& model, const PickOptions& o,
                                                      const Eigen::Isometry3d& T_root_base,
-                                                     const Eigen::MatrixXd* object_points) {
+                                                     const Eigen::MatrixXd* object_points, const Eigen::MatrixXd& scene) {
   collision::Environment env;
+  if (scene.rows() > 0) {
+    std::vector<Eigen::Vector3d> points_root;
+    points_root.reserve(static_cast<std::size_t>(scene.rows()));
+    for (Eigen::Index i = 0; i < scene.rows(); ++i) points_root.push_back(T_root_base * Eigen::Vector3d(scene.row(i).transpose()));
+    env.addPointCloud("scene", points_root, o.detection.obstacles.voxel);
+  }
   const TableRegion& t = o.detection.table;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0.5 * (t.min_x + t.max_x), 0.5 * (t.min_y + t.max_y), t.top_z - 0.5 * o.table_thickness);
@@ -129,8 +136,9 @@ const std::vector<LiftWay>& liftWays() {
 // depend on the other arm's luck.
 class FreeIk {
  public:
-  FreeIk(const kinematics::RobotModel& model, const PickOptions& o, const Eigen::Isometry3d& T_root_base)
-      : model_(model), o_(o), checker_(obstacles(model, o, T_root_base, nullptr)) {}
+  FreeIk(const kinematics::RobotModel& model, const PickOptions& o, const Eigen::Isometry3d& T_root_base,
+         const Eigen::MatrixXd& scene)
+      : model_(model), o_(o), checker_(obstacles(model, o, T_root_base, nullptr, scene)) {}
 
   // Empty on success, else "<what>: <arm>: <last failure>".
   std::string operator()(const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed_q,
@@ -485,7 +493,7 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
   Trial trial(r, on_stage);
   Clock::time_point t = approach_start;
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, fullConfiguration(model, robot.jointState()));
-  FreeIk solveFree(model, o, T_root_base);
+  FreeIk solveFree(model, o, T_root_base, r.detection.obstacle_points_base);
   planning::Termination termination;
   termination.time_limit_s = o.planning_time_limit_s;
   const planning::PlanningOptions slow = slowOptions(o);
@@ -515,7 +523,7 @@ void executeGrasp(robot::RobotInterface& robot, const kinematics::RobotModel& mo
 
   // Lift with the closure constraint (the hands keep their relative pose), the table only.
   t = trial.start(Stage::kLift);
-  auto lift_obstacles = obstacles(model, o, T_root_base, nullptr);
+  auto lift_obstacles = obstacles(model, o, T_root_base, nullptr, r.detection.obstacle_points_base);
   planning::DualArmProblem up;
   up.model = &model;
   up.joints = armJoints();
@@ -670,7 +678,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   // IK: both pre-grasps near the current configuration, the grasps from there, the lift above;
   // else with the torso turned (options.torso_yaws).
   t = trial.start(Stage::kIk);
-  const GraspConfigurations ik = solveGraspIk(model, targets, q_now, o);
+  const GraspConfigurations ik = solveGraspIk(model, targets, q_now, o, d.obstacle_points_base);
   const Eigen::VectorXd& q_plan = ik.q_start;  // the torso turned, when the IK turned it
   if (!trial.record(Stage::kIk, t, ik.failure.empty(), ik.failure)) return r;
   r.torso_turn = ik.torso_turn;
@@ -683,7 +691,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   // Trajectory to both pre-grasps around the table and the reconstructed object.
   t = trial.start(Stage::kTrajectory);
   const Eigen::MatrixXd& object_points = r.registration.shape_base;
-  auto reach_obstacles = obstacles(model, o, T_root_base, &object_points);
+  auto reach_obstacles = obstacles(model, o, T_root_base, &object_points, d.obstacle_points_base);
   planning::DualArmProblem reach;
   reach.model = &model;
   reach.joints = armJoints();
@@ -749,7 +757,7 @@ Eigen::Isometry3d turnedAboutBar(const Eigen::Isometry3d& pose, const Eigen::Iso
 namespace {
 // solveGraspIk with the torso where q_now has it.
 GraspConfigurations solveGraspIkAt(const kinematics::RobotModel& model, const GraspTargets& targets,
-                                   const Eigen::VectorXd& q_now, const PickOptions& o) {
+                                   const Eigen::VectorXd& q_now, const PickOptions& o, const Eigen::MatrixXd& scene) {
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   // The turns to try, both hands', in order of the total turn (the stable sort keeps the
   // options' order among equals); the targets as given first.
@@ -760,7 +768,7 @@ GraspConfigurations solveGraspIkAt(const kinematics::RobotModel& model, const Gr
   std::stable_sort(rolls.begin() + 1, rolls.end(), [](const auto& a, const auto& b) {
     return std::abs(a[0]) + std::abs(a[1]) < std::abs(b[0]) + std::abs(b[1]);
   });
-  FreeIk solveFree(model, o, T_root_base);
+  FreeIk solveFree(model, o, T_root_base, scene);
   GraspConfigurations out;
   const shape::ControlPoses& gb = targets.poses;
   for (const auto& roll : rolls) {
@@ -790,20 +798,20 @@ GraspConfigurations solveGraspIkAt(const kinematics::RobotModel& model, const Gr
 }  // namespace
 
 GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const GraspTargets& targets,
-                                 const Eigen::VectorXd& q_now, const PickOptions& o) {
-  GraspConfigurations ik = solveGraspIkAt(model, targets, q_now, o);
+                                 const Eigen::VectorXd& q_now, const PickOptions& o, const Eigen::MatrixXd& scene) {
+  GraspConfigurations ik = solveGraspIkAt(model, targets, q_now, o, scene);
   ik.q_start = q_now;
   if (ik.failure.empty() || o.torso_yaws.empty()) return ik;
   const Eigen::Index torso = torsoJoint(model, o).q_index;
   std::vector<double> yaws = o.torso_yaws;
   std::stable_sort(yaws.begin(), yaws.end(),
                    [&](double a, double b) { return std::abs(a - q_now[torso]) < std::abs(b - q_now[torso]); });
-  const auto checker = obstacles(model, o, rootToBase(model, o, q_now), nullptr);
+  const auto checker = obstacles(model, o, rootToBase(model, o, q_now), nullptr, scene);
   for (const double yaw : yaws) {
     Eigen::VectorXd q = q_now;
     q[torso] = yaw;
     if (q == q_now || !turnIsFree(model, o, *checker, q_now, q)) continue;
-    GraspConfigurations turned = solveGraspIkAt(model, targets, q, o);
+    GraspConfigurations turned = solveGraspIkAt(model, targets, q, o, scene);
     if (!turned.failure.empty()) continue;
     turned.q_start = q;
     turned.torso_turn = yaw - q_now[torso];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dualpick/core/perception/scene_obstacles.h"
 #include "dualpick/robot/rgbd_frame.h"
 
 namespace dualpick::pipeline {
@@ -30,6 +31,7 @@ struct DetectorOptions {
   double cluster_gap = 0.04;     // m, points closer than this belong to one object (depth shadows split parts)
   int min_points = 50;           // fewer points: no object
   std::string weights;           // network detector: segmentation weights file
+  perception::SceneObstacleOptions obstacles;  // network detector: the other objects' points
 };
 
 enum class DetectionStatus { kDetected, kNoObject, kInvalidInput, kModelError };
@@ -39,6 +41,10 @@ struct Detection {
   DetectionStatus status = DetectionStatus::kInvalidInput;
   std::string reason;
   Eigen::MatrixXd points_base = Eigen::MatrixXd(0, 3);  // N x 3, the dominant object
+  // N x 3, one per voxel: what else stands on the table near it (the network detector's other
+  // classes: distractors, other categories); obstacles for the arms. Empty for the tabletop
+  // detector, which knows no classes and keeps its largest cluster only.
+  Eigen::MatrixXd obstacle_points_base = Eigen::MatrixXd(0, 3);
   // Translation: the object's origin on the table; rotation: a yaw about base z (the table
   // normal) along the points' principal axis (the pick loop chooses the yaw again on the
   // category's shape, perception/template_yaw.h, so its sign may be either).

@@ -179,8 +179,10 @@ struct GraspConfigurations {
   std::array<double, 2> roll = {0.0, 0.0};  // rad each hand was turned about its bar (left, right)
   shape::ControlPoses poses;                // the control poses reached (base frame), turned by `roll`
 };
+// `scene_obstacles`: what else stands on the table (Detection::obstacle_points_base).
 GraspConfigurations solveGraspIk(const kinematics::RobotModel& model, const GraspTargets& targets,
-                                 const Eigen::VectorXd& q_now, const PickOptions& options);
+                                 const Eigen::VectorXd& q_now, const PickOptions& options,
+                                 const Eigen::MatrixXd& scene_obstacles = Eigen::MatrixXd(0, 3));
 // `pose` turned by `angle` about the bar of a hand at `grasp` (the axis through
 // grasp * axis_point along grasp's y).
 Eigen::Isometry3d turnedAboutBar(const Eigen::Isometry3d& pose, const Eigen::Isometry3d& grasp,

@@ -1,0 +1,21 @@
+// Plain objects that belong to no category: a box or an upright cylinder, solid, resting on
+// z = 0 with its axis through the origin; the clutter round the object to pick. Meshed and
+// given mass like the families' instances. Pure function; thread-safe.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "dualpick/core/objects/object_instance.h"
+
+namespace dualpick::objects {
+
+enum class PrimitiveShape { kBox, kCylinder };
+
+// `size`: a box's full extents (x, y, z); a cylinder's diameter (x) and height (z), y unused.
+// Category "primitive". Throws std::invalid_argument for a size below 1 cm or a non-positive
+// density.
+ObjectInstance primitiveObject(const std::string& name, PrimitiveShape shape, const Eigen::Vector3d& size,
+                               double density, double mesh_cell = 0.004);
+
+}  // namespace dualpick::objects
