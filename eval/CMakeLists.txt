@@ -52,6 +52,7 @@ add_executable(dualpick
   commands/common.cc
   commands/run.cc
   commands/trial_world.cc
+  commands/distractors.cc
   commands/bench_grasp_execution.cc
   commands/scenario.cc
   commands/robot_backends.cc

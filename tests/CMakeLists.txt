@@ -104,6 +104,10 @@ dualpick_test(batch_test eval/run/batch_test.cc dualpick_eval_run)
 dualpick_test(regression_test eval/run/regression_test.cc dualpick_eval_run)
 dualpick_test(provenance_test eval/run/provenance_test.cc dualpick_eval_run)
 dualpick_test(results_tables_test eval/results/results_tables_test.cc dualpick_eval_results)
+# eval/commands: the program's pieces that need neither a robot nor a file
+dualpick_test(distractors_test eval/commands/distractors_test.cc dualpick::sim)
+target_sources(distractors_test PRIVATE ${PROJECT_SOURCE_DIR}/eval/commands/distractors.cc)
+target_include_directories(distractors_test PRIVATE ${PROJECT_SOURCE_DIR}/eval)
 # The published tables are what the committed results give (no benchmark runs here).
 add_test(NAME readme_results_current COMMAND $<TARGET_FILE:dualpick> report readme --check --root ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_merge_regress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_regress_test.sh $<TARGET_FILE:dualpick>)

@@ -1,5 +1,6 @@
 #include "dualpick/core/objects/primitives.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "instance_builder.h"
@@ -28,6 +29,16 @@ ObjectInstance primitiveObject(const std::string& name, PrimitiveShape shape, co
   o.parameters = {{"size_x", size.x()}, {"size_y", box ? size.y() : size.x()}, {"size_z", size.z()}};
   detail::finishInstance(o, parts, density, 0.0, mesh_cell);
   return o;
+}
+
+Footprint footprintOf(const ObjectInstance& o) {
+  Footprint f;
+  if (o.surface.vertices.empty()) return f;
+  Eigen::Vector2d lo = o.surface.vertices.front().head<2>(), hi = lo;
+  for (const auto& v : o.surface.vertices) lo = lo.cwiseMin(v.head<2>()), hi = hi.cwiseMax(v.head<2>());
+  f.centre = 0.5 * (lo + hi);
+  for (const auto& v : o.surface.vertices) f.radius = std::max(f.radius, (v.head<2>() - f.centre).norm());
+  return f;
 }
 
 }  // namespace dualpick::objects

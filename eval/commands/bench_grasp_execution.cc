@@ -144,7 +144,7 @@ Runner setupBenchGraspExecution(CLI::App& app) {
     const kinematics::RobotModel model = kinematics::RobotModel::fromUrdfFile(sim::resolveModelPath(so.urdf));
     const shape::ShapeSpaceModel space = shape::loadShapeSpace(shapeSpacePath(s));
     const auto instances = scenarioInstances(s, a->scenario);
-    WorldCache worlds(s, so);
+    WorldCache worlds(s, so, a->scenario);
     std::map<std::string, int> successes;
     int n = 0;
     for (const auto& o : instances)

@@ -288,6 +288,18 @@ TrialOutput runTrial(WorldCache& worlds, const kinematics::RobotModel& model,
                      (g.right_grasp.translation() - truth.right_grasp.translation()).norm()};
     grasp_error_in_hand_m = {inHand(g.left_grasp, truth.left_grasp), inHand(g.right_grasp, truth.right_grasp)};
   }
+  // The clutter: where each stood and how far the trial moved it (knocked over or pushed).
+  nlohmann::json distractors = nlohmann::json::array();
+  for (std::size_t k = 0; k < world.distractors.size(); ++k) {
+    const Distractor& d = world.distractors[k];
+    const Eigen::Vector3d now = sim::bodyPose(robot, kDistractorBody + std::to_string(k)).translation();
+    distractors.push_back({{"kind", d.kind},
+                           {"instance", d.instance.name},
+                           {"x", d.placement.x},
+                           {"y", d.placement.y},
+                           {"yaw", d.placement.yaw},
+                           {"moved_m", (now - world.distractor_rest[k]).norm()}});
+  }
   TrialOutput out;
   out.success = r.completed && check.success;
   std::string failed = r.failed_stage ? pipeline::toString(*r.failed_stage) : "";
@@ -318,9 +330,11 @@ TrialOutput runTrial(WorldCache& worlds, const kinematics::RobotModel& model,
                 {"grasp_error_in_hand_m", grasp_error_in_hand_m},
                 {"bar_refinement", registered ? barRefinementJson(r.registration) : nlohmann::json(nullptr)},
                 {"grasp_variant", r.registration.grasp_variant},
+                {"obstacle_points", r.detection.obstacle_points_base.rows()},
                 {"judged_by", "simulation"},
                 {"sim_time_s", robot.now()},
                 {"wall_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}});
+  if (s.distractors) out.record["distractors"] = distractors;
   return out;
 }
 
@@ -429,7 +443,7 @@ Runner setupRun(CLI::App& app) {
       throw std::runtime_error("scenario '" + a->scenario + "': task plan runs on no robot: not with --backend " + a->backend);
     if (!loaded.pick() && !s.plan.execute && a->video)
       throw std::runtime_error("scenario '" + a->scenario + "': --video: task plan without plan.execute has no scene to film");
-    WorldCache worlds(s, sim_options);
+    WorldCache worlds(s, sim_options, a->scenario);
     auto trialOf = [&](const Cell& cell, int trial, int attempt, const std::string& video) {
       if (!loaded.pick()) return runPlanTrial(s, sim_options, model, cell, trial, attempt, video);
       return real ? runRobotTrial(s, *real, sim_options, T_world_base, model, space, cell, trial, attempt)
@@ -538,7 +552,7 @@ Runner setupVideo(CLI::App& app) {
     if (!a->close_up.empty() && (!loaded.pick() || !loaded.s.meshes.empty()))
       throw std::runtime_error("scenario '" + a->scenario + "': --close-up needs a pick scenario on generated objects (their true grasps)");
     const auto [cell, attempt] = loaded.trial(a->trial, a->scenario);
-    WorldCache worlds(loaded.s, loaded.sim_options);
+    WorldCache worlds(loaded.s, loaded.sim_options, a->scenario);
     const TrialOutput t =
         loaded.pick() ? runTrial(worlds, loaded.model, loaded.space, *cell, a->trial, attempt, a->out,
                                  a->close_up, a->azimuth)

@@ -57,7 +57,7 @@ Scenario loadScenario(const std::string& path) {
   s.name = std::filesystem::path(path).stem().string();
   r.checkKeys(root, "", {"name", "category", "split", "instances", "shape_space", "sim_options", "x", "y", "yaw_offset",
                          "yaws", "yaw_noise", "settle_time", "oracle_grasps", "protocol", "max_attempts", "trials", "seed", "pick",
-                         "task", "plan", "meshes", "placement"});
+                         "task", "plan", "meshes", "placement", "distractors"});
   r.get(root, "name", "", s.name);
   r.get(root, "category", "", s.category);
   r.get(root, "split", "", s.split);
@@ -111,6 +111,35 @@ Scenario loadScenario(const std::string& path) {
     if (!(region.yaw[1] - region.yaw[0] <= 2.0 * M_PI + 1e-9)) r.fail("placement.yaw", "spans more than the whole circle");
     s.placement = region;
     s.yaws = {0.0};  // one cell per instance: the region turns it
+  }
+  if (const YAML::Node d = root["distractors"]) {
+    r.checkKeys(d, "distractors", {"count", "kinds", "clearance", "max_gap"});
+    DistractorOptions o;
+    if (d["count"]) {
+      std::vector<int> count;
+      r.get(d, "count", "distractors", count);
+      if (count.size() != 2) r.fail("distractors.count", "must be [min, max], has " + std::to_string(count.size()) + " values");
+      if (!(count[0] >= 0 && count[0] <= count[1] && count[1] <= 6))
+        r.fail("distractors.count", "must be [min, max] with 0 <= min <= max <= 6");
+      o.count = {count[0], count[1]};
+    }
+    r.get(d, "kinds", "distractors", o.kinds);
+    r.get(d, "clearance", "distractors", o.clearance);
+    r.get(d, "max_gap", "distractors", o.max_gap);
+    if (o.kinds.empty()) r.fail("distractors.kinds", "is empty");
+    for (const std::string& kind : o.kinds) {
+      if (kind == "box" || kind == "cylinder") continue;
+      try {
+        (void)objects::category(kind);
+      } catch (const std::invalid_argument& e) {
+        r.fail("distractors.kinds", "'" + kind + "' is neither 'box', 'cylinder' nor a category: " + e.what());
+      }
+      if (kind == s.category)
+        r.fail("distractors.kinds", "'" + kind + "' is the category to pick: the trial would have two to choose from");
+    }
+    if (!(o.clearance >= 0.0 && o.clearance <= 0.3)) r.fail("distractors.clearance", "must be in [0, 0.3] m");
+    if (!(o.max_gap >= o.clearance && o.max_gap <= 1.0)) r.fail("distractors.max_gap", "must be in [clearance, 1] m");
+    s.distractors = o;
   }
   r.get(root, "yaw_noise", "", s.yaw_noise);
   r.get(root, "settle_time", "", s.settle_time);
@@ -209,6 +238,7 @@ Scenario loadScenario(const std::string& path) {
   if (s.yaws.empty()) r.fail("yaws", "is empty");
   if (s.placement && s.protocol != "trials")
     r.fail("placement", "draws a placement per trial: it needs protocol: trials (attempts repeat one placement)");
+  if (s.distractors && s.task != "pick") r.fail("distractors", "needs task: pick");
   if (!s.meshes.empty() && s.oracle_grasps) r.fail("oracle_grasps", "real meshes have no ground-truth grasps");
   if (s.split != "train" && s.split != "test") r.fail("split", "must be 'train' or 'test', is '" + s.split + "'");
   if (!(s.settle_time >= 0.0)) r.fail("settle_time", "must be >= 0");

@@ -43,6 +43,18 @@ struct Placement {
   double x = 0.0, y = 0.0, yaw = 0.0;
 };
 
+// Other objects on the table round the one to pick, drawn per trial (the draw is seeded by the
+// trial's seed): `count` of them, each of a kind drawn from `kinds`, standing at a random yaw.
+struct DistractorOptions {
+  std::array<int, 2> count = {1, 3};  // uniform in [min, max]
+  // "box" (4-12 cm wide, 6-20 cm tall), "cylinder" (5-10 cm across, 8-22 cm tall), or a
+  // category's name: one of its test instances.
+  std::vector<std::string> kinds = {"box", "cylinder"};
+  // Gaps between footprints (the circles round the objects on the table, edge to edge).
+  double clearance = 0.06;  // m at least between any two objects
+  double max_gap = 0.25;    // m at most between the object to pick and each distractor
+};
+
 struct Scenario {
   std::string name;                  // default: the file's stem
   // What a trial does: "pick" the pick loop on an object in the simulation; "plan" one problem
@@ -67,6 +79,7 @@ struct Scenario {
   // ... or, instead of x, y, yaw_offset and yaws, a placement drawn per trial from this region
   // (protocol "trials"; the draw is seeded by the trial's seed).
   std::optional<PlacementRegion> placement;
+  std::optional<DistractorOptions> distractors;  // clutter round the object (none when unset)
   // Uniform noise (rad) on the yaw of the pose given to registration; < 0: registration starts
   // from the detector's pose instead (no ground truth enters the loop).
   double yaw_noise = 0.2;

@@ -83,6 +83,24 @@ std::shared_ptr<const sim::CompiledWorld> WorldCache::world(const objects::Objec
   return worlds_.emplace(o.name, std::move(compiled)).first->second;
 }
 
+std::shared_ptr<const sim::CompiledWorld> WorldCache::world(const objects::ObjectInstance& o, const Placement& placement,
+                                                             const std::vector<Distractor>& distractors) const {
+  const sim::ObjectMjcf target = sim::objectMjcf(o, kTargetBody, objectPose(placement, sim_options_, o));
+  std::string bodies = target.body, assets = target.assets;
+  // Colours apart from the object's orange (the network saw every colour on its targets).
+  static const char* kColours[] = {"0.2 0.45 0.8 1", "0.75 0.2 0.25 1", "0.3 0.65 0.3 1", "0.85 0.8 0.25 1",
+                                   "0.55 0.35 0.7 1", "0.6 0.6 0.6 1"};
+  for (std::size_t k = 0; k < distractors.size(); ++k) {
+    sim::ObjectMjcfOptions mo;
+    mo.rgba = kColours[k % (sizeof kColours / sizeof kColours[0])];
+    const sim::ObjectMjcf d = sim::objectMjcf(distractors[k].instance, kDistractorBody + std::to_string(k),
+                                              objectPose(distractors[k].placement, sim_options_, distractors[k].instance), mo);
+    bodies += d.body;
+    assets += d.assets;
+  }
+  return sim::CompiledWorld::compile(sim_options_, bodies, assets);
+}
+
 void checkPlacements(const Scenario& s, const sim::SimOptions& so, const std::string& path) {
   const auto fail = [&](const std::string& key, const std::string& what) {
     throw std::runtime_error("scenario '" + path + "': '" + key + "': " + what);
@@ -111,12 +129,16 @@ TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& o, 
   sim::KinectNoiseOptions noise = worlds.simOptions().kinect_noise;
   noise.seed = seed;
   TrialWorld w;
-  w.robot = std::make_unique<sim::MujocoRobot>(worlds.world(o), noise);
+  w.distractors = distractorsOf(s, o, placement, worlds.simOptions().table, seed, worlds.scenarioPath());
+  w.robot = std::make_unique<sim::MujocoRobot>(
+      w.distractors.empty() ? worlds.world(o) : worlds.world(o, placement, w.distractors), noise);
   w.robot->placeFreeBody(kTargetBody, objectPose(placement, w.robot->options(), o));
   w.robot->step(static_cast<int>(std::lround(s.settle_time / w.robot->model()->opt.timestep)));
   const Eigen::Isometry3d T_world_base = w.robot->T_world_base();
   w.T_base_object = T_world_base.inverse() * sim::bodyPose(*w.robot, kTargetBody);
   w.rest_z = sim::bodyPose(*w.robot, kTargetBody).translation().z();
+  for (std::size_t k = 0; k < w.distractors.size(); ++k)
+    w.distractor_rest.push_back(sim::bodyPose(*w.robot, kDistractorBody + std::to_string(k)).translation());
 
   w.pick = pickOptionsFor(s, w.robot->options(), T_world_base, seed);
   return w;

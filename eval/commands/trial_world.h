@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/distractors.h"
 #include "commands/scenario.h"
 #include "dualpick/core/objects/object_instance.h"
 #include "dualpick/core/pipeline/pick_pipeline.h"
@@ -20,12 +21,15 @@
 namespace dualpick::eval {
 
 inline constexpr const char* kTargetBody = "target";
+inline constexpr const char* kDistractorBody = "distractor_";  // + its index
 
 struct TrialWorld {
   std::unique_ptr<sim::MujocoRobot> robot;
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // truth after settling
   double rest_z = 0.0;         // m, the object's origin height in the world after settling
   pipeline::PickOptions pick;  // the scenario's, with this world's table and `seed`
+  std::vector<Distractor> distractors;  // bodies kDistractorBody<k>, settled as the object
+  std::vector<Eigen::Vector3d> distractor_rest;  // their origins in the world after settling
 };
 
 // The scenario's shape-space model file (default models/shape_spaces/<category>.json).
@@ -51,19 +55,28 @@ pipeline::PickOptions pickOptionsFor(const Scenario& scenario, const sim::SimOpt
 // trial (or thread) compiled its world. For one scenario and sim options. Thread-safe.
 class WorldCache {
  public:
-  WorldCache(const Scenario& scenario, const sim::SimOptions& sim_options) : scenario_(scenario), sim_options_(sim_options) {}
+  // `scenario_path` names the scenario in errors.
+  WorldCache(const Scenario& scenario, const sim::SimOptions& sim_options, std::string scenario_path = "")
+      : scenario_(scenario), sim_options_(sim_options), path_(std::move(scenario_path)) {}
   std::shared_ptr<const sim::CompiledWorld> world(const objects::ObjectInstance& instance);
+  // A world of its own for a trial with clutter: the object at `placement` and the distractors
+  // at theirs (not cached: every trial's clutter differs).
+  std::shared_ptr<const sim::CompiledWorld> world(const objects::ObjectInstance& instance, const Placement& placement,
+                                                  const std::vector<Distractor>& distractors) const;
   const Scenario& scenario() const { return scenario_; }
   const sim::SimOptions& simOptions() const { return sim_options_; }
+  const std::string& scenarioPath() const { return path_; }
 
  private:
   const Scenario& scenario_;
   const sim::SimOptions& sim_options_;
+  std::string path_;
   std::mutex mutex_;
   std::map<std::string, std::shared_ptr<const sim::CompiledWorld>> worlds_;  // by instance name
 };
 
-// The world of `instance` at `placement` on the table, after settle_time.
+// The world of `instance` at `placement` on the table, with the scenario's distractors of this
+// trial round it, after settle_time.
 TrialWorld makeTrialWorld(WorldCache& worlds, const objects::ObjectInstance& instance, const Placement& placement,
                           unsigned seed);
 

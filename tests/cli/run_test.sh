@@ -73,6 +73,12 @@ bad_scenario "unknown category" "known: " 'category: spoon\n'
 bad_scenario "object off the table" "off the table top" 'category: drill\nx: 5.0\n'
 bad_scenario "region off the table" "placement.y" \
   'category: drill\nprotocol: trials\ntrials: 2\nplacement: {x: [0.8, 0.9], y: [-2, 0], yaw: [0, 1]}\n'
+bad_scenario "unknown distractor" "distractors.kinds" \
+  'category: drill\nprotocol: trials\ntrials: 2\ndistractors: {kinds: [box, spoon]}\n'
+bad_scenario "distractor of the own category" "the category to pick" \
+  'category: drill\nprotocol: trials\ntrials: 2\ndistractors: {kinds: [drill]}\n'
+bad_scenario "distractor count" "distractors.count" 'category: drill\ndistractors: {count: [2, 9]}\n'
+bad_scenario "distractors in a plan" "needs task: pick" 'task: plan\nplan:\n  protocol: table1\ndistractors: {}\n'
 expect_error "bad shard" "shard" run "$tmp/one.yaml" --shard 3/2 --out "$tmp/w"
 # A world file is looked for next to the scenario, not in the working directory.
 printf 'category: drill\nsim_options: no_such_world.yaml\n' >"$tmp/bad4.yaml"

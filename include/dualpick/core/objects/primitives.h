@@ -18,4 +18,12 @@ enum class PrimitiveShape { kBox, kCylinder };
 ObjectInstance primitiveObject(const std::string& name, PrimitiveShape shape, const Eigen::Vector3d& size,
                                double density, double mesh_cell = 0.004);
 
+// The circle on the table that the instance's surface stays within (its own frame: the middle
+// of its x-y bounds and the radius about it), for keeping objects apart.
+struct Footprint {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+Footprint footprintOf(const ObjectInstance& instance);
+
 }  // namespace dualpick::objects
