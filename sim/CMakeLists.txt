@@ -1,5 +1,6 @@
 add_library(dualpick_sim
   mujoco_handles.cc
+  mujoco_errors.cc
   robot_layout.cc
   mjcf_writer.cc
   sim_options.cc
@@ -21,4 +22,4 @@ add_library(dualpick::sim ALIAS dualpick_sim)
 target_include_directories(dualpick_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(dualpick_sim
   PUBLIC dualpick::core mujoco::mujoco
-  PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp dualpick_warnings)
+  PRIVATE PkgConfig::OSMESA PNG::PNG yaml-cpp spdlog::spdlog dualpick_warnings)

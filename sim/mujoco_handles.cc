@@ -1,5 +1,7 @@
 #include "dualpick/sim/mujoco_handles.h"
 
+#include "dualpick/sim/mujoco_errors.h"
+
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -31,6 +33,7 @@ const char* objectKind(mjtObj type) {
 }  // namespace
 
 ModelPtr loadModelFromXmlString(const std::string& xml, const std::string& source_name) {
+  installMujocoErrorHandlers();
   // mjVFS holds 2000 fixed-size names: keep it off the stack.
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
@@ -45,6 +48,7 @@ ModelPtr loadModelFromXmlString(const std::string& xml, const std::string& sourc
 }
 
 ModelPtr loadModelFromFile(const std::string& path) {
+  installMujocoErrorHandlers();
   if (!std::ifstream(path)) throw std::runtime_error("MJCF '" + path + "': cannot open file");
   char error[1024] = "";
   mjModel* model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
@@ -53,6 +57,7 @@ ModelPtr loadModelFromFile(const std::string& path) {
 }
 
 DataPtr makeData(const mjModel* model) {
+  installMujocoErrorHandlers();
   mjData* data = mj_makeData(model);
   if (!data) throw std::runtime_error("MuJoCo: mj_makeData failed (out of memory?)");
   return DataPtr(data);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "dualpick/sim/mjcf_writer.h"
+#include "dualpick/sim/mujoco_errors.h"
 #include "dualpick/sim/sim_kinect.h"
 
 namespace dualpick::sim {
@@ -18,6 +19,31 @@ using robot::HandStatus;
 namespace {
 int armIndex(Arm arm) { return arm == Arm::kLeft ? 0 : 1; }
 const char* armName(Arm arm) { return arm == Arm::kLeft ? "left" : "right"; }
+
+ExecutionResult faultedAs(ExecutionResult r, const std::string& why) {
+  r.status = ExecutionStatus::kAborted;
+  r.reason = why;
+  return r;
+}
+HandResult faultedAs(HandResult r, const std::string& why) {
+  r.status = HandStatus::kRejected;
+  r.reason = why;
+  return r;
+}
+
+// A command that steps the simulation: a MuJoCo error fails it (and every later one, until
+// reset()) with the message, instead of leaving the process.
+template <typename Command>
+auto guarded(std::string& fault, Command command) -> decltype(command()) {
+  using Result = decltype(command());
+  if (!fault.empty()) return faultedAs(Result{}, "the simulation faulted earlier (" + fault + ")");
+  try {
+    return command();
+  } catch (const MujocoError& e) {
+    fault = e.what();
+    return faultedAs(Result{}, fault);
+  }
+}
 }  // namespace
 
 std::shared_ptr<const CompiledWorld> CompiledWorld::compile(const SimOptions& options, const std::string& extra_worldbody,
@@ -116,7 +142,8 @@ void MujocoRobot::placeFreeBody(const std::string& body, const Eigen::Isometry3d
 void MujocoRobot::reset() {
   mjModel* m = model_.get();
   mjData* d = data_.get();
-  mj_resetData(m, d);
+  mj_resetData(m, d);  // a sound state again after a fault
+  fault_.clear();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot_.dof());
   for (const auto& [name, value] : options_.home) {
     if (!robot_.hasJoint(name)) throw std::runtime_error("option 'home': robot has no joint '" + name + "'");
@@ -174,7 +201,7 @@ void MujocoRobot::stepOnce() {
   mj_step(model_.get(), data_.get());
   // MuJoCo drops constraints past njmax / nconmax with only a warning count: never silently.
   if (data_->warning[mjWARN_CNSTRFULL].number > 0 || data_->warning[mjWARN_CONTACTFULL].number > 0)
-    throw std::runtime_error("MuJoCo: more constraint rows or contacts than the model's njmax " +
+    throw MujocoError("more constraint rows or contacts than the model's njmax " +
                              std::to_string(model_->njmax) + " / nconmax " + std::to_string(model_->nconmax) +
                              " (sim/mjcf_writer.cc) at t = " + std::to_string(data_->time) + " s");
   if (observer_ && data_->time + 1e-9 >= next_observation_) {
@@ -184,8 +211,15 @@ void MujocoRobot::stepOnce() {
 }
 
 void MujocoRobot::step(int steps) {
-  for (int i = 0; i < steps; ++i) stepOnce();
+  if (!fault_.empty()) throw MujocoError("stepped after a fault: " + fault_);
+  try {
+    for (int i = 0; i < steps; ++i) stepOnce();
+  } catch (const MujocoError& e) {
+    fault_ = e.what();
+    throw;
+  }
 }
+
 
 double MujocoRobot::now() const { return data_->time; }
 
@@ -225,6 +259,10 @@ robot::JointState MujocoRobot::jointState() const {
 }
 
 ExecutionResult MujocoRobot::execute(const robot::JointTrajectory& trajectory) {
+  return guarded(fault_, [&] { return track(trajectory); });
+}
+
+ExecutionResult MujocoRobot::track(const robot::JointTrajectory& trajectory) {
   ExecutionResult result;
   try {
     trajectory.validate();
@@ -363,7 +401,7 @@ std::vector<std::string> MujocoRobot::handPostures(Arm arm) const {
 
 HandResult MujocoRobot::openHand(Arm arm) {
   const auto& postures = arm == Arm::kLeft ? options_.hands.left : options_.hands.right;
-  return moveHand(arm, postures.at("open"), 1.0);
+  return guarded(fault_, [&] { return moveHand(arm, postures.at("open"), 1.0); });
 }
 
 HandResult MujocoRobot::closeHand(Arm arm, const std::string& posture, double force_limit) {
@@ -373,7 +411,7 @@ HandResult MujocoRobot::closeHand(Arm arm, const std::string& posture, double fo
     return {HandStatus::kRejected, std::string(armName(arm)) + " hand has no posture '" + posture + "'"};
   if (!(force_limit > 0 && force_limit <= 1))
     return {HandStatus::kRejected, "force_limit must be in (0, 1], got " + std::to_string(force_limit)};
-  return moveHand(arm, it->second, force_limit);
+  return guarded(fault_, [&] { return moveHand(arm, it->second, force_limit); });
 }
 
 HandResult MujocoRobot::moveHand(Arm arm, const std::map<std::string, double>& fractions, double force_limit) {
@@ -508,10 +546,18 @@ std::vector<std::uint8_t> MujocoRobot::renderView(int width, int height, const V
 
 robot::FrameResult MujocoRobot::captureRgbd(const robot::CaptureRequest& request) {
   robot::FrameResult result;
+  if (!fault_.empty()) {
+    result.reason = "the simulation faulted earlier (" + fault_ + ")";
+    return result;
+  }
   try {
     result.frame = kinect().render(data_.get(), data_->time, T_world_base().inverse(), request.colour);
     result.ok = true;
     result.reason = "rendered";
+  } catch (const MujocoError& e) {
+    fault_ = e.what();
+    result.ok = false;
+    result.reason = fault_;
   } catch (const std::exception& e) {
     result.ok = false;
     result.reason = e.what();

@@ -18,6 +18,7 @@ dualpick_test(transforms_test core/geometry/transforms_test.cc dualpick::core)
 
 # sim
 dualpick_test(mujoco_robot_test sim/mujoco_robot_test.cc dualpick::sim)
+dualpick_test(mujoco_errors_test sim/mujoco_errors_test.cc dualpick::sim)
 dualpick_test(sim_options_test sim/sim_options_test.cc dualpick::sim)
 dualpick_test(mjcf_writer_test sim/mjcf_writer_test.cc dualpick::sim)
 dualpick_test(joint_trajectory_test robot/joint_trajectory_test.cc dualpick::core)

@@ -11,6 +11,7 @@
 #include "dualpick/core/geometry/transforms.h"
 #include "dualpick/core/kinematics/dynamics.h"
 #include "dualpick/core/kinematics/forward_kinematics.h"
+#include "dualpick/sim/mujoco_errors.h"
 #include "core/kinematics/test_robots.h"
 #include "dualpick_test_paths.h"
 
@@ -157,6 +158,32 @@ TEST_F(MujocoRobotTest, RejectsBadTrajectories) {
   result = robot_->execute(tr);
   EXPECT_EQ(result.status, robot::ExecutionStatus::kRejected);  // too fast
   EXPECT_NE(result.reason.find("velocity"), std::string::npos);
+}
+
+// A MuJoCo error in a step fails that command and every later one with its message, until reset.
+TEST(MujocoRobotFault, AMujocoErrorFailsTheCommandNotTheProcess) {
+  if (!std::filesystem::exists(test::kRobotUrdf)) GTEST_SKIP() << "no robot URDF at " << test::kRobotUrdf;
+  MujocoRobot robot(SimOptions{});
+  const auto state = robot.jointState();
+  const std::vector<std::string> arm = {state.names[1]};
+  const Eigen::VectorXd q0 = Eigen::VectorXd::Constant(1, state.position[1]);
+  const Eigen::VectorXd q1 = q0.array() + (state.upper[1] - q0[0] > 0.2 ? 0.1 : -0.1);
+  const auto move = robot::JointTrajectory::timeParametrised(arm, {q0, q1}, state.velocity_limit.segment(1, 1), 0.3);
+  robot.setObserver(0.05, [](const mjModel*, const mjData*) { mju_error("provoked in a step"); });
+  const auto first = robot.execute(move);
+  EXPECT_EQ(first.status, robot::ExecutionStatus::kAborted);
+  EXPECT_NE(first.reason.find("provoked in a step"), std::string::npos) << first.reason;
+  EXPECT_NE(robot.fault().find("provoked in a step"), std::string::npos);
+  robot.setObserver(0.0, nullptr);
+  const auto hand = robot.closeHand(robot::Arm::kLeft, "power", 0.5);
+  EXPECT_EQ(hand.status, robot::HandStatus::kRejected);
+  EXPECT_NE(hand.reason.find("faulted earlier"), std::string::npos) << hand.reason;
+  EXPECT_FALSE(robot.captureRgbd().ok);
+  EXPECT_THROW(robot.step(), MujocoError);
+  robot.reset();
+  EXPECT_TRUE(robot.fault().empty());
+  const auto again = robot.execute(move);
+  EXPECT_TRUE(again.ok()) << again.reason;
 }
 
 TEST_F(MujocoRobotTest, SvhMimicJointsFollowTheirCouplings) {

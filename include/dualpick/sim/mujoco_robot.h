@@ -62,9 +62,12 @@ class MujocoRobot final : public robot::RobotInterface {
   std::vector<std::uint8_t> renderView(int width, int height, const ViewCamera& view);
 
   // Simulation access.
-  void reset();  // home configuration, hands open, time 0
-  // Advances `steps` physics steps holding the current targets.
+  void reset();  // home configuration, hands open, time 0; clears a fault
+  // Advances `steps` physics steps holding the current targets. Throws MujocoError on a MuJoCo
+  // error (the robot is faulted: its commands fail until reset()).
   void step(int steps = 1);
+  // Why the simulation stopped (a MuJoCo error during a command or step); empty when sound.
+  const std::string& fault() const { return fault_; }
   // Called after every physics step whose time crosses a multiple of `period` (video frames).
   void setObserver(double period, std::function<void(const mjModel*, const mjData*)> observer);
   const mjModel* model() const { return model_.get(); }
@@ -101,6 +104,7 @@ class MujocoRobot final : public robot::RobotInterface {
   std::vector<int> handServos(robot::Arm arm) const;
   std::string robotContacts() const;  // e.g. "contacts: arm1_7-drill"; "no robot contact"
 
+  robot::ExecutionResult track(const robot::JointTrajectory& trajectory);  // execute() unguarded
   void applyControls();
   void stepOnce();
   SimKinect& kinect();
@@ -121,6 +125,7 @@ class MujocoRobot final : public robot::RobotInterface {
   int base_body_ = -1;
   double observer_period_ = 0.0, next_observation_ = 0.0;
   std::function<void(const mjModel*, const mjData*)> observer_;
+  std::string fault_;
 };
 
 }  // namespace dualpick::sim
