@@ -655,6 +655,9 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   const shape::RegistrationOptions registration = forCategory(o.registration, request.category);
   r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration);
+  // The other of the two poses (the one turned half round, or the first when the turned one was
+  // kept): the pick may fall back on it below.
+  std::optional<shape::RegistrationResult> other_pose;
   if (!request.T_base_object_prior && o.half_turn_check && r.registration.ok()) {
     // The pose turned half round about the table normal, registered too; kept when the camera
     // saw through its reconstruction clearly less.
@@ -665,9 +668,11 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
     if (turned.ok()) {
       r.free_space[1] = perception::freeSpaceViolations(turned.shape_base, frame.frame, o.free_space).fraction();
       if (r.free_space[1] < o.half_turn_ratio * r.free_space[0]) {
-        r.registration = std::move(turned);
+        std::swap(r.registration, turned);
         r.half_turned = true;
       }
+      const double kept = r.free_space[r.half_turned ? 1 : 0], other = r.free_space[r.half_turned ? 0 : 1];
+      if (other <= o.half_turn_fallback_ratio * kept) other_pose = std::move(turned);
     }
   }
   const double grasp_registration_s = since(t);
@@ -676,9 +681,19 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
       pressed(request.oracle_grasps ? *request.oracle_grasps : graspTargets(r.registration, o.nominal_bar_radius), o.press);
 
   // IK: both pre-grasps near the current configuration, the grasps from there, the lift above;
-  // else with the torso turned (options.torso_yaws).
+  // else with the torso turned (options.torso_yaws); else for the other pose.
   t = trial.start(Stage::kIk);
-  const GraspConfigurations ik = solveGraspIk(model, targets, q_now, o, d.obstacle_points_base);
+  GraspConfigurations ik = solveGraspIk(model, targets, q_now, o, d.obstacle_points_base);
+  if (!ik.failure.empty() && other_pose && !request.oracle_grasps) {
+    GraspConfigurations other_ik =
+        solveGraspIk(model, pressed(graspTargets(*other_pose, o.nominal_bar_radius), o.press), q_now, o, d.obstacle_points_base);
+    if (other_ik.failure.empty()) {
+      ik = std::move(other_ik);
+      r.registration = std::move(*other_pose);
+      r.half_turned = !r.half_turned;
+      r.turned_for_reach = true;
+    }
+  }
   const Eigen::VectorXd& q_plan = ik.q_start;  // the torso turned, when the IK turned it
   if (!trial.record(Stage::kIk, t, ik.failure.empty(), ik.failure)) return r;
   r.torso_turn = ik.torso_turn;

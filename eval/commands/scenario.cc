@@ -178,7 +178,8 @@ Scenario loadScenario(const std::string& path) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
                             "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
-                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check", "free_space_margin"});
+                            "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check", "half_turn_fallback_ratio",
+                            "free_space_margin"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -196,6 +197,8 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "bar_rolls", "pick", o.bar_rolls);
     r.get(p, "torso_yaws", "pick", o.torso_yaws);
     r.get(p, "half_turn_check", "pick", o.half_turn_check);
+    r.get(p, "half_turn_fallback_ratio", "pick", o.half_turn_fallback_ratio);
+    if (!std::isfinite(o.half_turn_fallback_ratio)) r.fail("pick.half_turn_fallback_ratio", "must be a finite number");
     r.get(p, "free_space_margin", "pick", o.free_space.margin);
     r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
     if (p["press"]) {

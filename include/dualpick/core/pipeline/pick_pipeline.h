@@ -58,6 +58,10 @@ struct PickOptions {
   // its back (training cans on the table: 5 of 72 trials).
   bool half_turn_check = true;
   double half_turn_ratio = 0.7;
+  // When the kept pose's grasps have no configuration, the other one's are tried if the camera
+  // saw through its reconstruction at most this many times as much (<= 0: never): a front the
+  // view does not tell from the back is picked as the arms can reach it.
+  double half_turn_fallback_ratio = 1.5;
   perception::FreeSpaceOptions free_space;
   // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
   // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight
@@ -153,6 +157,7 @@ struct PickResult {
   // through (as registered, turned half round; -1: not checked), and whether the turned one won.
   std::array<double, 2> free_space = {-1.0, -1.0};
   bool half_turned = false;
+  bool turned_for_reach = false;  // the other pose was taken because only its grasps were reachable
 };
 
 // Borrowed models; all must outlive the pipeline.
