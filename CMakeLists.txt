@@ -17,6 +17,14 @@ add_library(dualpick_warnings INTERFACE)
 target_compile_options(dualpick_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                                                    $<$<BOOL:${DUALPICK_WERROR}>:-Werror>)
 
+# scripts/test.sh --sanitize: AddressSanitizer and UndefinedBehaviorSanitizer over all of the
+# project's code (Debian's libraries stay uninstrumented); any report ends the test that made it.
+option(DUALPICK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(DUALPICK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(mujoco REQUIRED)
