@@ -20,7 +20,7 @@ const std::vector<Category>& categories() {
   static const std::vector<Category> list = {
       {"watering_can", "watering cans: cylindrical, tapered, oval or rounded bodies; spout with or without rose; "
                        "top and rear handles; hollow plastic",
-       &generateWateringCan, 12, "symmetric_chamfer", {{{0.08, 0.065}, {0.0, 0.0}}}, {{{0.0, 0.016}, {0.0, 0.016}}}},
+       &generateWateringCan, 12, "symmetric_chamfer", {{{0.0, 0.0}, {0.0, 0.0}}}, {{{0.0, 0.016}, {0.0, 0.016}}}},
       {"drill", "drills: pistol drills and two-handed drills with a side handle", &generateDrill, 24, "coverage",
        {{{0.0, 0.0}, {0.0, 0.0}}}, {{{0.0, 0.034}, {0.015, 0.0}}}, {false, true}},
       {"spray_bottle", "spray bottles: elliptic bottles with a neck, a trigger head, a nozzle and a sprung trigger; "

@@ -306,9 +306,8 @@ TEST(BarRefinement, AGripShorterThanTheSlabIsFoundInTheNarrowerSlabs) {
 }
 
 TEST(BarRefinement, ABarFarFromThePredictionIsFoundByTheWiderSearch) {
-  // The bar 5.5 cm off along the fingers (a can's top handle as watering_can_test_03's shape
-  // space predicts it at some yaws), nothing else near: found with the watering cans' wider
-  // search, not without it.
+  // The bar 5.5 cm off along the fingers, nothing else near: found with a wider search
+  // (8 cm / 6.5 cm), not without it.
   constexpr double kFarOff = 0.055;
   BarRefinementOptions wider;
   wider.wide_search_radius = 0.08;

@@ -35,11 +35,13 @@ struct Category {
   const char* shape_space_canonical = "symmetric_chamfer";
   // m, per hand (left, right): the bar refinement's wider search (shape::BarRefinementOptions::
   // wide_search_radius and wide_max_shift) where the usual one finds no bar near the shape
-  // space's prediction; {0, 0}: none. Watering cans' left hand (the top handle) {0.08, 0.065}: it
-  // has free space about it, and watering_can_test_03's is predicted 5-6 cm off at some yaws.
-  // Their rear handles none: beside the body the wider search moves watering_can_test_05's SVH
-  // grasp onto the wrong place. Drills none: their grip is hidden under the body in most views,
-  // and 5-6 cm from it the wider search takes the battery's or the body's rounded edges for it.
+  // space's prediction; {0, 0}: none. Every category none. Watering cans' top handle had
+  // {0.08, 0.065}; over the table region (training cans, 70 views) it moved the left hand 5-6 cm
+  // onto another part more often than it found the handle: within 3 cm 42/70 with it, 57/70
+  // without, the D6.4 protocol 36/36 either way. Their rear handles: beside the body the wider
+  // search moves the SVH grasp onto the wrong place. Drills: their grip is hidden under the body
+  // in most views, and 5-6 cm from it the wider search takes the battery's or the body's rounded
+  // edges for it.
   std::array<std::array<double, 2>, 2> bar_wide_search = {{{0.0, 0.0}, {0.0, 0.0}}};
   // m, per hand (left, right): the range of bar radii the refinement fits, {min, max}
   // (shape::BarRefinementOptions::min_radius, max_radius); 0: the refinement's own (6 / 21 mm).
