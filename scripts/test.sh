@@ -8,7 +8,9 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 if [[ "${1:-}" == "--sanitize" ]]; then
   shift
   "$root/scripts/setup.sh"
+  # -O1 with the asserts on: Eigen's and the project's internal checks run too.
   cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDUALPICK_SANITIZE=ON \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
     -DDUALPICK_WERROR="${DUALPICK_WERROR:-ON}" >/dev/null
   cmake --build "$root/build-sanitize" -j"${JOBS:-2}"
   # Leaks in the uninstrumented libraries (Mesa, fontconfig, libtorch's registries) are theirs.
