@@ -21,7 +21,9 @@ target_compile_options(dualpick_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 # project's code (Debian's libraries stay uninstrumented); any report ends the test that made it.
 option(DUALPICK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(DUALPICK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # GCC's flow analysis sees the sanitizers' checks as uninitialised reads in libstdc++ (std::regex).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
