@@ -22,8 +22,10 @@ target_compile_options(dualpick_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 option(DUALPICK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(DUALPICK_SANITIZE)
   # GCC's flow analysis sees the sanitizers' checks as uninitialised reads in libstdc++ (std::regex).
+  # Eigen stops trusting malloc's alignment under ASan; Debian's PCL, built without it, allocates
+  # clouds with plain malloc, which our code would then free as Eigen's own: keep the ABI.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
-                      -Wno-maybe-uninitialized)
+                      -Wno-maybe-uninitialized -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

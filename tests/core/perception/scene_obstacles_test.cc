@@ -43,6 +43,9 @@ struct Scene {
     target_points.resize(static_cast<Eigen::Index>(pts.size()), 3);
     for (size_t k = 0; k < pts.size(); ++k) target_points.row(static_cast<Eigen::Index>(k)) = pts[k].transpose();
   }
+  Eigen::MatrixXd obstacles(const SceneObstacleOptions& o = {}) const {
+    return sceneObstacles(labels, target, frame, target_points, kPlaneZ, o);
+  }
 };
 
 TEST(SceneObstacles, OtherObjectsBecomeObstaclesAndTheTargetDoesNot) {
@@ -52,7 +55,7 @@ TEST(SceneObstacles, OtherObjectsBecomeObstaclesAndTheTargetDoesNot) {
   SceneObstacleOptions o;
   o.voxel = kVoxel;
   o.min_voxel_pixels = kPixelsPerVoxel;
-  const Eigen::MatrixXd p = sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o);
+  const Eigen::MatrixXd p = s.obstacles(o);
   ASSERT_GT(p.rows(), 0);
   // Every point is the distractor's: 0.15 m up, on the image's far side from the target.
   for (Eigen::Index i = 0; i < p.rows(); ++i) EXPECT_NEAR(p(i, 2), kPlaneZ + 0.15, kVoxel);
@@ -67,11 +70,11 @@ TEST(SceneObstacles, BackgroundTableAndFarPointsAreLeftOut) {
   SceneObstacleOptions o;
   o.voxel = kVoxel;
   o.min_voxel_pixels = kPixelsPerVoxel;
-  EXPECT_EQ(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_EQ(s.obstacles(o).rows(), 0);
   s.block(0, 0, 6, 6, 0.2, kDistractorLabel, false);
-  EXPECT_GT(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_GT(s.obstacles(o).rows(), 0);
   o.max_distance = 0.1;  // the block lies about 0.35 m from the target
-  EXPECT_EQ(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_EQ(s.obstacles(o).rows(), 0);
 }
 
 TEST(SceneObstacles, PixelsAtTheTargetsSilhouetteStayTheTargets) {
@@ -83,9 +86,9 @@ TEST(SceneObstacles, PixelsAtTheTargetsSilhouetteStayTheTargets) {
   SceneObstacleOptions o;
   o.voxel = kVoxel;
   o.min_voxel_pixels = kPixelsPerVoxel;
-  EXPECT_EQ(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_EQ(s.obstacles(o).rows(), 0);
   o.object_clearance = 0.0;
-  EXPECT_GT(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_GT(s.obstacles(o).rows(), 0);
 }
 
 TEST(SceneObstacles, StrayPixelsAreNoObstacle) {
@@ -95,16 +98,16 @@ TEST(SceneObstacles, StrayPixelsAreNoObstacle) {
   SceneObstacleOptions o;
   o.voxel = kVoxel;
   o.min_voxel_pixels = 2;
-  EXPECT_EQ(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_EQ(s.obstacles(o).rows(), 0);
   o.min_voxel_pixels = 1;
-  EXPECT_GT(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ, o).rows(), 0);
+  EXPECT_GT(s.obstacles(o).rows(), 0);
 }
 
 TEST(SceneObstacles, MismatchedSizesAreRefused) {
   Scene s;
   s.block(28, 20, 36, 28, 0.1, labelOf("drill"), true);
   s.labels.labels.pop_back();
-  EXPECT_THROW(sceneObstacles(s.labels, s.target, s.frame, s.target_points, kPlaneZ), std::invalid_argument);
+  EXPECT_THROW(s.obstacles(), std::invalid_argument);
 }
 
 }  // namespace

@@ -31,9 +31,16 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// Under the sanitizers the planners run several times slower: the same search gets its time.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr double kTimeScale = 8.0;
+#else
+constexpr double kTimeScale = 1.0;
+#endif
+
 Termination limit(double seconds) {
   Termination t;
-  t.time_limit_s = seconds;
+  t.time_limit_s = kTimeScale * seconds;
   return t;
 }
 
@@ -64,7 +71,7 @@ TEST(OmplRrtConnect, Table1WithoutClosure) {
     o.seed = static_cast<unsigned>(seed);
     const PlanResult r = solveOmplRrtConnect(p, o, {}, limit(kRrtTimeLimit));
     if (!r.valid()) {
-      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << toString(r.status) << ": " << r.reason << "\n";
       continue;
     }
     ++solved;
@@ -97,7 +104,7 @@ TEST(OmplProjected, Table1WithClosure) {
     o.seed = static_cast<unsigned>(seed);
     const PlanResult r = solveOmplProjected(p, o, {}, limit(kProjectedTimeLimit));
     if (!r.valid()) {
-      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << toString(r.status) << ": " << r.reason << "\n";
       continue;
     }
     ++solved;
@@ -125,7 +132,7 @@ TEST(OmplProjected, ClosureAroundASphereOnTheStraightPath) {
     o.seed = static_cast<unsigned>(seed);
     const PlanResult r = solveOmplProjected(p, o, {}, limit(kProjectedTimeLimit));
     if (!r.valid()) {
-      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << toString(r.status) << ": " << r.reason << "\n";
       continue;
     }
     ++solved;

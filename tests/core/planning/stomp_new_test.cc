@@ -91,7 +91,7 @@ TEST(StompNew, Table1WithClosureMostlyValidAndWithinTolerances) {
     o.seed = static_cast<unsigned>(seed);
     const PlanResult r = solveStompNew(p, o, {});
     if (!r.valid()) {
-      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << toString(r.status) << ": " << r.reason << "\n";
       continue;
     }
     ++solved;

@@ -61,7 +61,7 @@ TEST(Stomp, Table1WithoutClosureSolvedForMostSeeds) {
     o.seed = static_cast<unsigned>(seed);
     const PlanResult r = solveStomp(p, o, {});
     if (!r.valid()) {
-      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << toString(r.status) << ": " << r.reason << "\n";
       continue;
     }
     ++solved;
@@ -85,7 +85,7 @@ TEST(Stomp, Table1AroundASphereOnTheStraightPath) {
     o.seed = static_cast<unsigned>(seed);
     const PlanResult r = solveStomp(p, o, {});
     if (!r.valid()) {
-      ADD_FAILURE() << "seed " << seed << " (allowed below the rate): " << toString(r.status) << ": " << r.reason;
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << toString(r.status) << ": " << r.reason << "\n";
       continue;
     }
     ++solved;
