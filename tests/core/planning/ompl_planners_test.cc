@@ -192,8 +192,10 @@ TEST(OmplPlanners, BlockedProblemTimesOutOrIsCancelled) {
   const double z1 = test::palmPose(p, p.goal, "left_hand_palm").translation().z();
   test::PalmSlab slab(robot(), 0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
   p.obstacles = &slab;
-  constexpr double kTinyLimit = 0.2;  // s
-  PlanResult r = solveOmplRrtConnect(p, {}, {}, limit(kTinyLimit));
+  constexpr double kTinyLimit = 0.2;  // s, not scaled: the limit itself is what is tested
+  Termination tiny;
+  tiny.time_limit_s = kTinyLimit;
+  PlanResult r = solveOmplRrtConnect(p, {}, {}, tiny);
   EXPECT_EQ(r.status, PlannerStatus::kTimeout) << r.reason;
   EXPECT_NE(r.reason.find("no path"), std::string::npos) << r.reason;
   EXPECT_TRUE(r.keyframes.empty());
@@ -205,7 +207,7 @@ TEST(OmplPlanners, BlockedProblemTimesOutOrIsCancelled) {
 
   auto pc = test::table1Problem(robot(), true);
   pc.obstacles = &slab;
-  r = solveOmplProjected(pc, {}, {}, limit(kTinyLimit));
+  r = solveOmplProjected(pc, {}, {}, tiny);
   EXPECT_EQ(r.status, PlannerStatus::kTimeout) << r.reason;
   EXPECT_LT(r.planning_time_s, kTinyLimit + 0.5);
 }
