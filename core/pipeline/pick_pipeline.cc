@@ -672,7 +672,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
         r.half_turned = true;
       }
       const double kept = r.free_space[r.half_turned ? 1 : 0], other = r.free_space[r.half_turned ? 0 : 1];
-      if (other <= o.half_turn_fallback_ratio * kept) other_pose = std::move(turned);
+      if (o.half_turn_fallback_ratio > 0.0 && other <= o.half_turn_fallback_ratio * kept) other_pose = std::move(turned);
     }
   }
   const double grasp_registration_s = since(t);
