@@ -27,6 +27,7 @@ add_library(dualpick_core
   objects/primitives.cc
   objects/ray_cast.cc
   objects/training_clouds.cc
+  objects/pcd_reader.cc
 )
 add_library(dualpick::core ALIAS dualpick_core)
 target_include_directories(dualpick_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

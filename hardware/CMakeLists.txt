@@ -9,7 +9,7 @@ target_include_directories(dualpick_hardware PUBLIC ${PROJECT_SOURCE_DIR}/includ
 target_link_libraries(dualpick_hardware PUBLIC dualpick::core PRIVATE yaml-cpp dualpick_warnings)
 
 if(DUALPICK_WITH_ROS)
-  target_sources(dualpick_hardware PRIVATE ros_robot.cc)
+  target_sources(dualpick_hardware PRIVATE ros_robot.cc ros_messages.cc)
   # ROS headers are third-party: no project warnings from them.
   target_include_directories(dualpick_hardware SYSTEM PRIVATE ${ROS1_INCLUDE_DIRS})
   target_link_libraries(dualpick_hardware PRIVATE PkgConfig::ROS1 Threads::Threads)

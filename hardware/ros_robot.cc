@@ -24,6 +24,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "dualpick/hardware/ros_messages.h"
 #include "dualpick/hardware/trajectory_safety.h"
 
 namespace dualpick::hardware {
@@ -78,7 +79,7 @@ struct RosRobot::Impl {
   double state_stamp = 0.0;       // header stamp, ROS time
   double state_arrival = 0.0;     // ROS time it arrived: arrival - stamp is its age on arrival
   Clock::time_point received;     // when the last valid state arrived (steady clock)
-  Eigen::VectorXd q, qd, effort;  // per `names`
+  MeasuredJoints measured;        // per `names`
   long state_count = 0;
   std::string message_error;
   long error_count = 0;
@@ -94,25 +95,14 @@ struct RosRobot::Impl {
   static int side(Arm arm) { return arm == Arm::kLeft ? 0 : 1; }
 
   void onState(const sensor_msgs::JointStateConstPtr& msg) {
-    const SafetyResult check = checkStateMessage(msg->name, msg->position, msg->velocity, msg->effort, names);
     std::lock_guard<std::mutex> lock(mutex);
+    const SafetyResult check = applyJointState(*msg, names, index_of, measured);
     if (!check.ok()) {
       message_error = "joint state on '" + options.joint_states_topic + "' rejected: " + check.reason;
       ++error_count;
       last_message_bad = true;
       cv.notify_all();
       return;
-    }
-    if (q.size() == 0) {
-      q = qd = effort = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(names.size()));
-    }
-    for (size_t i = 0; i < msg->name.size(); ++i) {
-      const auto it = index_of.find(msg->name[i]);
-      if (it == index_of.end()) continue;  // joints the interface does not expose (mimic fingers...)
-      const auto k = static_cast<Eigen::Index>(it->second);
-      q[k] = msg->position[i];
-      qd[k] = msg->velocity.empty() ? 0.0 : msg->velocity[i];
-      effort[k] = msg->effort.empty() ? 0.0 : msg->effort[i];
     }
     state_stamp = msg->header.stamp.toSec();
     state_arrival = ros::Time::now().toSec();
@@ -286,9 +276,9 @@ robot::JointState RosRobot::jointState() const {
   state.velocity_limit = m.velocity_limit.head(nb);
   std::lock_guard<std::mutex> lock(m.mutex);
   state.stamp = m.state_stamp;
-  state.position = m.q.head(nb);
-  state.velocity = m.qd.head(nb);
-  state.effort = m.effort.head(nb);
+  state.position = m.measured.q.head(nb);
+  state.velocity = m.measured.qd.head(nb);
+  state.effort = m.measured.effort.head(nb);
   return state;
 }
 
@@ -328,7 +318,7 @@ ExecutionResult RosRobot::execute(const robot::JointTrajectory& trajectory) {
     std::lock_guard<std::mutex> lock(m.mutex);
     const std::string problem = m.stateProblem(safety.max_state_age);
     if (!problem.empty()) return reject("refused: " + problem);
-    measured = m.q;
+    measured = m.measured.q;
   }
   const SafetyResult start = checkTrajectoryStart(trajectory, m.names, measured, check);
   if (!start.ok()) return reject("refused: " + start.reason);
@@ -416,7 +406,7 @@ ExecutionResult RosRobot::execute(const robot::JointTrajectory& trajectory) {
     }
     if (m.state_count != seen_state) {
       seen_state = m.state_count;
-      last_q = m.q;
+      last_q = m.measured.q;
       const double ts = m.state_stamp - t0.toSec();
       lock.unlock();
       trajectory.sample(std::clamp(ts, 0.0, trajectory.duration()), desired, qd);
@@ -509,7 +499,7 @@ HandResult RosRobot::closeHand(Arm arm, const std::string& posture, double force
     const std::string problem = m.stateProblem(m.options.safety.connection_timeout);
     if (!problem.empty()) return {HandStatus::kRejected, side + " hand: " + problem};
     if (Clock::now() >= deadline) {
-      q = m.q;
+      q = m.measured.q;
       break;
     }
   }
@@ -540,8 +530,8 @@ robot::HandState RosRobot::handState(Arm arm) const {
   std::lock_guard<std::mutex> lock(m.mutex);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto k = static_cast<Eigen::Index>(m.index_of.at(state.names[static_cast<size_t>(i)]));
-    state.position[i] = m.q[k];
-    state.effort[i] = m.effort[k];
+    state.position[i] = m.measured.q[k];
+    state.effort[i] = m.measured.effort[k];
   }
   // No tactile sensing on this interface: a finger stopped short of its target counts as contact.
   state.in_contact = m.blocked[Impl::side(arm)];
@@ -567,72 +557,10 @@ robot::FrameResult RosRobot::captureRgbd(const robot::CaptureRequest& /*request*
     depth = m.depth;
     info = m.info;
   }
-  const auto w = static_cast<int>(info->width), hgt = static_cast<int>(info->height);
-  auto sizeError = [&](const std::string& topic, const sensor_msgs::Image& img) {
-    return "image on '" + topic + "' is " + std::to_string(img.width) + "x" + std::to_string(img.height) + ", '" +
-           cam.info_topic + "' says " + std::to_string(w) + "x" + std::to_string(hgt);
-  };
-  if (w <= 0 || hgt <= 0 || info->K[0] <= 0 || info->K[4] <= 0) {
-    result.reason = "camera info on '" + cam.info_topic + "' has no valid size or focal length";
-    return result;
-  }
-  if (static_cast<int>(color->width) != w || static_cast<int>(color->height) != hgt) {
-    result.reason = sizeError(cam.color_topic, *color);
-    return result;
-  }
-  if (static_cast<int>(depth->width) != w || static_cast<int>(depth->height) != hgt) {
-    result.reason = sizeError(cam.depth_topic, *depth);
-    return result;
-  }
+  result = decodeRgbd(*color, *depth, *info, cam);
+  if (!result.ok) return result;
   robot::RgbdFrame& f = result.frame;
-  f.stamp = depth->header.stamp.toSec();
-  f.intrinsics.width = w;
-  f.intrinsics.height = hgt;
-  f.intrinsics.fx = info->K[0];
-  f.intrinsics.fy = info->K[4];
-  f.intrinsics.cx = info->K[2];
-  f.intrinsics.cy = info->K[5];
-  f.intrinsics.min_depth = cam.min_depth;
-  f.intrinsics.max_depth = cam.max_depth;
-  const size_t pixels = static_cast<size_t>(w) * static_cast<size_t>(hgt);
-
-  const bool rgb = color->encoding == "rgb8", bgr = color->encoding == "bgr8";
-  if (!(rgb || bgr) || color->step < static_cast<uint32_t>(3 * w) || color->data.size() < color->step * color->height) {
-    result.reason = "image on '" + cam.color_topic + "' has encoding '" + color->encoding + "' or a short buffer (rgb8 or bgr8 needed)";
-    return result;
-  }
-  f.rgb.resize(3 * pixels);
-  for (int v = 0; v < hgt; ++v)
-    for (int u = 0; u < w; ++u) {
-      const uint8_t* src = &color->data[static_cast<size_t>(v) * color->step + 3 * static_cast<size_t>(u)];
-      uint8_t* dst = &f.rgb[3 * (static_cast<size_t>(v) * w + u)];
-      dst[0] = src[bgr ? 2 : 0];
-      dst[1] = src[1];
-      dst[2] = src[bgr ? 0 : 2];
-    }
-  const bool mm = depth->encoding == "16UC1", metres = depth->encoding == "32FC1";
-  const uint32_t bytes = mm ? 2 : 4;
-  if (!(mm || metres) || depth->is_bigendian || depth->step < bytes * static_cast<uint32_t>(w) ||
-      depth->data.size() < depth->step * depth->height) {
-    result.reason = "image on '" + cam.depth_topic + "' has encoding '" + depth->encoding +
-                    "', big-endian data or a short buffer (little-endian 16UC1 mm or 32FC1 m needed)";
-    return result;
-  }
-  f.depth.resize(pixels);
-  for (int v = 0; v < hgt; ++v)
-    for (int u = 0; u < w; ++u) {
-      const uint8_t* src = &depth->data[static_cast<size_t>(v) * depth->step + bytes * static_cast<size_t>(u)];
-      float z;
-      if (mm) {
-        uint16_t raw;
-        std::memcpy(&raw, src, 2);
-        z = 0.001f * static_cast<float>(raw);
-      } else {
-        std::memcpy(&z, src, 4);
-      }
-      f.depth[static_cast<size_t>(v) * w + u] = std::isfinite(z) && z >= cam.min_depth && z <= cam.max_depth ? z : 0.0f;
-    }
-
+  result.ok = false;
   const std::string frame = cam.camera_frame.empty() ? depth->header.frame_id : cam.camera_frame;
   try {
     const auto tf = m.tf_buffer->lookupTransform(cam.base_frame, frame, depth->header.stamp, ros::Duration(cam.tf_timeout));

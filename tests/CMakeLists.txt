@@ -86,6 +86,7 @@ if(DUALPICK_WITH_ROS)
                                                dualpick_warnings)
   target_compile_definitions(ros_robot_test PRIVATE FAKE_ROBOT_PATH="$<TARGET_FILE:fake_robot>")
   add_dependencies(ros_robot_test fake_robot)
+  dualpick_test(ros_messages_test hardware/ros_messages_test.cc dualpick::hardware PkgConfig::ROS1)
   set(with_master bash ${CMAKE_CURRENT_SOURCE_DIR}/hardware/with_rosmaster.sh)
   add_test(NAME ros_robot COMMAND ${with_master} $<TARGET_FILE:ros_robot_test>)
   add_test(NAME cli_demo_ros COMMAND ${with_master} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/demo_ros_test.sh

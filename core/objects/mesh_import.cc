@@ -5,10 +5,14 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace dualpick::objects {
@@ -30,6 +34,92 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d out;
   out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3, m.d4;
   return out;
+}
+
+
+// Assimp 5.2's PLY importer loops forever or reads past its buffers on malformed headers
+// (tests/fuzz found it), so a PLY file's header is checked here first: "ply", a format, elements
+// with their properties, end_header, and no more elements than the data could hold.
+void checkPlyHeader(const std::string& path) {
+  const auto fail = [&](const std::string& what) { throw std::runtime_error("mesh file " + path + ": " + what); };
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) fail("not a PLY file (no 'ply' line)");
+  static const std::map<std::string, int> kTypeBytes = {
+      {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2}, {"int16", 2}, {"uint16", 2},
+      {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  std::string format;
+  unsigned long long elements = 0, min_bytes = 0, element_count = 0, element_bytes = 0;
+  bool vertex = false, ended = false, in_vertex = false, have_element = false;
+  int xyz = 0;
+  const auto closeElement = [&] {
+    min_bytes += element_count * std::max<unsigned long long>(element_bytes, 1);
+    element_bytes = 0;
+  };
+  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key.empty() || key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      std::string version;
+      words >> format >> version;
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail("PLY format '" + format + "' is not ascii, binary_little_endian or binary_big_endian");
+    } else if (key == "element") {
+      closeElement();
+      std::string name, count;
+      words >> name >> count;
+      if (name.empty() || count.empty() || count.size() > 12 || count.find_first_not_of("0123456789") != std::string::npos)
+        fail("PLY line '" + line + "' needs a name and a count");
+      element_count = std::stoull(count);
+      elements += element_count;
+      have_element = true;
+      in_vertex = name == "vertex";
+      vertex = vertex || in_vertex;
+    } else if (key == "property") {
+      if (!have_element) fail("PLY property before any element");
+      std::string type, name;
+      words >> type;
+      if (type == "list") {
+        std::string count_type, item_type;
+        words >> count_type >> item_type >> name;
+        if (!kTypeBytes.count(count_type) || !kTypeBytes.count(item_type) || name.empty())
+          fail("PLY line '" + line + "' is not 'property list COUNT_TYPE ITEM_TYPE NAME'");
+        element_bytes += static_cast<unsigned long long>(kTypeBytes.at(count_type));
+      } else {
+        words >> name;
+        if (!kTypeBytes.count(type) || name.empty()) fail("PLY line '" + line + "' is not 'property TYPE NAME'");
+        element_bytes += static_cast<unsigned long long>(kTypeBytes.at(type));
+        if (in_vertex && (name == "x" || name == "y" || name == "z")) ++xyz;
+      }
+    } else if (key == "end_header") {
+      closeElement();
+      ended = true;
+      break;
+    } else {
+      fail("unknown PLY header line '" + line + "'");
+    }
+  }
+  if (format.empty() || !ended) fail("PLY header without its format or end_header line");
+  if (!vertex || xyz != 3) fail("PLY header has no vertex element with x, y and z");
+  const auto data_start = static_cast<unsigned long long>(in.tellg());
+  in.seekg(0, std::ios::end);
+  const auto data_bytes = static_cast<unsigned long long>(in.tellg()) - data_start;
+  // ASCII: at least a digit and a separator per element; binary: every fixed-size part.
+  const unsigned long long needed = format == "ascii" ? 2 * elements : min_bytes;
+  if (data_bytes < needed)
+    fail("PLY header declares " + std::to_string(elements) + " elements, " + std::to_string(data_bytes) +
+         " data bytes cannot hold them");
+}
+
+bool isPly(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  char head[3] = {};
+  std::ifstream(path, std::ios::binary).read(head, 3);
+  return ext == ".ply" || std::string(head, 3) == "ply";
 }
 
 }  // namespace
@@ -67,6 +157,7 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
     throw std::runtime_error("mesh file not readable: " + path);
   }
 
+  if (isPly(path)) checkPlyHeader(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);

@@ -238,7 +238,11 @@ ObjectInstance readInstance(const std::string& json_path) {
     }
   }
   const std::string surface = r.text(j, "surface", "");
-  o.surface = readObj((std::filesystem::path(json_path).parent_path() / surface).string());
+  try {
+    o.surface = readObj((std::filesystem::path(json_path).parent_path() / surface).string());
+  } catch (const std::runtime_error& e) {
+    r.fail("surface", e.what());
+  }
   return o;
 }
 

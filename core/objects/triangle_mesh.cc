@@ -243,10 +243,13 @@ TriangleMesh welded(const TriangleMesh& mesh, double tolerance) {
     // Grid of cells of edge `tolerance`: a merge partner lies in one of the 27 surrounding cells.
     // Vertices merge onto the first earlier representative within tolerance (deterministic).
     std::unordered_map<std::uint64_t, std::vector<int>> grid;
+    // Clamped: coordinates too large for an int64 cell (any file may hold them) share the
+    // outermost cells instead of overflowing the conversion.
     auto cellOf = [&](const Eigen::Vector3d& v) -> Eigen::Matrix<std::int64_t, 3, 1> {
-      return Eigen::Matrix<std::int64_t, 3, 1>(static_cast<std::int64_t>(std::floor(v.x() / tolerance)),
-                                               static_cast<std::int64_t>(std::floor(v.y() / tolerance)),
-                                               static_cast<std::int64_t>(std::floor(v.z() / tolerance)));
+      const auto cell = [&](double c) {
+        return static_cast<std::int64_t>(std::clamp(std::floor(c / tolerance), -1e15, 1e15));
+      };
+      return Eigen::Matrix<std::int64_t, 3, 1>(cell(v.x()), cell(v.y()), cell(v.z()));
     };
     auto cellKey = [](std::int64_t x, std::int64_t y, std::int64_t z) {
       const std::uint64_t m = (1u << 21) - 1;

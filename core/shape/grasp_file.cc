@@ -22,7 +22,8 @@ class Reader {
   void onlyKeys(const YAML::Node& n, const std::string& where, const std::set<std::string>& keys) const {
     if (!n.IsMap()) fail(where.empty() ? "top level" : where, "must be a map");
     for (const auto& kv : n) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(where.empty() ? "top level" : where, "has a key that is not a name");
+      const std::string key = kv.first.Scalar();
       if (!keys.count(key)) {
         std::string known;
         for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;

@@ -327,7 +327,7 @@ ShapeSpaceModel loadShapeSpace(const std::string& path) {
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     fail.file(std::string("corrupt JSON (parse error): ") + e.what());
   }
   const Reader r(fail);

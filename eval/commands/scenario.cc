@@ -25,7 +25,8 @@ class Reader {
   void checkKeys(const YAML::Node& node, const std::string& where, const std::set<std::string>& known) const {
     if (!node.IsMap()) fail(where.empty() ? "(document)" : where, "must be a mapping");
     for (const auto& kv : node) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(where.empty() ? "(document)" : where, "has a key that is not a name");
+      const std::string key = kv.first.Scalar();
       if (!known.count(key)) fail(where.empty() ? key : where + "." + key, "unknown key");
     }
   }

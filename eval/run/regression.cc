@@ -98,7 +98,7 @@ json loadSummary(const std::string& path) {
   if (!in) throw std::invalid_argument("cannot read '" + path + "'");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw std::invalid_argument(path + ": not JSON: " + e.what());
   }
 }

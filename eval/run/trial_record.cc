@@ -175,7 +175,7 @@ TrialFile readTrials(const std::string& path) {
     json j;
     try {
       j = json::parse(line);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       // Only the writer's crash can leave a line without its newline: anything else is damage.
       if (!complete) {
         spdlog::warn("{}: ignoring the truncated last line (a trial cut short by a crash)", where);

@@ -63,7 +63,8 @@ class YamlFields {
   void finish() const {
     if (!present()) return;
     for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(path_.empty() ? "(top level)" : path_.substr(0, path_.size() - 1), "has a key that is not a name");
+      const std::string key = kv.first.Scalar();
       if (!known_.count(key)) fail(path_ + key, "is not a known option");
     }
   }

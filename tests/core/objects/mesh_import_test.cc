@@ -236,5 +236,29 @@ TEST_F(MeshImportErrorTest, PlyAndStlGiveTheSameSolidAsObj) {
   }
 }
 
+TEST_F(MeshImportErrorTest, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) {
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\n";
+  const std::string data = "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  // Without end_header Assimp 5.2 loops for ever (tests/fuzz/corpus/mesh_ply).
+  expectThrowMentioning<std::runtime_error>([&] { importMesh(write("no_end.ply", header + data)); }, "header line '0 0 0'");
+  expectThrowMentioning<std::runtime_error>([&] { importMesh(write("cut.ply", header)); }, "end_header");
+  expectThrowMentioning<std::runtime_error>(
+      [&] { importMesh(write("short.ply", header + "end_header\n0 0 0\n")); }, "short.ply");
+  expectThrowMentioning<std::runtime_error>(
+      [&] { importMesh(write("huge.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+                                         "property float x\nproperty float y\nproperty float z\nend_header\n")); },
+      "cannot hold");
+  expectThrowMentioning<std::runtime_error>(
+      [&] { importMesh(write("no_z.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                         "property float y\nend_header\n0 0\n")); },
+      "x, y and z");
+  expectThrowMentioning<std::runtime_error>(
+      [&] { importMesh(write("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\nend_header\n")); },
+      "property TYPE NAME");
+  // The same header with its end is a triangle.
+  EXPECT_EQ(importMesh(write("ok.ply", header + "end_header\n" + data)).triangles.size(), 1u);
+}
+
 }  // namespace
 }  // namespace dualpick::objects

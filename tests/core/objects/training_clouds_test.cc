@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -157,6 +158,91 @@ TEST(FullCloud, WateringCanCloudReachesBothHandlesAndStaysOnItsSurface) {
   for (const auto& p : cloud) cb.extend(p);
   EXPECT_LT((cb.min() - b.min()).norm(), 0.01);
   EXPECT_LT((cb.max() - b.max()).norm(), 0.01);
+}
+
+// PCD as other tools write it: extra fields, organised clouds with NaNs, doubles, ascii,
+// binary and binary_compressed (LZF, here as literal runs); malformed files refused by name.
+class PcdReadTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("dualpick_pcd_read_test_" + std::to_string(static_cast<long>(::getpid())));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& bytes) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+  void expectRefused(const std::string& name, const std::string& bytes, const std::string& needle) {
+    const std::string path = write(name, bytes);
+    try {
+      readPcd(path);
+      ADD_FAILURE() << name << ": read";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::path dir_;
+};
+
+template <class T>
+std::string bytesOf(T v) {
+  return std::string(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+TEST_F(PcdReadTest, ReadsTheFormatsOtherToolsWrite) {
+  const std::string organised =
+      "# organised, with colour\nVERSION 0.7\nFIELDS rgb x y z\nSIZE 4 4 4 4\nTYPE U F F F\nCOUNT 1 1 1 1\n"
+      "WIDTH 2\nHEIGHT 2\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 4\nDATA ascii\n"
+      "7 0.1 0.2 0.3\n7 nan nan nan\n7 1 2 3\n\n7 -1 -2 -3\n";
+  const auto a = readPcd(write("organised.pcd", organised));
+  ASSERT_EQ(a.size(), 3u);  // the NaN point is no point
+  EXPECT_LT((a[0] - Eigen::Vector3d(0.1, 0.2, 0.3)).norm(), kFloatTol);
+  EXPECT_LT((a[2] - Eigen::Vector3d(-1, -2, -3)).norm(), kFloatTol);
+
+  // Doubles after a three-value normal field, interleaved.
+  std::string binary = "FIELDS normal x y z\nSIZE 4 8 8 8\nTYPE F F F F\nCOUNT 3 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+                       "POINTS 2\nDATA binary\n";
+  std::string planar;  // the same points field after field, for binary_compressed
+  const double xyz[2][3] = {{0.5, -0.25, 1.5}, {2.0, 3.0, -4.0}};
+  for (int i = 0; i < 2; ++i) {
+    binary += bytesOf(0.f) + bytesOf(0.f) + bytesOf(1.f);
+    for (double c : xyz[i]) binary += bytesOf(c);
+  }
+  for (int i = 0; i < 2; ++i) planar += bytesOf(0.f) + bytesOf(0.f) + bytesOf(1.f);
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 2; ++i) planar += bytesOf(xyz[i][k]);
+  std::string lzf;  // literal runs: a control byte n < 32, then n + 1 bytes
+  for (std::size_t at = 0; at < planar.size(); at += 32) {
+    const std::string run = planar.substr(at, 32);
+    lzf += static_cast<char>(run.size() - 1) + run;
+  }
+  std::string compressed = binary.substr(0, binary.find("DATA")) + "DATA binary_compressed\n" +
+                           bytesOf(static_cast<std::uint32_t>(lzf.size())) +
+                           bytesOf(static_cast<std::uint32_t>(planar.size())) + lzf;
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"binary.pcd", binary}, {"packed.pcd", compressed}}) {
+    const auto b = readPcd(write(name, text));
+    ASSERT_EQ(b.size(), 2u) << name;
+    for (int i = 0; i < 2; ++i) EXPECT_EQ(b[static_cast<std::size_t>(i)], Eigen::Vector3d(xyz[i][0], xyz[i][1], xyz[i][2])) << name;
+  }
+}
+
+TEST_F(PcdReadTest, MalformedFilesAreRefusedNamingTheFileAndTheProblem) {
+  const std::string head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n";
+  expectRefused("short.pcd", head + "DATA binary\n" + bytesOf(1.f), "data bytes");
+  expectRefused("few.pcd", head + "DATA ascii\n1 2 3\n", "holds 1 points");
+  expectRefused("word.pcd", head + "DATA ascii\n1 2 3\n1 two 3\n", "'two' is not a number");
+  expectRefused("values.pcd", head + "DATA ascii\n1 2 3\n1 2\n", "has 2 values");
+  expectRefused("sizes.pcd", "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nPOINTS 0\nDATA ascii\n", "SIZE 2");
+  expectRefused("type.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F U F\nPOINTS 0\nDATA ascii\n", "field 'y'");
+  expectRefused("width.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 3\nPOINTS 2\nDATA ascii\n", "WIDTH x HEIGHT");
+  expectRefused("huge.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nPOINTS 99999999999\nDATA binary\n", "more than");
+  expectRefused("data.pcd", head + "DATA zip\n", "DATA 'zip'");
+  expectRefused("packed.pcd", head + "DATA binary_compressed\n" + bytesOf(std::uint32_t{10}) + bytesOf(std::uint32_t{24}) + std::string("\x03") + "abc",
+                "shorter than");
+  expectRefused("no_z.pcd", "FIELDS x y\nSIZE 4 4\nTYPE F F\nPOINTS 0\nDATA ascii\n", "no 'z' field");
 }
 
 TEST(Pcd, RoundTripKeepsPointsAndWritesAtomically) {
