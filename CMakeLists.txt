@@ -25,8 +25,23 @@ if(DUALPICK_SANITIZE)
   # Eigen stops trusting malloc's alignment under ASan; Debian's PCL, built without it, allocates
   # clouds with plain malloc, which our code would then free as Eigen's own: keep the ABI.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
-                      -Wno-maybe-uninitialized -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
+                      $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# scripts/fuzz.sh: libFuzzer targets (tests/fuzz) over the parsers, built with clang, the
+# sanitizers on. Without it the same targets build as replay tools that ctest runs over the
+# committed corpus, so every input the fuzzers kept is a regression test of the normal build.
+option(DUALPICK_FUZZ "Build the libFuzzer targets (clang; implies DUALPICK_SANITIZE)" OFF)
+if(DUALPICK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DUALPICK_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang, as scripts/fuzz.sh does")
+  endif()
+  if(NOT DUALPICK_SANITIZE)
+    message(FATAL_ERROR "DUALPICK_FUZZ needs DUALPICK_SANITIZE=ON: a fuzzer without ASan misses most memory errors")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package dualpick needs. Idempotent and non-interactive;
 # re-running it on a machine that has everything installs nothing.
+#   scripts/setup.sh          what the build and the tests need
+#   scripts/setup.sh --fuzz   that and clang's libFuzzer (scripts/fuzz.sh)
 set -euo pipefail
 
 PACKAGES=(
@@ -20,6 +22,9 @@ PACKAGES=(
   python3-rosmaster  # the tests' private loopback ROS master
   libtorch-dev libopencv-dev  # perception: segmentation network (CPU), contours, dataset PNGs
 )
+if [[ "${1:-}" == "--fuzz" ]]; then
+  PACKAGES+=(clang libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

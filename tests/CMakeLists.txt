@@ -135,3 +135,4 @@ dualpick_test(segmentation_training_test core/perception/segmentation_training_t
 dualpick_test(segmenter_test core/perception/segmenter_test.cc dualpick::perception dualpick::sim)
 dualpick_test(scene_generator_test sim/scene_generator_test.cc dualpick::sim)
 dualpick_test(pick_pipeline_test core/pipeline/pick_pipeline_test.cc dualpick::pipeline dualpick::sim)
+add_subdirectory(fuzz)
