@@ -17,6 +17,7 @@ add_library(dualpick_core
   objects/triangle_mesh.cc
   objects/sdf.cc
   objects/mesh_import.cc
+  objects/ply_reader.cc
   objects/convex_decomposition.cc
   objects/categories.cc
   objects/object_io.cc

@@ -37,89 +37,56 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
 }
 
 
-// Assimp 5.2's PLY importer loops forever or reads past its buffers on malformed headers
-// (tests/fuzz found it), so a PLY file's header is checked here first: "ply", a format, elements
-// with their properties, end_header, and no more elements than the data could hold.
-void checkPlyHeader(const std::string& path) {
-  const auto fail = [&](const std::string& what) { throw std::runtime_error("mesh file " + path + ": " + what); };
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || (line != "ply" && line != "ply\r")) fail("not a PLY file (no 'ply' line)");
-  static const std::map<std::string, int> kTypeBytes = {
-      {"char", 1}, {"uchar", 1}, {"int8", 1}, {"uint8", 1}, {"short", 2}, {"ushort", 2}, {"int16", 2}, {"uint16", 2},
-      {"int", 4}, {"uint", 4}, {"int32", 4}, {"uint32", 4}, {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
-  std::string format;
-  unsigned long long elements = 0, min_bytes = 0, element_count = 0, element_bytes = 0;
-  bool vertex = false, ended = false, in_vertex = false, have_element = false;
-  int xyz = 0;
-  const auto closeElement = [&] {
-    min_bytes += element_count * std::max<unsigned long long>(element_bytes, 1);
-    element_bytes = 0;
-  };
-  for (int n = 0; n < 10000 && std::getline(in, line); ++n) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string key;
-    words >> key;
-    if (key.empty() || key == "comment" || key == "obj_info") continue;
-    if (key == "format") {
-      std::string version;
-      words >> format >> version;
-      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
-        fail("PLY format '" + format + "' is not ascii, binary_little_endian or binary_big_endian");
-    } else if (key == "element") {
-      closeElement();
-      std::string name, count;
-      words >> name >> count;
-      if (name.empty() || count.empty() || count.size() > 12 || count.find_first_not_of("0123456789") != std::string::npos)
-        fail("PLY line '" + line + "' needs a name and a count");
-      element_count = std::stoull(count);
-      elements += element_count;
-      have_element = true;
-      in_vertex = name == "vertex";
-      vertex = vertex || in_vertex;
-    } else if (key == "property") {
-      if (!have_element) fail("PLY property before any element");
-      std::string type, name;
-      words >> type;
-      if (type == "list") {
-        std::string count_type, item_type;
-        words >> count_type >> item_type >> name;
-        if (!kTypeBytes.count(count_type) || !kTypeBytes.count(item_type) || name.empty())
-          fail("PLY line '" + line + "' is not 'property list COUNT_TYPE ITEM_TYPE NAME'");
-        element_bytes += static_cast<unsigned long long>(kTypeBytes.at(count_type));
-      } else {
-        words >> name;
-        if (!kTypeBytes.count(type) || name.empty()) fail("PLY line '" + line + "' is not 'property TYPE NAME'");
-        element_bytes += static_cast<unsigned long long>(kTypeBytes.at(type));
-        if (in_vertex && (name == "x" || name == "y" || name == "z")) ++xyz;
-      }
-    } else if (key == "end_header") {
-      closeElement();
-      ended = true;
-      break;
-    } else {
-      fail("unknown PLY header line '" + line + "'");
-    }
-  }
-  if (format.empty() || !ended) fail("PLY header without its format or end_header line");
-  if (!vertex || xyz != 3) fail("PLY header has no vertex element with x, y and z");
-  const auto data_start = static_cast<unsigned long long>(in.tellg());
-  in.seekg(0, std::ios::end);
-  const auto data_bytes = static_cast<unsigned long long>(in.tellg()) - data_start;
-  // ASCII: at least a digit and a separator per element; binary: every fixed-size part.
-  const unsigned long long needed = format == "ascii" ? 2 * elements : min_bytes;
-  if (data_bytes < needed)
-    fail("PLY header declares " + std::to_string(elements) + " elements, " + std::to_string(data_bytes) +
-         " data bytes cannot hold them");
-}
-
 bool isPly(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   char head[3] = {};
   std::ifstream(path, std::ios::binary).read(head, 3);
   return ext == ".ply" || std::string(head, 3) == "ply";
+}
+
+// Every format but PLY: the scene's meshes in the root's frame, triangulated.
+TriangleMesh importWithAssimp(const std::string& path, const Eigen::Matrix3d& R, double scale) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr) {
+    throw std::runtime_error("cannot read mesh file " + path + ": " + importer.GetErrorString());
+  }
+  if (scene->mRootNode == nullptr) {
+    throw std::runtime_error("mesh file " + path + " has no scene graph");
+  }
+
+  TriangleMesh mesh;
+  const std::function<void(const aiNode*, const Eigen::Matrix4d&)> visit = [&](const aiNode* node,
+                                                                             const Eigen::Matrix4d& T_parent) {
+    const Eigen::Matrix4d T = T_parent * toEigen(node->mTransformation);
+    const bool flip = T.topLeftCorner<3, 3>().determinant() < 0.0;
+    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
+      const int base = static_cast<int>(mesh.vertices.size());
+      for (unsigned i = 0; i < m->mNumVertices; ++i) {
+        const aiVector3D& v = m->mVertices[i];
+        const Eigen::Vector3d p = (T * Eigen::Vector4d(v.x, v.y, v.z, 1.0)).head<3>();
+        mesh.vertices.push_back(scale * (R * p));
+      }
+      for (unsigned f = 0; f < m->mNumFaces; ++f) {
+        const aiFace& face = m->mFaces[f];
+        if (face.mNumIndices != 3) continue;  // points and lines
+        for (unsigned j = 0; j < 3; ++j)
+          if (face.mIndices[j] >= m->mNumVertices)
+            throw std::runtime_error("mesh file " + path + ": a face names vertex " + std::to_string(face.mIndices[j]) +
+                                     " of " + std::to_string(m->mNumVertices));
+        Eigen::Vector3i t(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                          base + static_cast<int>(face.mIndices[2]));
+        if (flip) std::swap(t[1], t[2]);
+        mesh.triangles.push_back(t);
+      }
+    }
+    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], T);
+  };
+  visit(scene->mRootNode, Eigen::Matrix4d::Identity());
+  return mesh;
 }
 
 }  // namespace
@@ -157,42 +124,13 @@ TriangleMesh importMesh(const std::string& path, const MeshImportOptions& option
     throw std::runtime_error("mesh file not readable: " + path);
   }
 
-  if (isPly(path)) checkPlyHeader(path);
-  Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr) {
-    throw std::runtime_error("cannot read mesh file " + path + ": " + importer.GetErrorString());
-  }
-  if (scene->mRootNode == nullptr) {
-    throw std::runtime_error("mesh file " + path + " has no scene graph");
-  }
-
   TriangleMesh mesh;
-  const std::function<void(const aiNode*, const Eigen::Matrix4d&)> visit = [&](const aiNode* node,
-                                                                             const Eigen::Matrix4d& T_parent) {
-    const Eigen::Matrix4d T = T_parent * toEigen(node->mTransformation);
-    const bool flip = T.topLeftCorner<3, 3>().determinant() < 0.0;
-    for (unsigned k = 0; k < node->mNumMeshes; ++k) {
-      const aiMesh* m = scene->mMeshes[node->mMeshes[k]];
-      const int base = static_cast<int>(mesh.vertices.size());
-      for (unsigned i = 0; i < m->mNumVertices; ++i) {
-        const aiVector3D& v = m->mVertices[i];
-        const Eigen::Vector3d p = (T * Eigen::Vector4d(v.x, v.y, v.z, 1.0)).head<3>();
-        mesh.vertices.push_back(options.scale * (R * p));
-      }
-      for (unsigned f = 0; f < m->mNumFaces; ++f) {
-        const aiFace& face = m->mFaces[f];
-        if (face.mNumIndices != 3) continue;  // points and lines
-        Eigen::Vector3i t(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
-                          base + static_cast<int>(face.mIndices[2]));
-        if (flip) std::swap(t[1], t[2]);
-        mesh.triangles.push_back(t);
-      }
-    }
-    for (unsigned c = 0; c < node->mNumChildren; ++c) visit(node->mChildren[c], T);
-  };
-  visit(scene->mRootNode, Eigen::Matrix4d::Identity());
+  if (isPly(path)) {
+    mesh = readPly(path);
+    for (auto& v : mesh.vertices) v = options.scale * (R * v);
+  } else {
+    mesh = importWithAssimp(path, R, options.scale);
+  }
 
   for (const auto& v : mesh.vertices) {
     if (!v.allFinite()) throw std::runtime_error("mesh file " + path + " has a non-finite vertex");

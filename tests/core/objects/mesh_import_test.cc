@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -258,6 +259,52 @@ TEST_F(MeshImportErrorTest, MalformedPlyHeadersAreRefusedBeforeAssimpReadsThem) 
       "property TYPE NAME");
   // The same header with its end is a triangle.
   EXPECT_EQ(importMesh(write("ok.ply", header + "end_header\n" + data)).triangles.size(), 1u);
+}
+
+TEST_F(MeshImportErrorTest, PlyInEveryEncodingWithPolygonsAndExtraProperties) {
+  // A unit square as one quad (two triangles), with a colour per vertex and a face flag.
+  const std::string head = "ply\nformat FORMAT 1.0\ncomment any\nelement vertex 4\nproperty double x\n"
+                           "property double y\nproperty double z\nproperty uchar red\nelement face 1\n"
+                           "property list uchar uint vertex_indices\nproperty short flag\nend_header\n";
+  const auto headOf = [&](const std::string& format) {
+    std::string h = head;
+    return h.replace(h.find("FORMAT"), 6, format);
+  };
+  const double xy[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  std::string ascii = headOf("ascii");
+  for (const auto& p : xy) ascii += std::to_string(p[0]) + " " + std::to_string(p[1]) + " 0 255\n";
+  ascii += "4 0 1 2 3 -7\n";
+  std::string little = headOf("binary_little_endian"), big = headOf("binary_big_endian");
+  const auto put = [](std::string& out, const void* v, std::size_t n, bool swap) {
+    std::string b(static_cast<const char*>(v), n);
+    if (swap) std::reverse(b.begin(), b.end());
+    out += b;
+  };
+  for (bool swap : {false, true}) {
+    std::string& out = swap ? big : little;
+    for (const auto& p : xy) {
+      const double c[3] = {p[0], p[1], 0.0};
+      for (double v : c) put(out, &v, 8, swap);
+      out += '\xff';
+    }
+    out += '\x04';
+    for (std::uint32_t i = 0; i < 4; ++i) put(out, &i, 4, swap);
+    const std::int16_t flag = -7;
+    put(out, &flag, 2, swap);
+  }
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"a.ply", ascii}, {"l.ply", little}, {"b.ply", big}}) {
+    const TriangleMesh m = readPly(write(name, text));
+    ASSERT_EQ(m.vertices.size(), 4u) << name;
+    ASSERT_EQ(m.triangles.size(), 2u) << name;
+    EXPECT_EQ(m.vertices[2], Eigen::Vector3d(1, 1, 0)) << name;
+    EXPECT_EQ(m.triangles[1], Eigen::Vector3i(0, 2, 3)) << name;
+    EXPECT_NEAR(m.area(), 1.0, 1e-12) << name;
+  }
+  std::string bad_index = ascii;
+  bad_index.replace(bad_index.find("4 0 1 2 3"), 9, "4 0 1 2 9");
+  expectThrowMentioning<std::runtime_error>([&] { readPly(write("index.ply", bad_index)); }, "names vertex 9");
+  expectThrowMentioning<std::runtime_error>([&] { readPly(write("cut.ply", little.substr(0, little.size() - 3))); },
+                                            "ends early");
 }
 
 }  // namespace

@@ -27,6 +27,11 @@ struct MeshImportOptions {
 // axis name, the axes' combination or the scale is invalid.
 TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options = {});
 
+// The PLY reader importMesh uses (ascii, binary little or big endian; polygons as fans), the
+// file's own coordinates. Throws std::runtime_error naming the file on any malformed header or
+// data (counts the data cannot hold, indices out of range, a short file).
+TriangleMesh readPly(const std::string& path);
+
 // The rotation taking file coordinates to canonical ones (up -> +z, forward -> +x). Throws
 // std::invalid_argument naming the option and value.
 Eigen::Matrix3d canonicalRotation(const std::string& up_axis, const std::string& forward_axis);
