@@ -21,6 +21,7 @@ PACKAGES=(
   ros-core-dev libsensor-msgs-dev libtrajectory-msgs-dev libtf2-ros-dev libmessage-filters-dev  # ROS 1 backend
   python3-rosmaster  # the tests' private loopback ROS master
   libtorch-dev libopencv-dev  # perception: segmentation network (CPU), contours, dataset PNGs
+  slurmctld slurmd slurm-client munge parallel  # the scale-out tests' private Slurm, GNU parallel
 )
 if [[ "${1:-}" == "--fuzz" ]]; then
   PACKAGES+=(clang libclang-rt-14-dev)  # libFuzzer and clang's sanitizer runtimes

@@ -135,4 +135,10 @@ dualpick_test(segmentation_training_test core/perception/segmentation_training_t
 dualpick_test(segmenter_test core/perception/segmenter_test.cc dualpick::perception dualpick::sim)
 dualpick_test(scene_generator_test sim/scene_generator_test.cc dualpick::sim)
 dualpick_test(pick_pipeline_test core/pipeline/pick_pipeline_test.cc dualpick::pipeline dualpick::sim)
+# Scale-out as users run it: a private single-node Slurm (root and Debian's slurm-wlm needed,
+# else skipped) and GNU parallel, each checked against one local run.
+add_test(NAME cli_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_test.sh $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_parallel COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/parallel_test.sh $<TARGET_FILE:dualpick> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_slurm cli_parallel PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa" SKIP_RETURN_CODE 77 TIMEOUT 900)
+
 add_subdirectory(fuzz)
