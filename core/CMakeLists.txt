@@ -12,6 +12,7 @@ add_library(dualpick_core
   kinematics/dynamics.cc
   collision/collision_checker.cc
   kinematics/inverse_kinematics.cc
+  kinematics/reach.cc
   geometry/transforms.cc
   robot/trajectory.cc
   objects/triangle_mesh.cc

@@ -357,7 +357,10 @@ struct LoadedScenario {
         space(pick() ? shape::loadShapeSpace(shapeSpacePath(s)) : shape::ShapeSpaceModel{}),
         instances(pick() ? scenarioInstances(s, path) : std::vector<objects::ObjectInstance>{}) {
     if (seed_override >= 0) s.seed = static_cast<unsigned>(seed_override);
-    if (pick()) checkPlacements(s, sim_options, path);
+    if (pick()) {
+      checkPlacements(s, sim_options, path);
+      checkReach(s, sim_options, model, instances, path);
+    }
     for (const auto& o : instances)
       for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});
     if (!pick()) {

@@ -1,11 +1,15 @@
 #include "commands/trial_world.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
 #include "commands/common.h"
+#include "dualpick/core/kinematics/inverse_kinematics.h"
+#include "dualpick/core/kinematics/reach.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/pick_check.h"
@@ -121,6 +125,47 @@ void checkPlacements(const Scenario& s, const sim::SimOptions& so, const std::st
   } else {
     check("x", s.x, true);
     check("y", s.y, false);
+  }
+}
+
+void checkReach(const Scenario& s, const sim::SimOptions& so, const kinematics::RobotModel& model,
+                const std::vector<objects::ObjectInstance>& instances, const std::string& path) {
+  // m: a palm frame stays this close to the surface it grasps (the HERI's and the SVH's palms
+  // with their fingers' closing range), so the hands need come no nearer the object than that.
+  constexpr double kHandStandoff = 0.15;
+  double extent = 0.0;  // the object's farthest surface point from its origin
+  for (const auto& o : instances)
+    for (const auto& v : o.surface.vertices) extent = std::max(extent, v.norm());
+  const std::vector<kinematics::ArmReach> arms =
+      kinematics::reachBounds(model, {kinematics::kLeftHandLink, kinematics::kRightHandLink});
+  std::vector<std::array<double, 2>> points;
+  std::string key = "x";
+  if (s.placement) {
+    key = "placement";
+    constexpr int kGrid = 5;  // per side of the region, corners included
+    for (int i = 0; i < kGrid; ++i)
+      for (int j = 0; j < kGrid; ++j) {
+        const double fx = i / (kGrid - 1.0), fy = j / (kGrid - 1.0);
+        points.push_back({s.placement->x[0] + fx * (s.placement->x[1] - s.placement->x[0]),
+                          s.placement->y[0] + fy * (s.placement->y[1] - s.placement->y[0])});
+      }
+  } else {
+    points.push_back({s.x, s.y});
+  }
+  for (const auto& p : points) {
+    // The robot's root frame is the simulation's world; the object's origin is on the table top.
+    const Eigen::Vector3d at(p[0], p[1], so.table.height);
+    for (const auto& arm : arms) {
+      const double short_by = kinematics::reachShortfall(arm, at) - extent - kHandStandoff;
+      if (short_by > 0.0) {
+        char where[320];
+        std::snprintf(where, sizeof where,
+                      "(%.3f, %.3f) on the table is %.2f m beyond the reach of %s (it reaches at most %.2f m "
+                      "from its shoulder; the object extends %.2f m from its origin)",
+                      p[0], p[1], short_by, arm.tip_link.c_str(), arm.length, extent);
+        throw std::runtime_error("scenario '" + path + "': '" + key + "': " + where);
+      }
+    }
   }
 }
 

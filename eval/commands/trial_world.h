@@ -43,6 +43,13 @@ std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& scenario,
 // (or the world has no table).
 void checkPlacements(const Scenario& scenario, const sim::SimOptions& sim_options, const std::string& scenario_path);
 
+// Throws std::runtime_error naming `scenario_path` and the key when a placement (the fixed
+// (x, y), or points over the region) is beyond what either hand of `model` could reach at any
+// torso angle (kinematics/reach.h), allowing for the largest of `instances` and a hand's
+// standoff from the surface it grasps.
+void checkReach(const Scenario& scenario, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
+                const std::vector<objects::ObjectInstance>& instances, const std::string& scenario_path);
+
 // The scenario's pick options for a robot whose base stands at T_world_base in the world the
 // sim options describe: the table in the base frame, the planner's and IK's seeds, the
 // network's weights file. The same for the simulation and for the real robot (whose world the

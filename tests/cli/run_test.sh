@@ -71,6 +71,11 @@ bad_scenario "torso beyond its range" "pick.torso_yaws" 'category: drill\npick:\
 bad_scenario "free-space margin" "pick.free_space_margin" 'category: drill\npick:\n  free_space_margin: -1\n'
 bad_scenario "unknown category" "known: " 'category: spoon\n'
 bad_scenario "object off the table" "off the table top" 'category: drill\nx: 5.0\n'
+# On a table 3 m deep: far beyond what either arm could reach at any torso angle.
+printf 'table:\n  depth: 3.0\n' >"$tmp/deep_table.yaml"
+bad_scenario "beyond the arms' reach" "beyond the reach of left_hand_palm" 'category: drill\nsim_options: deep_table.yaml\nx: 3.2\n'
+bad_scenario "region beyond the reach" "'placement'" \
+  'category: drill\nsim_options: deep_table.yaml\nprotocol: trials\ntrials: 2\nplacement: {x: [0.8, 3.0], y: [0, 0], yaw: [0, 1]}\n'
 bad_scenario "region off the table" "placement.y" \
   'category: drill\nprotocol: trials\ntrials: 2\nplacement: {x: [0.8, 0.9], y: [-2, 0], yaw: [0, 1]}\n'
 bad_scenario "unknown distractor" "distractors.kinds" \
