@@ -9,6 +9,7 @@
 
 #include "dualpick/core/kinematics/forward_kinematics.h"
 #include "dualpick/sim/mjcf_writer.h"
+#include "dualpick/sim/mujoco_errors.h"
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/sim_kinect.h"
 
@@ -58,6 +59,7 @@ const char* toString(GraspOutcome outcome) {
     case GraspOutcome::kSlipped: return "slipped";
     case GraspOutcome::kHeld: return "held";
     case GraspOutcome::kFunctional: return "functional";
+    case GraspOutcome::kFaulted: return "faulted";
   }
   return "unknown";
 }
@@ -229,6 +231,19 @@ double FloatingHand::penetration(const Eigen::Isometry3d& T_object_palm, const s
 }
 
 FloatingHandResult FloatingHand::execute(const GraspMotion& motion) {
+  try {
+    return run(motion);
+  } catch (const MujocoError& e) {
+    // One motion's fault ends that motion only: a learning run samples thousands.
+    FloatingHandResult r;
+    r.outcome = GraspOutcome::kFaulted;
+    r.reason = e.what();
+    r.min_trigger_travel = world_->options.min_trigger_travel;
+    return r;
+  }
+}
+
+FloatingHandResult FloatingHand::run(const GraspMotion& motion) {
   const FloatingHandOptions& o = world_->options;
   const auto& closed = posture(motion.posture);
   const auto& preshape = posture(motion.preshape);

@@ -3,6 +3,7 @@
 #include "dualpick/sim/floating_hand.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 
@@ -114,6 +115,25 @@ TEST_F(FloatingHandTest, ClosingOnNothingLiftsNothing) {
   EXPECT_EQ(r.outcome, GraspOutcome::kNotLifted) << r.reason;
   EXPECT_FALSE(r.held);
   EXPECT_NEAR(r.lift, 0.0, 0.005);
+}
+
+// mjcb_control runs inside every mj_step: a fatal error raised there stands for any MuJoCo fault.
+void faultingControl(const mjModel*, mjData*) { mju_error("provoked in a floating-hand step"); }
+
+TEST_F(FloatingHandTest, AMujocoFaultEndsTheMotionNotTheProcess) {
+  const objects::ObjectInstance o = can(0);
+  GraspMotion m = motionOf(o.right);
+  m.T_object_pregrasp.translation().z() += 0.5;
+  m.T_object_grasp.translation().z() += 0.5;
+  FloatingHand hand(FloatingHandWorld::compile(o));
+  mjcb_control = faultingControl;
+  const FloatingHandResult faulted = hand.execute(m);
+  mjcb_control = nullptr;
+  EXPECT_EQ(faulted.outcome, GraspOutcome::kFaulted);
+  EXPECT_NE(faulted.reason.find("provoked in a floating-hand step"), std::string::npos) << faulted.reason;
+  EXPECT_FALSE(faulted.held);
+  // The next motion starts afresh.
+  EXPECT_EQ(hand.execute(m).outcome, GraspOutcome::kNotLifted);
 }
 
 TEST_F(FloatingHandTest, UnknownPostureIsAnError) {

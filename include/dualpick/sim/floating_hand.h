@@ -75,9 +75,11 @@ struct FloatingHandOptions {
   double handle_min_angle = 2.0;   // rad
 };
 
-// How one execution ended; kHeld and kFunctional are successes.
-enum class GraspOutcome { kCollided, kNotLifted, kSlipped, kHeld, kFunctional };
-constexpr int kGraspOutcomeCount = 5;  // GraspOutcome's values (counters indexed by them)
+// How one execution ended; kHeld and kFunctional are successes. kFaulted: MuJoCo raised a fatal
+// error (sim/mujoco_errors.h) during it; the reason holds its message and the next execution
+// starts afresh.
+enum class GraspOutcome { kCollided, kNotLifted, kSlipped, kHeld, kFunctional, kFaulted };
+constexpr int kGraspOutcomeCount = 6;  // GraspOutcome's values (counters indexed by them)
 const char* toString(GraspOutcome outcome);
 
 struct FloatingHandResult {
@@ -163,6 +165,7 @@ class FloatingHand {
   std::vector<double> lower_, upper_, start_, goal_;   // per actuator
   std::vector<std::string> joint_names_;               // per actuator
   std::vector<int> joint_qpos_;                        // per actuator
+  FloatingHandResult run(const GraspMotion& motion);  // execute without the fault guard
   struct Coupled { int qpos, master; double offset, multiplier; };  // master: an actuator index
   std::vector<Coupled> coupled_;
   std::vector<int> trigger_qpos_;                      // per instance trigger
