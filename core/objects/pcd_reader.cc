@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dualpick/core/objects/training_clouds.h"
+#include "raw_float.h"
 
 namespace dualpick::objects {
 
@@ -142,17 +143,6 @@ const PcdField& coordinate(const PcdHeader& h, const char* name, const PcdError&
   fail(std::string("no '") + name + "' field");
 }
 
-double floatAt(const char* p, std::uint32_t size) {
-  if (size == 4) {
-    float v;
-    std::memcpy(&v, p, 4);
-    return v;
-  }
-  double v;
-  std::memcpy(&v, p, 8);
-  return v;
-}
-
 }  // namespace
 
 std::vector<Eigen::Vector3d> readPcd(const std::string& path) {
@@ -226,7 +216,7 @@ std::vector<Eigen::Vector3d> readPcd(const std::string& path) {
       const PcdField& f = *xyz[k];
       // Interleaved records, or planar blocks of size x points per field.
       const std::uint64_t at = data ? i * h.record + f.offset : f.offset * h.points + i * f.size;
-      c[k] = floatAt((data ? data : planar.data()) + at, f.size);
+      c[k] = floatFromBytes((data ? data : planar.data()) + at, static_cast<int>(f.size));
     }
     keep(c[0], c[1], c[2]);
   }

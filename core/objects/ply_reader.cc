@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "dualpick/core/objects/mesh_import.h"
+#include "raw_float.h"
 
 namespace dualpick::objects {
 namespace {
@@ -63,16 +64,8 @@ class PlyData {
     pos_ += static_cast<std::size_t>(bytes);
     if (format_ == PlyFormat::kBig) std::reverse(b, b + bytes);
     switch (kind) {
-      case 'f': {
-        if (bytes == 4) {
-          float f;
-          std::memcpy(&f, b, 4);
-          return f;
-        }
-        double d;
-        std::memcpy(&d, b, 8);
-        return d;
-      }
+      case 'f':
+        return floatFromBytes(b, bytes);
       case 'i': {
         std::int64_t v = 0;
         std::memcpy(&v, b, static_cast<std::size_t>(bytes));
