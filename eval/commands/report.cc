@@ -73,7 +73,7 @@ Runner setupReport(CLI::App& app) {
   t->add_option("--results", tables->results, "Result files to read")->check(CLI::ExistingDirectory);
   t->add_option("names", tables->names, "Tables to print (default: all of " + names + ")");
 
-  return [r, readme, t, tables, names]() {
+  return [readme, t, tables, names]() {
     if (t->parsed()) {
       for (const auto& n : tables->names)
         if (std::none_of(resultsTables().begin(), resultsTables().end(), [&](const auto& table) { return n == table.name; }))

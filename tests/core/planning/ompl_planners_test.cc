@@ -32,8 +32,15 @@ double median(std::vector<double> v) {
 }
 
 // Under the sanitizers the planners run several times slower: the same search gets its time.
+// GCC says so with __SANITIZE_ADDRESS__, clang with __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr double kTimeScale = 8.0;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr double kTimeScale = 8.0;
+#else
+constexpr double kTimeScale = 1.0;
+#endif
 #else
 constexpr double kTimeScale = 1.0;
 #endif
@@ -193,13 +200,14 @@ TEST(OmplPlanners, BlockedProblemTimesOutOrIsCancelled) {
   test::PalmSlab slab(robot(), 0.5 * (z0 + z1), 0.25 * std::abs(z1 - z0));
   p.obstacles = &slab;
   constexpr double kTinyLimit = 0.2;  // s, not scaled: the limit itself is what is tested
+  const double overrun = 0.5 * kTimeScale;  // s to notice the limit and return
   Termination tiny;
   tiny.time_limit_s = kTinyLimit;
   PlanResult r = solveOmplRrtConnect(p, {}, {}, tiny);
   EXPECT_EQ(r.status, PlannerStatus::kTimeout) << r.reason;
   EXPECT_NE(r.reason.find("no path"), std::string::npos) << r.reason;
   EXPECT_TRUE(r.keyframes.empty());
-  EXPECT_LT(r.planning_time_s, kTinyLimit + 0.5);
+  EXPECT_LT(r.planning_time_s, kTinyLimit + overrun);
 
   std::atomic<bool> cancel{true};
   Termination t{1e9, 1 << 30, &cancel};
@@ -209,7 +217,7 @@ TEST(OmplPlanners, BlockedProblemTimesOutOrIsCancelled) {
   pc.obstacles = &slab;
   r = solveOmplProjected(pc, {}, {}, tiny);
   EXPECT_EQ(r.status, PlannerStatus::kTimeout) << r.reason;
-  EXPECT_LT(r.planning_time_s, kTinyLimit + 0.5);
+  EXPECT_LT(r.planning_time_s, kTinyLimit + overrun);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace dualpick::eval {
 namespace {
 
 namespace fs = std::filesystem;
-const Rgb kWhite = {255, 255, 255}, kRed = {200, 0, 0};
+const Rgb kRed = {200, 0, 0};
 
 int countColour(const Canvas& c, Rgb colour) {
   int n = 0;
