@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Fuzzes every parser of outside input (tests/fuzz) with libFuzzer, ASan and UBSan: builds the
-# targets with clang in build-fuzz/, replays the committed corpus, then fuzzes each target for
+# targets into the sanitizer build (scripts/sanitize_build.sh), replays the committed corpus, then fuzzes each target for
 # a bounded time starting from it.
 #   scripts/fuzz.sh                    every target, 60 s each
 #   scripts/fuzz.sh --time 20          20 s each (what CI runs)
 #   scripts/fuzz.sh --time 900 pcd     the named targets only
-# Inputs that reach new code are kept in build-fuzz/corpus/<target>/ (the committed corpus is
+# Inputs that reach new code are kept in build-sanitize/corpus/<target>/ (the committed corpus is
 # not touched). A finding (crash, sanitizer report, error that does not name its file, leak,
-# timeout, out of memory) is written to build-fuzz/findings/<target>/ and fails the script:
+# timeout, out of memory) is written to build-sanitize/findings/<target>/ and fails the script:
 # fix it, then commit the input under tests/fuzz/corpus/<target>/ as its regression test.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -18,12 +18,7 @@ if [[ "${1:-}" == "--time" ]]; then
 fi
 [[ "$seconds" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: --time '$seconds' is not a whole number of seconds" >&2; exit 2; }
 
-"$root/scripts/setup.sh" --fuzz
-build="$root/build-fuzz"
-cmake -S "$root" -B "$build" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DDUALPICK_SANITIZE=ON -DDUALPICK_FUZZ=ON -DDUALPICK_WERROR="${DUALPICK_WERROR:-ON}" >/dev/null
-cmake --build "$build" -j"${JOBS:-2}" --target dualpick_fuzzers
+build="$("$root/scripts/sanitize_build.sh" dualpick_fuzzers)"
 
 targets=("$@")
 if [[ ${#targets[@]} -eq 0 ]]; then
