@@ -10,7 +10,8 @@ with open(d + "/summary.json") as f:
 for k in ("provenance", "speed", "components"):
     s.pop(k, None)
 print(json.dumps(s, sort_keys=True))
+# In trial order: a run with --jobs writes each record as its trial ends, merge in trial order.
 with open(d + "/trials.jsonl") as f:
-    for line in f:
-        r = json.loads(line)
-        print(r["trial"], r["seed"], r["instance"], r["attempt"], r["success"], r["failed_stage"], r["reason"])
+    records = sorted((json.loads(line) for line in f), key=lambda r: r["trial"])
+for r in records:
+    print(r["trial"], r["seed"], r["instance"], r["attempt"], r["success"], r["failed_stage"], r["reason"])
