@@ -560,7 +560,6 @@ robot::FrameResult RosRobot::captureRgbd(const robot::CaptureRequest& /*request*
   result = decodeRgbd(*color, *depth, *info, cam);
   if (!result.ok) return result;
   robot::RgbdFrame& f = result.frame;
-  result.ok = false;
   const std::string frame = cam.camera_frame.empty() ? depth->header.frame_id : cam.camera_frame;
   try {
     const auto tf = m.tf_buffer->lookupTransform(cam.base_frame, frame, depth->header.stamp, ros::Duration(cam.tf_timeout));
@@ -570,11 +569,9 @@ robot::FrameResult RosRobot::captureRgbd(const robot::CaptureRequest& /*request*
     f.T_base_camera.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
     f.T_base_camera.translation() = Eigen::Vector3d(t.x, t.y, t.z);
   } catch (const tf2::TransformException& e) {
+    result.ok = false;
     result.reason = "no camera pose '" + cam.base_frame + "' <- '" + frame + "' at the frame's stamp: " + e.what();
-    return result;
   }
-  result.ok = true;
-  result.reason = "received";
   return result;
 }
 

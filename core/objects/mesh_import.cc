@@ -5,15 +5,13 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
-#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <map>
-#include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace dualpick::objects {
 namespace {
@@ -36,7 +34,7 @@ Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
   return out;
 }
 
-
+// By extension or by its first line: Assimp too would take a PLY file under any name.
 bool isPly(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
