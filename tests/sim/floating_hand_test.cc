@@ -47,6 +47,13 @@ class FloatingHandTest : public ::testing::Test {
     o.density = o.mass / (M_PI * r * r * h);
     return o;
   }
+  // The grasp 0.5 m above where it belongs: the hand closes on nothing.
+  static GraspMotion closingInTheAir(const objects::HandGrasp& g) {
+    GraspMotion m = motionOf(g);
+    m.T_object_pregrasp.translation().z() += 0.5;
+    m.T_object_grasp.translation().z() += 0.5;
+    return m;
+  }
   static GraspMotion motionOf(const objects::HandGrasp& g) {
     GraspMotion m;
     m.T_object_pregrasp = g.T_object_pregrasp;
@@ -107,9 +114,7 @@ TEST_F(FloatingHandTest, ThePreshapeIsTheHandOnTheApproach) {
 
 TEST_F(FloatingHandTest, ClosingOnNothingLiftsNothing) {
   const objects::ObjectInstance o = can(0);
-  GraspMotion m = motionOf(o.right);
-  m.T_object_pregrasp.translation().z() += 0.5;
-  m.T_object_grasp.translation().z() += 0.5;
+  const GraspMotion m = closingInTheAir(o.right);
   FloatingHand hand(FloatingHandWorld::compile(o));
   const FloatingHandResult r = hand.execute(m);
   EXPECT_EQ(r.outcome, GraspOutcome::kNotLifted) << r.reason;
@@ -122,9 +127,7 @@ void faultingControl(const mjModel*, mjData*) { mju_error("provoked in a floatin
 
 TEST_F(FloatingHandTest, AMujocoFaultEndsTheMotionNotTheProcess) {
   const objects::ObjectInstance o = can(0);
-  GraspMotion m = motionOf(o.right);
-  m.T_object_pregrasp.translation().z() += 0.5;
-  m.T_object_grasp.translation().z() += 0.5;
+  const GraspMotion m = closingInTheAir(o.right);
   FloatingHand hand(FloatingHandWorld::compile(o));
   mjcb_control = faultingControl;
   const FloatingHandResult faulted = hand.execute(m);
