@@ -87,7 +87,8 @@ PartialCloud partialCloud(const objects::ObjectInstance& instance, const Partial
     result.reason = frame.reason;
     return result;
   }
-  const robot::RgbdFrame& f = frame.frame;
+  result.frame = frame.frame;
+  const robot::RgbdFrame& f = result.frame;
   result.T_base_camera = f.T_base_camera;
 
   Eigen::AlignedBox3d box = instance.surface.bounds();

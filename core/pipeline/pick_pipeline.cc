@@ -654,7 +654,9 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const Eigen::VectorXd q_now = fullConfiguration(model, state);
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   const shape::RegistrationOptions registration = forCategory(o.registration, request.category);
-  r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration);
+  const shape::FreeSpacePull free_space =
+      o.free_space_pull ? perception::freeSpacePull(frame.frame, o.free_space_pull_options) : shape::FreeSpacePull{};
+  r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration, free_space);
   // The other of the two poses (the one turned half round, or the first when the turned one was
   // kept): the pick may fall back on it below.
   std::optional<shape::RegistrationResult> other_pose;
@@ -663,7 +665,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
     // saw through its reconstruction clearly less.
     Eigen::Isometry3d T_turned = T_initial;
     T_turned.linear() = T_initial.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    shape::RegistrationResult turned = shape::registerView(shape_model, d.points_base, T_turned, registration);
+    shape::RegistrationResult turned = shape::registerView(shape_model, d.points_base, T_turned, registration, free_space);
     r.free_space[0] = perception::freeSpaceViolations(r.registration.shape_base, frame.frame, o.free_space).fraction();
     if (turned.ok()) {
       r.free_space[1] = perception::freeSpaceViolations(turned.shape_base, frame.frame, o.free_space).fraction();

@@ -54,6 +54,7 @@ struct Start {
   Eigen::VectorXd x;
   double sigma2 = 0.0;
   int iterations = 0;
+  int seen_through = 0;
   bool converged = false;
   double energy = std::numeric_limits<double>::infinity();
 };
@@ -131,8 +132,34 @@ Start initialStart(const LinearShape& shape, double yaw0, double scale2, const R
 }
 
 // Runs EM iterations on `s` until it converges or has done `until` iterations in all.
+// The view's free space (registerView's), with the initial pose that maps the registration's
+// object frame into the base frame.
+struct FreeSpaceView {
+  const FreeSpacePull* pull = nullptr;
+  Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+};
+
+// Adds the free-space pull to the M-step's masses and (unnormalised) targets, object frame.
+int addFreeSpacePull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, double weight, Eigen::VectorXd& mass,
+                     Eigen::MatrixXd& targets) {
+  const Eigen::Isometry3d& T = view.T_base_object;
+  const Eigen::MatrixXd base = (placed * T.linear().transpose()).rowwise() + T.translation().transpose();
+  Eigen::MatrixXd pulled_base = base;
+  std::vector<char> seen(static_cast<std::size_t>(placed.rows()), 0);
+  view.pull->targets(base, pulled_base, seen);
+  const Eigen::Isometry3d T_object_base = T.inverse();
+  int count = 0;
+  for (Eigen::Index m = 0; m < placed.rows(); ++m) {
+    if (!seen[static_cast<std::size_t>(m)]) continue;
+    mass[m] += weight;
+    targets.row(m) += weight * (T_object_base * Eigen::Vector3d(pulled_base.row(m).transpose())).transpose();
+    ++count;
+  }
+  return count;
+}
+
 void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixXd& O, const Eigen::VectorXd& inv_var,
-             double scale2, const RegistrationOptions& o) {
+             double scale2, const RegistrationOptions& o, const FreeSpaceView& free_space) {
   const int q = static_cast<int>(shape.B.size());
   const int nr = o.yaw_only ? 1 : 3;
   const int dim = nr + 3 + q;
@@ -150,10 +177,12 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
   Eigen::MatrixXd D2 = squaredDistances(O, placed(Y));
   for (; !s.converged && s.iterations < until; ++s.iterations) {
     const Eigen::MatrixXd P = posteriors(D2, s.sigma2, o);
-    const Eigen::VectorXd mass = P.colwise().sum().transpose();  // per model point
-    const Eigen::MatrixXd targets = P.transpose() * O;           // M x 3, unnormalised
+    Eigen::VectorXd mass = P.colwise().sum().transpose();  // per model point
+    Eigen::MatrixXd targets = P.transpose() * O;           // M x 3, unnormalised
     const double Np = mass.sum();
     if (!(Np > 1e-12)) break;  // nothing explained: keep the last iterate
+    if (free_space.pull && o.free_space_weight > 0.0)
+      s.seen_through = addFreeSpacePull(free_space, placed(Y), o.free_space_weight * Np / static_cast<double>(M), mass, targets);
     for (Eigen::Index m = 0; m < M; ++m) weight3.segment<3>(3 * m).setConstant(mass[m]);
     for (int step = 0; step < o.gauss_newton_steps; ++step) {
       const Eigen::MatrixXd Yr = Y * s.R.transpose();
@@ -233,13 +262,15 @@ std::string invalidInput(const ShapeSpaceModel& model, const Eigen::MatrixXd& ob
   if (o.max_observed_points < 3) return "options: max_observed_points must be >= 3";
   if (!(o.selection_sigma > 0.0) || !(o.latent_prior >= 0.0)) return "options: selection_sigma > 0, latent_prior >= 0";
   if (!(o.max_latent_sigmas > 0.0)) return "options: max_latent_sigmas must be > 0";
+  if (!(o.free_space_weight >= 0.0)) return "options: free_space_weight must be >= 0";
   return {};
 }
 
 }  // namespace
 
 RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::MatrixXd& observed_base,
-                                const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options) {
+                                const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options,
+                                const FreeSpacePull& free_space) {
   const auto t0 = std::chrono::steady_clock::now();
   RegistrationResult result;
   if (auto r = invalidInput(model, observed_base, T_base_object_initial, options); !r.empty()) {
@@ -258,17 +289,19 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   const LinearShape shape = linearShape(model);
   Eigen::VectorXd inv_var = model.latent_variances.cwiseMax(1e-12).cwiseInverse();
   const double scale2 = model.normalisation.scale * model.normalisation.scale;
+  const FreeSpaceView view{free_space ? &free_space : nullptr, T_base_object_initial};
 
   // Every start for a few iterations, then only the most promising one to the end.
   std::vector<Start> starts;
   for (const double yaw : options.yaw_starts) {
     starts.push_back(initialStart(shape, yaw, scale2, options));
-    iterate(starts.back(), std::min(options.screen_iterations, options.max_iterations), shape, O, inv_var, scale2, options);
+    iterate(starts.back(), std::min(options.screen_iterations, options.max_iterations), shape, O, inv_var, scale2, options,
+            view);
   }
   for (size_t k = 0; k < starts.size(); ++k)
     if (starts[k].energy < starts[static_cast<size_t>(result.best_start)].energy) result.best_start = static_cast<int>(k);
   Start& best = starts[static_cast<size_t>(result.best_start)];
-  iterate(best, options.max_iterations, shape, O, inv_var, scale2, options);
+  iterate(best, options.max_iterations, shape, O, inv_var, scale2, options, view);
   Eigen::Isometry3d theta = Eigen::Isometry3d::Identity();
   theta.linear() = best.R;
   theta.translation() = best.t;
@@ -307,6 +340,7 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   result.energy = best.energy;
   result.sigma2 = best.sigma2;
   result.iterations = best.iterations;
+  result.seen_through = best.seen_through;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

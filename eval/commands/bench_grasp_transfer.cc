@@ -20,6 +20,7 @@
 #include "commands/scenario.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
+#include "dualpick/core/perception/free_space.h"
 #include "dualpick/core/shape/gaussian_kernel.h"
 #include "dualpick/core/pipeline/pick_pipeline.h"
 #include "dualpick/core/shape/registration.h"
@@ -132,6 +133,7 @@ std::string visibility(const Case& c) {
 struct Observation {
   Eigen::MatrixXd full_base, partial_base;
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // true (settled)
+  shape::FreeSpacePull free_space;  // the partial view's, as the pick registers it
 };
 
 struct Args {
@@ -194,6 +196,7 @@ Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& ful
   obs.T_base_object = view.T_base_object;
   obs.full_base = transformed(view.T_base_object, full_object);
   obs.partial_base = transformed(view.T_base_object, toMatrix(view.points_object));
+  obs.free_space = perception::freeSpacePull(view.frame);
   return obs;
 }
 
@@ -212,7 +215,8 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
   const shape::ControlPoses truth = moved(obs.T_base_object, groundTruth(o));
   for (const bool partial : {false, true}) {
     const Eigen::MatrixXd& view = partial ? obs.partial_base : obs.full_base;
-    const shape::RegistrationResult r = shape::registerView(model, view, T_initial, options);
+    const shape::RegistrationResult r =
+        shape::registerView(model, view, T_initial, options, partial ? obs.free_space : shape::FreeSpacePull{});
     Case c;
     c.group = prefix + (partial ? "partial" : "full");
     c.instance = o.name;
@@ -283,7 +287,7 @@ RealCase evaluateReal(const shape::ShapeSpaceModel& model, const std::string& me
   Eigen::Isometry3d T_initial = obs.T_base_object;
   T_initial.linear() = T_initial.linear() * Eigen::AngleAxisd(yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const shape::RegistrationResult full = shape::registerView(model, obs.full_base, T_initial, options);
-  const shape::RegistrationResult partial = shape::registerView(model, obs.partial_base, T_initial, options);
+  const shape::RegistrationResult partial = shape::registerView(model, obs.partial_base, T_initial, options, obs.free_space);
   RealCase c;
   c.mesh = mesh;
   c.full_time_s = full.seconds;
@@ -402,6 +406,9 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_flag("!--no-baseline", a->baseline, "Skip the CPD-only baseline");
   app.add_flag("!--no-bar-along", a->registration.bars.along, "Ablation: do not move the hands along their bars");
   app.add_flag("!--no-bar-tilt", a->registration.bars.tilt, "Ablation: do not turn the hands onto their bars' direction");
+  app.add_option("--free-space-weight", a->registration.free_space_weight,
+                 "Pull of the partial views' seen-through model points (0: off; the pick's default)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--train-count", a->train_count, "Training instances of the family (default: the category's, as train shape-space)")
       ->check(CLI::Range(3, 1000));
   app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")

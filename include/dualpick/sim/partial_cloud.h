@@ -6,6 +6,8 @@
 // from one thread at a time (concurrent off-screen rendering is untested).
 #pragma once
 
+#include "dualpick/robot/rgbd_frame.h"
+
 #include <Eigen/Geometry>
 #include <string>
 #include <vector>
@@ -41,6 +43,7 @@ struct PartialCloud {
   Eigen::Isometry3d T_base_camera = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
   int valid_pixels = 0;  // valid depth pixels in the whole frame
+  robot::RgbdFrame frame;  // the captured frame, depth only (what the camera saw empty)
 };
 
 // Builds a MujocoRobot with the object (sim::objectMjcf) at position_world rotated by yaw,

@@ -1,9 +1,12 @@
 // freeSpaceViolations: surface points in front of what the camera measured are seen through;
 // points on or behind the measured surface, outside the image, behind the camera or on pixels
-// without depth are not.
+// without depth are not. freeSpacePull: a seen-through point moves to the nearer of the nearest
+// pixel not shown empty at its depth and its own ray at the measured depth less the margin.
 #include "dualpick/core/perception/free_space.h"
 
 #include <gtest/gtest.h>
+
+#include <vector>
 
 namespace dualpick::perception {
 namespace {
@@ -56,6 +59,38 @@ TEST(FreeSpaceTest, NoPointsNoViolationsAndABadFrameIsAnError) {
   EXPECT_EQ(freeSpaceViolations(Eigen::MatrixXd(0, 3), f).fraction(), 0.0);
   f.depth.pop_back();
   EXPECT_THROW(freeSpaceViolations(rows({{0.0, 0.0, 0.5}}), f), std::invalid_argument);
+}
+
+constexpr double kPullTol = 1e-9;  // m: the targets are exact back-projections
+
+TEST(FreeSpacePullTest, SeenThroughPointsMoveToTheNearestSpaceNotShownEmpty) {
+  const robot::RgbdFrame f = wallFrame();
+  const shape::FreeSpacePull pull = freeSpacePull(f);
+  ASSERT_TRUE(pull);
+  const Eigen::MatrixXd points = rows({{-0.12, 0.0, 0.5},   // 5 cm right of the pixels without depth
+                                       {0.1, 0.0, 0.9},     // 8 cm before the wall
+                                       {0.0, 0.0, 1.5},     // behind the wall
+                                       {-0.25, 0.0, 0.5},   // on a pixel without depth
+                                       {0.1, 0.0, 0.3}});   // farther than max_pull from both
+  Eigen::MatrixXd targets = points;
+  std::vector<char> seen(5, 0);
+  pull.targets(points, targets, seen);
+  EXPECT_EQ(seen, (std::vector<char>{1, 1, 0, 0, 0}));
+  // Sideways at its depth onto the last column without depth (u = 15).
+  EXPECT_NEAR(targets(0, 0), (15.0 - 32.0) * 0.5 / 50.0, kPullTol);
+  EXPECT_NEAR(targets(0, 2), 0.5, kPullTol);
+  // Along its ray to the wall less the margin.
+  EXPECT_TRUE(targets.row(1).isApprox(points.row(1) * (0.98 / 0.9), kPullTol));
+  EXPECT_TRUE(targets.bottomRows(3).isApprox(points.bottomRows(3)));
+}
+
+TEST(FreeSpacePullTest, BadOptionsAndFramesAreErrors) {
+  robot::RgbdFrame f = wallFrame();
+  FreeSpacePullOptions o;
+  o.bin = 0.0;
+  EXPECT_THROW(freeSpacePull(f, o), std::invalid_argument);
+  f.depth.pop_back();
+  EXPECT_THROW(freeSpacePull(f), std::invalid_argument);
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "dualpick/core/shape/gaussian_kernel.h"
 
@@ -175,6 +177,80 @@ void expectRates(bool partial) {
 TEST(Registration, RecoversLatentAndPoseOfFullViews) { expectRates(false); }
 
 TEST(Registration, RecoversLatentAndPoseOfHalfViews) { expectRates(true); }
+
+// The free-space pull: a view of the lower half of a can says nothing of its top, and the fit
+// slides the shape down into the table, its top far below the truth; a pull that moves every
+// model point below the table or above the true top back onto them (as the camera's view of the
+// table and of the empty space above the can would) brings the top most of the way back.
+constexpr double kTopWithoutPull = 0.015;  // m: without the pull, at least this far from the truth
+constexpr double kPulledErrorShare = 0.5;  // with it, at most this share of that error left
+constexpr double kMinPulledRate = 0.8;     // of the seeds (measured: 17/20; the rest improve less)
+
+struct TopError {
+  double without_pull, with_pull;
+};
+
+TopError topErrors(const ShapeSpaceModel& model, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector2d x_true(-2.5, 0.5 * u(rng));
+  const Eigen::Isometry3d T_true = tablePose(0.3 * u(rng));
+  const Eigen::MatrixXd local = model.field(x_true).warpPoints(surfaceSamples(400, rng));
+  const Eigen::MatrixXd true_shape = transformed(T_true, model.field(x_true).warpPoints(model.canonical));
+  const double top = true_shape.col(2).maxCoeff(), bottom = true_shape.col(2).minCoeff();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < local.rows(); ++i)
+    if (local(i, 2) < 0.1) keep.push_back(i);
+  const Eigen::MatrixXd all = transformed(T_true, local);
+  Eigen::MatrixXd view(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t k = 0; k < keep.size(); ++k)
+    view.row(static_cast<Eigen::Index>(k)) = all.row(keep[k]) + 0.001 * Eigen::RowVector3d(n01(rng), n01(rng), n01(rng));
+  FreeSpacePull pull;
+  pull.targets = [top, bottom](const Eigen::MatrixXd& points, Eigen::MatrixXd& targets, std::vector<char>& seen) {
+    for (Eigen::Index m = 0; m < points.rows(); ++m)
+      if (points(m, 2) > top || points(m, 2) < bottom) {
+        targets(m, 2) = std::clamp(points(m, 2), bottom, top);
+        seen[static_cast<std::size_t>(m)] = 1;
+      }
+  };
+  const RegistrationResult plain = registerView(model, view, T_true, {});
+  const RegistrationResult pulled = registerView(model, view, T_true, {}, pull);
+  EXPECT_TRUE(plain.ok() && pulled.ok());
+  return {plain.shape_base.col(2).maxCoeff() - top, pulled.shape_base.col(2).maxCoeff() - top};
+}
+
+TEST(Registration, FreeSpacePullKeepsTheUnseenTopOutOfEmptySpace) {
+  const ShapeSpaceModel model = syntheticModel();
+  int without = 0, with = 0;
+  for (int s = 1; s <= kSeeds; ++s) {
+    const TopError e = topErrors(model, static_cast<unsigned>(s));
+    without += std::abs(e.without_pull) > kTopWithoutPull;
+    with += std::abs(e.with_pull) < kPulledErrorShare * std::abs(e.without_pull);
+  }
+  EXPECT_GE(without, kMinSuccessRate * kSeeds);
+  EXPECT_GE(with, kMinPulledRate * kSeeds);
+}
+
+TEST(Registration, NoPullAtWeightZero) {
+  const ShapeSpaceModel model = syntheticModel();
+  const Eigen::MatrixXd view = transformed(tablePose(0.0), model.canonical);
+  FreeSpacePull pull;
+  pull.targets = [](const Eigen::MatrixXd& points, Eigen::MatrixXd& targets, std::vector<char>& seen) {
+    for (Eigen::Index m = 0; m < points.rows(); ++m) {
+      targets(m, 2) -= 0.05;
+      seen[static_cast<std::size_t>(m)] = 1;
+    }
+  };
+  RegistrationOptions o;
+  o.free_space_weight = 0.0;
+  const RegistrationResult off = registerView(model, view, tablePose(0.0), o, pull);
+  const RegistrationResult none = registerView(model, view, tablePose(0.0), o);
+  EXPECT_EQ(off.seen_through, 0);
+  EXPECT_TRUE(off.shape_base.isApprox(none.shape_base));
+  o.free_space_weight = -1.0;
+  EXPECT_NE(registerView(model, view, tablePose(0.0), o, pull).reason.find("free_space_weight"), std::string::npos);
+}
 
 TEST(Registration, BadInputNamesIt) {
   const ShapeSpaceModel model = syntheticModel();

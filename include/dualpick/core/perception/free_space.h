@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "dualpick/core/shape/registration.h"
 #include "dualpick/robot/rgbd_frame.h"
 
 namespace dualpick::perception {
@@ -27,5 +28,20 @@ struct FreeSpaceResult {
 // std::invalid_argument for a frame whose depth does not match its intrinsics.
 FreeSpaceResult freeSpaceViolations(const Eigen::MatrixXd& surface_base, const robot::RgbdFrame& frame,
                                     const FreeSpaceOptions& options = {});
+
+struct FreeSpacePullOptions {
+  double margin = 0.02;    // m, as FreeSpaceOptions::margin: what counts as seen through
+  double bin = 0.02;       // m: the depth layers whose non-empty pixels are found once each
+  double max_pull = 0.10;  // m: a point farther than this from any space not shown empty is left alone
+};
+
+// The registration's free-space pull (shape::FreeSpacePull) from a depth frame: a point whose
+// pixel measured a surface more than `margin` beyond it moves to the nearer of (a) the same
+// depth on the nearest pixel that did not show that depth empty (a nearer surface, or no return:
+// a surface nearer than the Kinect's minimum range gives none), and (b) its own ray at the
+// measured depth less the margin. The frame is copied; the pull is thread-safe. Throws
+// std::invalid_argument for a frame whose depth does not match its intrinsics, or options out
+// of range (margin >= 0, bin > 0, max_pull > 0).
+shape::FreeSpacePull freeSpacePull(const robot::RgbdFrame& frame, const FreeSpacePullOptions& options = {});
 
 }  // namespace dualpick::perception

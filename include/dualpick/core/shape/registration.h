@@ -17,11 +17,18 @@
 // neither does a model larger than the view) plus model_weight times Eq. 12 as printed (every
 // model point explained by the observed points: pins the extent on full views, but pulls the
 // shape towards the seen side of a partial one). (1, 0) is CPD's, (0, 1) Eq. 12's.
+//
+// Free space (optional, FreeSpacePull): the depth image also says where the object is not. A
+// model point the camera saw through (its pixel measured a surface beyond it) is pulled, in the
+// M-step, towards the nearest place the sensor did not show empty. A part outside the view (a
+// can's top handle nearer than the Kinect's 0.5 m) then stays inside the object's silhouette
+// instead of wherever the field's smooth extrapolation puts it.
 // Ownership and threads: pure function of its arguments; thread-safe.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -62,6 +69,19 @@ struct RegistrationOptions {
   std::array<std::array<double, 2>, 2> bar_radius = {{{0.0, 0.0}, {0.0, 0.0}}};
   // Per hand (left, right): bars.end_anchor and this (a category's, objects::Category::bar_end_anchor).
   std::array<bool, 2> bar_end_anchor = {true, true};
+  // The free-space pull on each seen-through model point, in units of the mean model point's
+  // posterior mass (so it weighs the same for any number of observed points); 0: off. Acts only
+  // where registerView is given a FreeSpacePull.
+  double free_space_weight = 1.0;
+};
+
+// For model points placed in the base frame (M x 3), sets row m of `targets` (base frame) and
+// seen_through[m] for each point the camera saw through; leaves the others. Built from a depth
+// frame by perception::freeSpacePull.
+struct FreeSpacePull {
+  std::function<void(const Eigen::MatrixXd& points_base, Eigen::MatrixXd& targets_base, std::vector<char>& seen_through)>
+      targets;
+  explicit operator bool() const { return static_cast<bool>(targets); }
 };
 
 enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
@@ -84,12 +104,15 @@ struct RegistrationResult {
   double sigma2 = 0.0;         // final, m^2
   int iterations = 0;          // of the winning start
   int best_start = 0;          // index into yaw_starts
+  int seen_through = 0;        // model points the free-space pull acted on at the last iteration
   double seconds = 0.0;
 };
 
 // observed_base: N x 3 points of the object in the base frame; T_base_object_initial: the pose
-// estimate (object frame as in the category's canonical frame).
+// estimate (object frame as in the category's canonical frame); free_space: empty, or the view's
+// free space (see above).
 RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::MatrixXd& observed_base,
-                                const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options = {});
+                                const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options = {},
+                                const FreeSpacePull& free_space = {});
 
 }  // namespace dualpick::shape
