@@ -9,10 +9,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <map>
 #include <vector>
 
 namespace dualpick::perception {
+
+namespace {
+std::string metres(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.2f", m);
+  return buf;
+}
+}  // namespace
 
 double supportHeight(const robot::RgbdFrame& frame, const ObjectMask& mask, const ObjectCloudOptions& o);
 
@@ -53,9 +63,22 @@ ObjectCloudResult objectCloud(const robot::RgbdFrame& frame, const ObjectMask& m
     }
   }
   r.raw_points = static_cast<int>(raw->size());
+  int region_pixels = 0;
+  if (mask.region.size() == n) {
+    for (size_t i = 0; i < n; ++i) {
+      if (!mask.region[i]) continue;
+      ++region_pixels;
+      if (!(frame.depth[i] > 0.0f) || !std::isfinite(frame.depth[i])) ++r.region_without_depth;
+    }
+  }
+  // Why a view shows so little: the share of the object's pixels the depth sensor gave nothing for.
+  const std::string without_depth =
+      region_pixels > 0 ? "; " + std::to_string(r.region_without_depth) + " of the object's " + std::to_string(region_pixels) +
+                              " pixels have no depth (nearer than " + metres(frame.intrinsics.min_depth) + " m, or no return)"
+                        : "";
   if (raw->empty()) {
     r.status = ObjectCloudStatus::kNoValidDepth;
-    r.reason = "none of the " + std::to_string(mask.pixels) + " mask pixels has valid depth";
+    r.reason = "none of the " + std::to_string(mask.pixels) + " mask pixels has valid depth" + without_depth;
     return r;
   }
   pcl::PointCloud<pcl::PointXYZ>::Ptr voxels(new pcl::PointCloud<pcl::PointXYZ>);
@@ -81,7 +104,7 @@ ObjectCloudResult objectCloud(const robot::RgbdFrame& frame, const ObjectMask& m
   if (static_cast<int>(filtered.size()) < o.min_points) {
     r.status = ObjectCloudStatus::kTooFewPoints;
     r.reason = std::to_string(filtered.size()) + " points after filtering (" + std::to_string(r.raw_points) +
-               " raw), fewer than " + std::to_string(o.min_points);
+               " raw), fewer than " + std::to_string(o.min_points) + without_depth;
   }
   return r;
 }

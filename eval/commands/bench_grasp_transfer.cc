@@ -196,7 +196,7 @@ Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& ful
   obs.T_base_object = view.T_base_object;
   obs.full_base = transformed(view.T_base_object, full_object);
   obs.partial_base = transformed(view.T_base_object, toMatrix(view.points_object));
-  obs.free_space = perception::freeSpacePull(view.frame);
+  obs.free_space = perception::freeSpacePull(view.frame);  // acts where --free-space-weight > 0
   return obs;
 }
 
@@ -407,7 +407,7 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_flag("!--no-bar-along", a->registration.bars.along, "Ablation: do not move the hands along their bars");
   app.add_flag("!--no-bar-tilt", a->registration.bars.tilt, "Ablation: do not turn the hands onto their bars' direction");
   app.add_option("--free-space-weight", a->registration.free_space_weight,
-                 "Pull of the partial views' seen-through model points (0: off; the pick's default)")
+                 "Pull of the partial views' seen-through model points towards what the Kinect did not show empty (0: off)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--train-count", a->train_count, "Training instances of the family (default: the category's, as train shape-space)")
       ->check(CLI::Range(3, 1000));

@@ -74,6 +74,18 @@ TEST(ObjectCloud, EmptyMaskAndInvalidDepthGiveAReason) {
   EXPECT_NE(invalid.reason.find("valid depth"), std::string::npos);
   const ObjectCloudResult few = objectCloud(frame(1.0f), square(20, 14, 22, 16));
   EXPECT_EQ(few.status, ObjectCloudStatus::kTooFewPoints);
+  // An object mostly nearer than the sensor's range: its region's pixels without depth are counted
+  // and named in the reason.
+  robot::RgbdFrame near = frame(1.0f);
+  ObjectMask part = square(20, 14, 44, 34);
+  part.region = part.mask;
+  for (int v = 14; v < 34; ++v)
+    for (int u = 20; u < 43; ++u) near.depth[static_cast<size_t>(v * kW + u)] = 0.0f;
+  const ObjectCloudResult too_near = objectCloud(near, part);
+  EXPECT_EQ(too_near.status, ObjectCloudStatus::kTooFewPoints);
+  EXPECT_EQ(too_near.region_without_depth, 20 * 23);
+  EXPECT_NE(too_near.reason.find("460 of the object's 480 pixels have no depth (nearer than 0.50 m"), std::string::npos)
+      << too_near.reason;
   ObjectMask wrong = square(0, 0, 4, 4);
   wrong.width = 8;
   EXPECT_EQ(objectCloud(frame(1.0f), wrong).status, ObjectCloudStatus::kBadInput);

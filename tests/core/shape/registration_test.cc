@@ -184,7 +184,8 @@ TEST(Registration, RecoversLatentAndPoseOfHalfViews) { expectRates(true); }
 // table and of the empty space above the can would) brings the top most of the way back.
 constexpr double kTopWithoutPull = 0.015;  // m: without the pull, at least this far from the truth
 constexpr double kPulledErrorShare = 0.5;  // with it, at most this share of that error left
-constexpr double kMinPulledRate = 0.8;     // of the seeds (measured: 17/20; the rest improve less)
+constexpr double kMinPulledRate = 0.8;
+constexpr double kPullWeight = 1.0;       // registration.free_space_weight     // of the seeds (measured: 17/20; the rest improve less)
 
 struct TopError {
   double without_pull, with_pull;
@@ -214,8 +215,10 @@ TopError topErrors(const ShapeSpaceModel& model, unsigned seed) {
         seen[static_cast<std::size_t>(m)] = 1;
       }
   };
-  const RegistrationResult plain = registerView(model, view, T_true, {});
-  const RegistrationResult pulled = registerView(model, view, T_true, {}, pull);
+  RegistrationOptions o;
+  o.free_space_weight = kPullWeight;
+  const RegistrationResult plain = registerView(model, view, T_true, o);
+  const RegistrationResult pulled = registerView(model, view, T_true, o, pull);
   EXPECT_TRUE(plain.ok() && pulled.ok());
   return {plain.shape_base.col(2).maxCoeff() - top, pulled.shape_base.col(2).maxCoeff() - top};
 }

@@ -35,6 +35,9 @@ struct ObjectCloudResult {
   std::string reason;
   Eigen::MatrixXd points_base;  // N x 3, robot base frame
   int raw_points = 0;           // masked pixels with valid depth
+  // Pixels of the object's region (before the mask's erosion) without depth: a surface nearer
+  // than the camera's min_depth returns none, so a large share says the object is too near to see.
+  int region_without_depth = 0;
   // Height (along up_base, base frame) of the plane round the object; NaN when the ring shows none.
   double support_height = std::numeric_limits<double>::quiet_NaN();
   bool ok() const { return status == ObjectCloudStatus::kOk; }

@@ -63,12 +63,10 @@ struct PickOptions {
   // view does not tell from the back is picked as the arms can reach it.
   double half_turn_fallback_ratio = 1.5;
   perception::FreeSpaceOptions free_space;
-  // Registration pulls the model points the camera saw through towards space it did not show
-  // empty (shape/registration.h, perception::freeSpacePull; the weight is
-  // registration.free_space_weight). Why: the Kinect returns nothing nearer than 0.5 m, so over
-  // most of the table region a can's top handle is out of the depth image, and the field alone
-  // places it 2-7 cm off.
-  bool free_space_pull = true;
+  // With registration.free_space_weight > 0, registration pulls the model points the camera saw
+  // through towards space it did not show empty (shape/registration.h, perception::freeSpacePull).
+  // Why: the Kinect returns nothing nearer than 0.5 m, so over most of the table region a can's
+  // top handle is out of the depth image, and the field alone places it 2-7 cm off.
   perception::FreeSpacePullOptions free_space_pull_options;
   // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
   // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight

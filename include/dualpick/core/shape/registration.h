@@ -71,8 +71,10 @@ struct RegistrationOptions {
   std::array<bool, 2> bar_end_anchor = {true, true};
   // The free-space pull on each seen-through model point, in units of the mean model point's
   // posterior mass (so it weighs the same for any number of observed points); 0: off. Acts only
-  // where registerView is given a FreeSpacePull.
-  double free_space_weight = 1.0;
+  // where registerView is given a FreeSpacePull. Off by default: 1 lifted the training cans over
+  // the table region (52 -> 57 of 72 picks) but lowered the test cans' picks
+  // (docs/experiments/placements.md).
+  double free_space_weight = 0.0;
 };
 
 // For model points placed in the base frame (M x 3), sets row m of `targets` (base frame) and
