@@ -78,7 +78,7 @@ SceneMjcf sceneMjcf(const objects::ObjectInstance& target, const SceneGeneratorO
 
   // The target, resting on the table at a random yaw.
   const Eigen::Vector3d pos(uniform(o.x_min, o.x_max), uniform(o.y_min, o.y_max), table_z);
-  const double yaw = uniform(-kPi, kPi);
+  const double yaw = uniform(o.yaw_min, o.yaw_max);
   s.T_world_object.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   s.T_world_object.translation() = pos - lowestCollisionPoint(target) * Eigen::Vector3d::UnitZ();
   ObjectMjcfOptions object_options;
@@ -225,8 +225,8 @@ SceneGenerator::SceneGenerator(std::vector<objects::ObjectInstance> targets, Sce
     : targets_(std::move(targets)), options_(std::move(options)) {
   if (targets_.empty()) throw std::invalid_argument("SceneGenerator: no target instances");
   for (const auto& t : targets_) perception::labelOf(t.category);  // throws for unknown classes
-  if (!(options_.x_min <= options_.x_max) || !(options_.y_min <= options_.y_max))
-    throw std::invalid_argument("SceneGenerator: x_min/x_max or y_min/y_max out of order");
+  if (!(options_.x_min <= options_.x_max) || !(options_.y_min <= options_.y_max) || !(options_.yaw_min <= options_.yaw_max))
+    throw std::invalid_argument("SceneGenerator: x_min/x_max, y_min/y_max or yaw_min/yaw_max out of order");
 }
 
 GeneratedScene SceneGenerator::generate(unsigned long long seed) const {

@@ -51,6 +51,8 @@ add_test(NAME cli_train_grasps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/trai
 set_tests_properties(cli_train_grasps PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 add_test(NAME cli_bench_reach COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_reach_test.sh $<TARGET_FILE:dualpick>)
 set_tests_properties(cli_bench_reach PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
+add_test(NAME cli_bench_perception COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_perception_test.sh $<TARGET_FILE:dualpick>)
+set_tests_properties(cli_bench_perception PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 dualpick_test(inverse_kinematics_test core/kinematics/inverse_kinematics_test.cc dualpick::core)
 dualpick_test(reach_test core/kinematics/reach_test.cc dualpick::core)
 dualpick_test(collision_checker_test core/collision/collision_checker_test.cc dualpick::core)

@@ -7,20 +7,26 @@
 // segmentation), so that pose and segmentation errors can be told apart; segmentation time is
 // also given as a ratio to the seed's 0.72 s (D6.4, real robot). Real meshes under
 // ../shared/assets/objects/ (when present) are imported, rendered the same way and reported as
-// their own rows.
+// their own rows. With --scenario the scenes are drawn where that pick scenario puts its objects
+// (its instances, world and placement region), so perception is measured where the robot works.
 #include <spdlog/spdlog.h>
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
+#include <tuple>
+#include <utility>
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "commands/scenario.h"
+#include "commands/trial_world.h"
 #include "dualpick/core/objects/convex_decomposition.h"
 #include "dualpick/core/perception/dominant_object.h"
 #include "dualpick/core/perception/object_cloud.h"
@@ -254,7 +260,7 @@ void print(const Row& r) {
 Runner setupBenchPerception(CLI::App& app) {
   struct Args {
     int frames = 100, real_frames = 10;
-    std::string json, weights, sim, assets = DUALPICK_ASSETS_DIR;
+    std::string json, weights, sim, scenario, assets = DUALPICK_ASSETS_DIR;
     unsigned long long seed = 1000000000ULL, family_seed = 2018;
     perception::PerceptionOptions options;
   };
@@ -266,6 +272,10 @@ Runner setupBenchPerception(CLI::App& app) {
   app.add_option("--seed", a->seed, "Scene i is drawn with seed + i (make-data's default range starts at 1)");
   app.add_option("--sim", a->sim, "SimOptions YAML (world, Kinect)");
   app.add_option("--assets", a->assets, "Real meshes: ASSETS/objects/...");
+  app.add_option("--scenario", a->scenario,
+                 "Draw the scenes as this pick scenario places its objects: its instances, world and placement "
+                 "region (or its x, y and the range of its yaws)")
+      ->check(CLI::ExistingFile);
   return [a]() {
     perception::setThreads(1);
     const std::string weights =
@@ -275,11 +285,33 @@ Runner setupBenchPerception(CLI::App& app) {
     for (const char* category : {"watering_can", "drill"})
       templates[category] = shape::loadShapeSpace(std::string(DUALPICK_SOURCE_DIR) + "/models/shape_spaces/" + category + ".json").canonical;
     sim::SceneGeneratorOptions options;
-    options.sim = simOptionsFrom(a->sim);
-    const Clock::time_point start = Clock::now();
-    const sim::SceneGenerator generator(sceneTargets(objects::Split::kTest, a->family_seed), options);
+    std::vector<objects::ObjectInstance> targets;
     Row row;
-    row.name = "test_split";
+    if (a->scenario.empty()) {
+      options.sim = simOptionsFrom(a->sim);
+      targets = sceneTargets(objects::Split::kTest, a->family_seed);
+      row.name = "test_split";
+    } else {
+      if (!a->sim.empty()) throw std::runtime_error("--sim and --scenario: the scenario names its world (sim_options)");
+      const Scenario s = loadScenario(a->scenario);
+      if (s.task != "pick") throw std::runtime_error("--scenario '" + a->scenario + "': not a pick scenario (task '" + s.task + "')");
+      options.sim = simOptionsFrom(s.sim_options);
+      targets = scenarioInstances(s, a->scenario);
+      if (s.placement) {
+        std::tie(options.x_min, options.x_max) = std::pair(s.placement->x[0], s.placement->x[1]);
+        std::tie(options.y_min, options.y_max) = std::pair(s.placement->y[0], s.placement->y[1]);
+        std::tie(options.yaw_min, options.yaw_max) = std::pair(s.placement->yaw[0], s.placement->yaw[1]);
+      } else {
+        options.x_min = options.x_max = s.x;
+        options.y_min = options.y_max = s.y;
+        const auto [lo, hi] = std::minmax_element(s.yaws.begin(), s.yaws.end());
+        options.yaw_min = s.yaw_offset + (s.yaws.empty() ? 0.0 : *lo);
+        options.yaw_max = s.yaw_offset + (s.yaws.empty() ? 0.0 : *hi);
+      }
+      row.name = "scenario " + std::filesystem::path(a->scenario).stem().string();
+    }
+    const Clock::time_point start = Clock::now();
+    const sim::SceneGenerator generator(std::move(targets), options);
     for (int i = 0; i < a->frames; ++i) {
       const sim::GeneratedScene scene = drawScene(generator, a->seed, i);
       runFrame(segmenter, templates, a->options, scene.sample, row);
@@ -293,6 +325,10 @@ Runner setupBenchPerception(CLI::App& app) {
       categories.push_back(report(c));
     }
     out["by_category"] = categories;
+    out["scenes"] = {{"scenario", a->scenario.empty() ? nlohmann::json(nullptr) : nlohmann::json(a->scenario)},
+                     {"x", {options.x_min, options.x_max}},
+                     {"y", {options.y_min, options.y_max}},
+                     {"yaw", {options.yaw_min, options.yaw_max}}};
     nlohmann::json details = nlohmann::json::array();
     for (const FrameDetail& d : row.details)
       details.push_back({{"instance", d.instance}, {"iou", d.iou}, {"region_iou", d.region_iou}, {"pose_m", d.pose_m}, {"yaw_rad", d.yaw_rad},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/perception/labels.h"
@@ -57,6 +58,29 @@ TEST(SceneGenerator, LabelsMatchTheTargetsDepthAndAreDeterministic) {
     EXPECT_TRUE(again.sample.truth.T_base_object.isApprox(f.truth.T_base_object));
   }
   EXPECT_GE(visible, kScenes - 1);
+}
+
+constexpr double kSettleTol = 0.02;  // m and rad the target may move while settling
+
+// A region of one placement: every scene puts the target there (bench perception --scenario).
+TEST(SceneGenerator, TheTargetStandsInsideTheGivenRegion) {
+  SceneGeneratorOptions o;
+  o.x_min = o.x_max = 0.9;
+  o.y_min = o.y_max = 0.1;
+  o.yaw_min = o.yaw_max = 1.2;
+  const std::vector<objects::ObjectInstance> objects = targets();
+  const SceneGenerator generator(objects, o);
+  const GeneratedScene a = generator.generate(3), b = generator.generate(4);
+  ASSERT_TRUE(a.ok() && b.ok()) << a.reason << b.reason;
+  for (const GeneratedScene* s : {&a, &b}) {
+    const Eigen::Matrix3d R = s->sample.truth.T_base_object.linear();
+    EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), 1.2, kSettleTol);
+  }
+  // The base frame is the world's moved, not turned: the same origin in both scenes.
+  EXPECT_NEAR((a.sample.truth.T_base_object.translation() - b.sample.truth.T_base_object.translation()).head<2>().norm(),
+              0.0, kSettleTol);
+  o.yaw_min = 1.3;
+  EXPECT_THROW(SceneGenerator(objects, o), std::invalid_argument);
 }
 
 TEST(SceneGenerator, RejectsTargetsWithoutAClass) {

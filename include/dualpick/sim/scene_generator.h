@@ -19,9 +19,10 @@ namespace dualpick::sim {
 
 struct SceneGeneratorOptions {
   SimOptions sim;  // world and Kinect; the noise seed is replaced by each scene's seed
-  // Target placement on the table (world frame, m); yaw uniform in [-pi, pi).
+  // Target placement on the table (world frame, m), and its yaw (rad), each uniform.
   double x_min = 0.78, x_max = 1.02;
   double y_min = -0.22, y_max = 0.22;
+  double yaw_min = -3.14159265358979323846, yaw_max = 3.14159265358979323846;
   int max_distractors = 4;
   double distractor_clearance = 0.05;  // m between a distractor and the target's bounding circle
   double arm_jitter = 0.15;            // rad, uniform jitter of every arm joint about home
