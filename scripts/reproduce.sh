@@ -65,10 +65,11 @@ pick() {  # pick NAME SCENARIO [ARGS...]: a fresh batch into OUT/picks/NAME
 if [ "$quick" = 1 ]; then
   sim=(--steps 2000 --frames 5 --repeats 1); ik=(--poses 100); col=(--configurations 200)
   trajopt=(--runs 3 --time-limit 2); transfer=(--folds 1 --real-views 1); perception=(--frames 12 --real-frames 1)
+  perception_region=(--frames 12)
   trials=(--trials 3); sampling=(--instances 2 --samples 6); learning=(--instances 2 --samples 6); ral=(--instances 4 --samples 6)
   reach=(--instances 1 --x 0.8 1.0 0.1 --y -0.1 0.1 0.1 --yaws 0 1.5708)
 else
-  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); trials=(); sampling=(); learning=(); ral=(); reach=()
+  sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); perception_region=(); trials=(); sampling=(); learning=(); ral=(); reach=()
 fi
 
 mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,grasp_learning,perception,picks,reach,reference}
@@ -107,6 +108,10 @@ for category in watering_can drill; do
     --jobs "$jobs" "${reach[@]}" --json "$out/reach/$category.json" --png "$out/reach/$category.png"
 done
 step bench_perception "$bin" bench perception "${perception[@]}" --json "$out/perception/bench_perception.json"
+for scenario in watering_can_table drill_table; do  # perception where the table scenarios pick
+  step "bench_perception_$scenario" "$bin" bench perception --scenario "scenarios/$scenario.yaml" \
+    "${perception_region[@]}" --real-frames 0 --json "$out/perception/$scenario.json"
+done
 step demo "$bin" demo --no-video --out build/reproduce-demo
 cp build/reproduce-demo/summary.json "$out/foundation/demo_summary.json"
 

@@ -260,6 +260,14 @@ std::string benchmarksTable(const std::string& results_dir) {
      << format("%.3f", p.number({"iou", "drill"})) << ", yaw flipped " << percent(p.number({"yaw_flip_rate"}))
      << " | principal axes: yaw flipped " << percent(p.number({"principal_axes_baseline", "yaw_flip_rate"}))
      << " | | |\n";
+  // The same where the table scenarios put their objects (bench perception --scenario).
+  for (const auto& [scenario, category] : {std::pair{"watering_can_table", "watering_can"}, std::pair{"drill_table", "drill"}}) {
+    const ResultFile& r = sources.add(ResultFile(results_dir, std::string("perception/") + scenario + ".json"));
+    md << "| perception over `" << scenario << "`'s placement region (`bench perception --scenario`) | detected "
+       << percent(r.number({"detection_rate"})) << ", IoU " << format("%.3f", r.number({"iou", category}))
+       << ", yaw flipped " << percent(r.number({"yaw_flip_rate"})) << " | principal axes: yaw flipped "
+       << percent(r.number({"principal_axes_baseline", "yaw_flip_rate"})) << " | | |\n";
+  }
   md << "| segmentation, one 512x424 frame, one thread (`bench perception`) | "
      << ms(1e-3 * p.number({"times_ms", "segmentation"})) << " | | | "
      << seconds(paper.number({"pipeline_s", "segmentation"})) << " (their machine) |\n";
