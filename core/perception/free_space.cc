@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,30 @@ void checkFrame(const robot::RgbdFrame& frame, const char* who) {
                                 " depth pixels for a " + std::to_string(k.width) + " x " + std::to_string(k.height) + " image");
 }
 
+// A point (camera frame) on the pixel whose ray it lies on, and the depth measured there.
+struct Seen {
+  Eigen::Vector3d p;
+  int u = 0, v = 0;
+  double depth = 0.0;
+};
+
+// nullopt for a point behind the camera, outside the image or on a pixel without depth.
+std::optional<Seen> seenAt(const robot::RgbdFrame& frame, const Eigen::Isometry3d& T_camera_base, const Eigen::Vector3d& point_base) {
+  const robot::CameraIntrinsics& k = frame.intrinsics;
+  Seen s;
+  s.p = T_camera_base * point_base;
+  if (!(s.p.z() > 0.0)) return std::nullopt;
+  const Eigen::Vector2d uv = k.project(s.p);
+  // Pixel (u, v) is the ray through (u, v) itself (CameraIntrinsics::backProject).
+  s.u = static_cast<int>(std::lround(uv.x()));
+  s.v = static_cast<int>(std::lround(uv.y()));
+  if (s.u < 0 || s.v < 0 || s.u >= k.width || s.v >= k.height) return std::nullopt;
+  const float d = frame.depthAt(s.u, s.v);
+  if (!(d > 0.0f)) return std::nullopt;
+  s.depth = d;
+  return s;
+}
+
 // Per depth layer, for every pixel the nearest pixel that does not show the layer empty (OpenCV's
 // labelled distance transform: each zero pixel its own label, the label's pixel kept).
 class NearestOccupied {
@@ -32,13 +57,11 @@ class NearestOccupied {
   void pull(const Eigen::MatrixXd& points_base, Eigen::MatrixXd& targets_base, std::vector<char>& seen) {
     const robot::CameraIntrinsics& k = frame_.intrinsics;
     for (Eigen::Index i = 0; i < points_base.rows(); ++i) {
-      const Eigen::Vector3d p = T_camera_base_ * Eigen::Vector3d(points_base.row(i).transpose());
-      if (!(p.z() > 0.0)) continue;
-      const Eigen::Vector2d uv = k.project(p);
-      const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-      if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
-      const float d = frame_.depthAt(u, v);
-      if (!(d > 0.0f) || !(d > p.z() + o_.margin)) continue;
+      const std::optional<Seen> seen_at = seenAt(frame_, T_camera_base_, points_base.row(i).transpose());
+      if (!seen_at || !(seen_at->depth > seen_at->p.z() + o_.margin)) continue;
+      const Eigen::Vector3d& p = seen_at->p;
+      const int u = seen_at->u, v = seen_at->v;
+      const double d = seen_at->depth;
       // (b) along the ray, to where the measured surface no longer shows it empty.
       const double along = d - o_.margin - p.z();
       Eigen::Vector3d target = p * ((d - o_.margin) / p.z());
@@ -125,21 +148,14 @@ shape::FreeSpacePull freeSpacePull(const robot::RgbdFrame& frame, const FreeSpac
 FreeSpaceResult freeSpaceViolations(const Eigen::MatrixXd& surface_base, const robot::RgbdFrame& frame,
                                     const FreeSpaceOptions& options) {
   checkFrame(frame, "freeSpaceViolations");
-  const robot::CameraIntrinsics& k = frame.intrinsics;
   FreeSpaceResult r;
   if (surface_base.cols() != 3) return r;
   const Eigen::Isometry3d T_camera_base = frame.T_base_camera.inverse();
   for (Eigen::Index i = 0; i < surface_base.rows(); ++i) {
-    const Eigen::Vector3d p = T_camera_base * Eigen::Vector3d(surface_base.row(i).transpose());
-    if (!(p.z() > 0.0)) continue;
-    const Eigen::Vector2d uv = k.project(p);
-    // Pixel (u, v) is the ray through (u, v) itself (CameraIntrinsics::backProject).
-    const int u = static_cast<int>(std::lround(uv.x())), v = static_cast<int>(std::lround(uv.y()));
-    if (u < 0 || v < 0 || u >= k.width || v >= k.height) continue;
-    const float d = frame.depthAt(u, v);
-    if (!(d > 0.0f)) continue;
+    const std::optional<Seen> seen_at = seenAt(frame, T_camera_base, surface_base.row(i).transpose());
+    if (!seen_at) continue;
     ++r.points;
-    if (d > p.z() + options.margin) ++r.violations;
+    if (seen_at->depth > seen_at->p.z() + options.margin) ++r.violations;
   }
   return r;
 }
