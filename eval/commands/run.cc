@@ -362,6 +362,7 @@ struct LoadedScenario {
     if (pick()) {
       checkPlacements(s, sim_options, path);
       checkReach(s, sim_options, model, instances, path);
+      checkGraspReach(s, sim_options, model, instances, path);
     }
     for (const auto& o : instances)
       for (int k = 0; k < static_cast<int>(s.yaws.size()); ++k) cells.push_back({&o, k});

@@ -224,6 +224,59 @@ shape::ControlPoses trueControlPoses(const objects::ObjectInstance& o, const Eig
           T * o.right.T_object_grasp};
 }
 
+void checkGraspReach(const Scenario& s, const sim::SimOptions& so, const kinematics::RobotModel& model,
+                     const std::vector<objects::ObjectInstance>& instances, const std::string& path) {
+  if (!s.meshes.empty() || instances.empty()) return;
+  struct Point {
+    Placement place;
+    std::string key;
+  };
+  std::vector<Point> points;
+  std::size_t tried = std::min<std::size_t>(instances.size(), kReachCheckInstances);
+  const bool region = s.placement.has_value();
+  if (region) {
+    const PlacementRegion& r = *s.placement;
+    const double yaw = 0.5 * (r.yaw[0] + r.yaw[1]);
+    points.push_back({{0.5 * (r.x[0] + r.x[1]), 0.5 * (r.y[0] + r.y[1]), yaw}, "placement"});
+    for (const double x : r.x)
+      for (const double y : r.y) points.push_back({{x, y, yaw}, "placement"});
+    tried = std::min<std::size_t>(tried, 2);
+  } else {
+    for (std::size_t k = 0; k < s.yaws.size(); ++k)
+      points.push_back({{s.x, s.y, s.yaw_offset + s.yaws[k]}, "yaws[" + std::to_string(k) + "]"});
+  }
+  WorldCache worlds(s, so, path);
+  std::string last_failure;
+  auto reached = [&](const Placement& place) {
+    for (std::size_t i = 0; i < tried; ++i) {
+      TrialWorld w = makeTrialWorld(worlds, instances[i], place, s.seed);
+      const pipeline::GraspTargets targets =
+          pipeline::pressed(trueGraspTargets(instances[i], w.T_base_object, w.pick.nominal_bar_radius), w.pick.press);
+      const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, w.robot->robotPositions(), w.pick);
+      if (ik.failure.empty()) return true;
+      last_failure = instances[i].name + ": " + ik.failure;
+    }
+    return false;
+  };
+  auto where = [](const Placement& p) {
+    char text[96];
+    std::snprintf(text, sizeof text, "x %.3f, y %.3f, yaw %.3f", p.x, p.y, p.yaw);
+    return std::string(text);
+  };
+  const std::string advice = "; 'dualpick bench reach --category " + s.category + "' maps where the arms reach";
+  if (region) {
+    for (const Point& p : points)
+      if (reached(p.place)) return;
+    throw std::runtime_error("scenario '" + path + "': 'placement': the arms reach the true grasps of its first " +
+                             std::to_string(tried) + " instance(s) at none of its centre (" + where(points.front().place) +
+                             ") and corners: " + last_failure + advice);
+  }
+  for (const Point& p : points)
+    if (!reached(p.place))
+      throw std::runtime_error("scenario '" + path + "': '" + p.key + "' (" + where(p.place) + "): the arms reach the true grasps of none of its first " +
+                               std::to_string(tried) + " instance(s): " + last_failure + advice);
+}
+
 pipeline::GraspTargets trueGraspTargets(const objects::ObjectInstance& o, const Eigen::Isometry3d& T,
                                         double nominal_bar_radius) {
   pipeline::GraspTargets t;

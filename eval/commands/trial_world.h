@@ -50,6 +50,16 @@ void checkPlacements(const Scenario& scenario, const sim::SimOptions& sim_option
 void checkReach(const Scenario& scenario, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
                 const std::vector<objects::ObjectInstance>& instances, const std::string& scenario_path);
 
+// The tighter check, with the loop's own IK (pipeline::solveGraspIk: pre-grasps, grasps and lift,
+// collision-free, with the scenario's torso turns and turns about the bars) on the true grasps of
+// the scenario's generated instances at the placement. Throws std::runtime_error naming
+// `scenario_path` and the key when a fixed cell (one of `yaws`) is reached for none of the first
+// kReachCheckInstances instances, or a region at none of its centre and corners (its middle yaw)
+// for none of the first two. Real meshes have no true grasps: nothing is checked for them.
+inline constexpr int kReachCheckInstances = 3;
+void checkGraspReach(const Scenario& scenario, const sim::SimOptions& sim_options, const kinematics::RobotModel& model,
+                     const std::vector<objects::ObjectInstance>& instances, const std::string& scenario_path);
+
 // The scenario's pick options for a robot whose base stands at T_world_base in the world the
 // sim options describe: the table in the base frame, the planner's and IK's seeds, the
 // network's weights file. The same for the simulation and for the real robot (whose world the

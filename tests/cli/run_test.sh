@@ -72,6 +72,9 @@ bad_scenario "torso beyond its range" "pick.torso_yaws" 'category: drill\npick:\
 bad_scenario "free-space margin" "pick.free_space_margin" 'category: drill\npick:\n  free_space_margin: -1\n'
 bad_scenario "unknown category" "known: " 'category: spoon\n'
 bad_scenario "object off the table" "off the table top" 'category: drill\nx: 5.0\n'
+# On the table but where no arm configuration reaches the grasps (a can side on at y -0.25).
+bad_scenario "a cell the arms do not reach" "'yaws\[0\]' (x 0.950, y -0.250, yaw 0.000): the arms reach the true grasps of none" \
+  'category: watering_can\nx: 0.95\ny: -0.25\nyaws: [0.0]\n'
 # On a table 3 m deep: far beyond what either arm could reach at any torso angle.
 printf 'table:\n  depth: 3.0\n' >"$tmp/deep_table.yaml"
 bad_scenario "beyond the arms' reach" "beyond the reach of left_hand_palm" 'category: drill\nsim_options: deep_table.yaml\nx: 3.2\n'
