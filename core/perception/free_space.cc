@@ -145,6 +145,28 @@ shape::FreeSpacePull freeSpacePull(const robot::RgbdFrame& frame, const FreeSpac
   return pull;
 }
 
+shape::UnseenRays unseenRays(const robot::RgbdFrame& frame, const std::vector<int>& pixels,
+                             const UnseenRayOptions& options) {
+  checkFrame(frame, "unseenRays");
+  if (options.max_rays < 1) throw std::invalid_argument("unseenRays: max_rays must be >= 1");
+  const robot::CameraIntrinsics& k = frame.intrinsics;
+  const long long size = static_cast<long long>(k.width) * k.height;
+  for (const int i : pixels)
+    if (i < 0 || i >= size)
+      throw std::invalid_argument("unseenRays: pixel index " + std::to_string(i) + " outside the " + std::to_string(k.width) +
+                                  " x " + std::to_string(k.height) + " image");
+  shape::UnseenRays rays;
+  rays.origin_base = frame.T_base_camera.translation();
+  const std::size_t n = std::min<std::size_t>(pixels.size(), static_cast<std::size_t>(options.max_rays));
+  rays.ends_base.resize(static_cast<Eigen::Index>(n), 3);
+  for (std::size_t j = 0; j < n; ++j) {
+    const int i = pixels[(j * pixels.size()) / n];
+    const Eigen::Vector3d end = frame.T_base_camera * k.backProject(i % k.width, i / k.width, k.max_depth);
+    rays.ends_base.row(static_cast<Eigen::Index>(j)) = end.transpose();
+  }
+  return rays;
+}
+
 FreeSpaceResult freeSpaceViolations(const Eigen::MatrixXd& surface_base, const robot::RgbdFrame& frame,
                                     const FreeSpaceOptions& options) {
   checkFrame(frame, "freeSpaceViolations");

@@ -68,9 +68,10 @@ ObjectCloudResult objectCloud(const robot::RgbdFrame& frame, const ObjectMask& m
     for (size_t i = 0; i < n; ++i) {
       if (!mask.region[i]) continue;
       ++region_pixels;
-      if (!(frame.depth[i] > 0.0f) || !std::isfinite(frame.depth[i])) ++r.region_without_depth;
+      if (!(frame.depth[i] > 0.0f) || !std::isfinite(frame.depth[i])) r.depthless_pixels.push_back(static_cast<int>(i));
     }
   }
+  r.region_without_depth = static_cast<int>(r.depthless_pixels.size());
   // Why a view shows so little: the share of the object's pixels the depth sensor gave nothing for.
   const std::string without_depth =
       region_pixels > 0 ? "; " + std::to_string(r.region_without_depth) + " of the object's " + std::to_string(region_pixels) +

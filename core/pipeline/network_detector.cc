@@ -48,6 +48,7 @@ class NetworkDetector final : public ObjectDetector {
       return d;
     }
     d.points_base = cloud.points_base;
+    d.depthless_pixels = cloud.depthless_pixels;
     d.obstacle_points_base = perception::sceneObstacles(s.labels, mask, frame, d.points_base, cloud.support_height,
                                                         options_.obstacles);
     const Clock::time_point t2 = Clock::now();

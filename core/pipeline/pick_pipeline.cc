@@ -654,9 +654,9 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const Eigen::VectorXd q_now = fullConfiguration(model, state);
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   const shape::RegistrationOptions registration = forCategory(o.registration, request.category);
-  const shape::FreeSpacePull free_space =
-      registration.free_space_weight > 0.0 ? perception::freeSpacePull(frame.frame, o.free_space_pull_options)
-                                           : shape::FreeSpacePull{};
+  shape::ViewEvidence free_space;
+  if (registration.free_space_weight > 0.0) free_space.free_space = perception::freeSpacePull(frame.frame, o.free_space_pull_options);
+  if (registration.unseen_weight > 0.0) free_space.unseen = perception::unseenRays(frame.frame, d.depthless_pixels, o.unseen_rays);
   r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration, free_space);
   // The other of the two poses (the one turned half round, or the first when the turned one was
   // kept): the pick may fall back on it below.

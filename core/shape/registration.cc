@@ -55,6 +55,7 @@ struct Start {
   double sigma2 = 0.0;
   int iterations = 0;
   int seen_through = 0;
+  int unseen_pulled = 0;
   bool converged = false;
   double energy = std::numeric_limits<double>::infinity();
 };
@@ -132,11 +133,13 @@ Start initialStart(const LinearShape& shape, double yaw0, double scale2, const R
 }
 
 // Runs EM iterations on `s` until it converges or has done `until` iterations in all.
-// The view's free space (registerView's), with the initial pose that maps the registration's
-// object frame into the base frame.
+// The view's evidence (registerView's), with the initial pose that maps the registration's
+// object frame into the base frame, and the unseen sight lines in that object frame.
 struct FreeSpaceView {
   const FreeSpacePull* pull = nullptr;
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d unseen_origin = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd unseen_ends = Eigen::MatrixXd(0, 3);
 };
 
 // Adds the free-space pull to the M-step's masses and (unnormalised) targets, object frame.
@@ -153,6 +156,27 @@ int addFreeSpacePull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, d
     if (!seen[static_cast<std::size_t>(m)]) continue;
     mass[m] += weight;
     targets.row(m) += weight * (T_object_base * Eigen::Vector3d(pulled_base.row(m).transpose())).transpose();
+    ++count;
+  }
+  return count;
+}
+
+// Adds each unseen sight line's pull on its nearest model point (object frame) to the M-step.
+int addUnseenPull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, double weight, double max_pull,
+                  Eigen::VectorXd& mass, Eigen::MatrixXd& targets) {
+  const Eigen::RowVector3d a = view.unseen_origin.transpose();
+  const Eigen::MatrixXd rel = placed.rowwise() - a;
+  int count = 0;
+  for (Eigen::Index r = 0; r < view.unseen_ends.rows(); ++r) {
+    const Eigen::RowVector3d d = view.unseen_ends.row(r) - a;
+    const double len2 = d.squaredNorm();
+    if (!(len2 > 0.0)) continue;
+    const Eigen::VectorXd t = ((rel * d.transpose()) / len2).cwiseMax(0.0).cwiseMin(1.0);
+    const Eigen::VectorXd dist2 = (rel - t * d).rowwise().squaredNorm();
+    Eigen::Index m = 0;
+    if (!(dist2.minCoeff(&m) <= max_pull * max_pull)) continue;
+    mass[m] += weight;
+    targets.row(m) += weight * (a + t[m] * d);
     ++count;
   }
   return count;
@@ -183,6 +207,9 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
     if (!(Np > 1e-12)) break;  // nothing explained: keep the last iterate
     if (free_space.pull && o.free_space_weight > 0.0)
       s.seen_through = addFreeSpacePull(free_space, placed(Y), o.free_space_weight * Np / static_cast<double>(M), mass, targets);
+    if (free_space.unseen_ends.rows() > 0 && o.unseen_weight > 0.0)
+      s.unseen_pulled = addUnseenPull(free_space, placed(Y), o.unseen_weight * Np / static_cast<double>(O.rows()),
+                                      o.unseen_max_pull, mass, targets);
     for (Eigen::Index m = 0; m < M; ++m) weight3.segment<3>(3 * m).setConstant(mass[m]);
     for (int step = 0; step < o.gauss_newton_steps; ++step) {
       const Eigen::MatrixXd Yr = Y * s.R.transpose();
@@ -263,6 +290,8 @@ std::string invalidInput(const ShapeSpaceModel& model, const Eigen::MatrixXd& ob
   if (!(o.selection_sigma > 0.0) || !(o.latent_prior >= 0.0)) return "options: selection_sigma > 0, latent_prior >= 0";
   if (!(o.max_latent_sigmas > 0.0)) return "options: max_latent_sigmas must be > 0";
   if (!(o.free_space_weight >= 0.0)) return "options: free_space_weight must be >= 0";
+  if (!(o.unseen_weight >= 0.0) || !(o.unseen_max_pull > 0.0))
+    return "options: unseen_weight must be >= 0 and unseen_max_pull > 0";
   return {};
 }
 
@@ -270,7 +299,7 @@ std::string invalidInput(const ShapeSpaceModel& model, const Eigen::MatrixXd& ob
 
 RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::MatrixXd& observed_base,
                                 const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options,
-                                const FreeSpacePull& free_space) {
+                                const ViewEvidence& evidence) {
   const auto t0 = std::chrono::steady_clock::now();
   RegistrationResult result;
   if (auto r = invalidInput(model, observed_base, T_base_object_initial, options); !r.empty()) {
@@ -289,7 +318,17 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   const LinearShape shape = linearShape(model);
   Eigen::VectorXd inv_var = model.latent_variances.cwiseMax(1e-12).cwiseInverse();
   const double scale2 = model.normalisation.scale * model.normalisation.scale;
-  const FreeSpaceView view{free_space ? &free_space : nullptr, T_base_object_initial};
+  FreeSpaceView view{evidence.free_space ? &evidence.free_space : nullptr, T_base_object_initial};
+  if (!evidence.unseen.empty()) {
+    if (evidence.unseen.ends_base.cols() != 3 || !evidence.unseen.ends_base.allFinite() ||
+        !evidence.unseen.origin_base.allFinite()) {
+      result.reason = "unseen sight lines must be finite R x 3";
+      return result;
+    }
+    view.unseen_origin = T_object_base * evidence.unseen.origin_base;
+    view.unseen_ends = ((evidence.unseen.ends_base * T_object_base.linear().transpose()).rowwise() +
+                        T_object_base.translation().transpose());
+  }
 
   // Every start for a few iterations, then only the most promising one to the end.
   std::vector<Start> starts;
@@ -341,6 +380,7 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   result.sigma2 = best.sigma2;
   result.iterations = best.iterations;
   result.seen_through = best.seen_through;
+  result.unseen_pulled = best.unseen_pulled;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -133,7 +133,7 @@ std::string visibility(const Case& c) {
 struct Observation {
   Eigen::MatrixXd full_base, partial_base;
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();  // true (settled)
-  shape::FreeSpacePull free_space;  // the partial view's, as the pick registers it
+  shape::ViewEvidence evidence;  // the partial view's free space, as the pick registers it
 };
 
 struct Args {
@@ -196,7 +196,7 @@ Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& ful
   obs.T_base_object = view.T_base_object;
   obs.full_base = transformed(view.T_base_object, full_object);
   obs.partial_base = transformed(view.T_base_object, toMatrix(view.points_object));
-  obs.free_space = perception::freeSpacePull(view.frame);  // acts where --free-space-weight > 0
+  obs.evidence.free_space = perception::freeSpacePull(view.frame);  // acts where --free-space-weight > 0
   return obs;
 }
 
@@ -216,7 +216,7 @@ void evaluate(const shape::ShapeSpaceModel& model, const objects::ObjectInstance
   for (const bool partial : {false, true}) {
     const Eigen::MatrixXd& view = partial ? obs.partial_base : obs.full_base;
     const shape::RegistrationResult r =
-        shape::registerView(model, view, T_initial, options, partial ? obs.free_space : shape::FreeSpacePull{});
+        shape::registerView(model, view, T_initial, options, partial ? obs.evidence : shape::ViewEvidence{});
     Case c;
     c.group = prefix + (partial ? "partial" : "full");
     c.instance = o.name;
@@ -287,7 +287,7 @@ RealCase evaluateReal(const shape::ShapeSpaceModel& model, const std::string& me
   Eigen::Isometry3d T_initial = obs.T_base_object;
   T_initial.linear() = T_initial.linear() * Eigen::AngleAxisd(yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const shape::RegistrationResult full = shape::registerView(model, obs.full_base, T_initial, options);
-  const shape::RegistrationResult partial = shape::registerView(model, obs.partial_base, T_initial, options, obs.free_space);
+  const shape::RegistrationResult partial = shape::registerView(model, obs.partial_base, T_initial, options, obs.evidence);
   RealCase c;
   c.mesh = mesh;
   c.full_time_s = full.seconds;

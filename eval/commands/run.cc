@@ -327,6 +327,7 @@ TrialOutput runTrial(WorldCache& worlds, const kinematics::RobotModel& model,
                 {"free_space_violations", r.free_space},
                 // Model points the registration's free-space pull held out of seen-through space.
                 {"free_space_pulled", registered ? r.registration.seen_through : -1},
+                {"unseen_pulled", registered ? r.registration.unseen_pulled : -1},
                 {"half_turned", r.half_turned},
                 {"turned_for_reach", r.turned_for_reach},
                 {"grasp_error_m", grasp_error_m},

@@ -180,7 +180,7 @@ Scenario loadScenario(const std::string& path) {
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
                             "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
                             "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check", "half_turn_fallback_ratio",
-                            "free_space_margin", "free_space_weight"});
+                            "free_space_margin", "free_space_weight", "unseen_weight"});
     r.get(p, "detector", "pick", o.detector);
     r.get(p, "planner", "pick", o.planner);
     r.get(p, "planning_time_limit_s", "pick", o.planning_time_limit_s);
@@ -205,6 +205,9 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "free_space_weight", "pick", o.registration.free_space_weight);
     if (!(o.registration.free_space_weight >= 0.0 && std::isfinite(o.registration.free_space_weight)))
       r.fail("pick.free_space_weight", "must be a finite number >= 0");
+    r.get(p, "unseen_weight", "pick", o.registration.unseen_weight);
+    if (!(o.registration.unseen_weight >= 0.0 && std::isfinite(o.registration.unseen_weight)))
+      r.fail("pick.unseen_weight", "must be a finite number >= 0");
     r.get(p, "nominal_bar_radius", "pick", o.nominal_bar_radius);
     if (p["press"]) {
       std::vector<double> press;

@@ -57,6 +57,7 @@ bad_scenario "bad value" "pick.force_limit" 'category: drill\npick:\n  force_lim
 bad_scenario "unknown planner" "nope" 'category: drill\npick:\n  planner: nope\n'
 bad_scenario "press of one hand" "pick.press" 'category: drill\npick:\n  press: [0.01]\n'
 bad_scenario "negative free-space weight" "pick.free_space_weight" 'category: drill\npick:\n  free_space_weight: -1\n'
+bad_scenario "negative unseen weight" "pick.unseen_weight" 'category: drill\npick:\n  unseen_weight: -1\n'
 bad_scenario "execute without a bar" "plan.execute" 'task: plan\nplan:\n  protocol: table1\n  execute: true\n'
 bad_scenario "plan under task pick" "needs task: plan" 'plan:\n  protocol: table1\n'
 bad_scenario "unknown protocol" "plan.protocol" 'task: plan\nplan:\n  protocol: nope\n'

@@ -2,6 +2,8 @@
 // points on or behind the measured surface, outside the image, behind the camera or on pixels
 // without depth are not. freeSpacePull: a seen-through point moves to the nearer of the nearest
 // pixel not shown empty at its depth and its own ray at the measured depth less the margin.
+// unseenRays: one sight line per given pixel (evenly subsampled), from the camera to the
+// camera's maximum depth.
 #include "dualpick/core/perception/free_space.h"
 
 #include <gtest/gtest.h>
@@ -91,6 +93,32 @@ TEST(FreeSpacePullTest, BadOptionsAndFramesAreErrors) {
   EXPECT_THROW(freeSpacePull(f, o), std::invalid_argument);
   f.depth.pop_back();
   EXPECT_THROW(freeSpacePull(f), std::invalid_argument);
+}
+
+TEST(UnseenRaysTest, OneSightLinePerPixelFromTheCameraToItsMaximumDepth) {
+  robot::RgbdFrame f = wallFrame();
+  f.T_base_camera.translation() = Eigen::Vector3d(0.1, 0.0, 1.0);
+  const std::vector<int> pixels = {24 * 64 + 32, 0, 64 * 48 - 1};
+  const shape::UnseenRays rays = unseenRays(f, pixels);
+  EXPECT_TRUE(rays.origin_base.isApprox(Eigen::Vector3d(0.1, 0.0, 1.0)));
+  ASSERT_EQ(rays.ends_base.rows(), 3);
+  const double z = f.intrinsics.max_depth;
+  EXPECT_TRUE(rays.ends_base.row(0).isApprox(Eigen::RowVector3d(0.1, 0.0, 1.0 + z), kPullTol));
+  EXPECT_TRUE(rays.ends_base.row(1).isApprox(Eigen::RowVector3d(0.1 - 32.0 * z / 50.0, -24.0 * z / 50.0, 1.0 + z), kPullTol));
+  EXPECT_TRUE(rays.ends_base.row(2).isApprox(Eigen::RowVector3d(0.1 + 31.0 * z / 50.0, 23.0 * z / 50.0, 1.0 + z), kPullTol));
+  UnseenRayOptions two;
+  two.max_rays = 2;
+  EXPECT_EQ(unseenRays(f, pixels, two).ends_base.rows(), 2);
+  EXPECT_TRUE(unseenRays(f, {}).empty());
+}
+
+TEST(UnseenRaysTest, PixelsOutsideTheImageAndBadOptionsAreErrors) {
+  const robot::RgbdFrame f = wallFrame();
+  EXPECT_THROW(unseenRays(f, {64 * 48}), std::invalid_argument);
+  EXPECT_THROW(unseenRays(f, {-1}), std::invalid_argument);
+  UnseenRayOptions none;
+  none.max_rays = 0;
+  EXPECT_THROW(unseenRays(f, {0}, none), std::invalid_argument);
 }
 
 }  // namespace

@@ -84,6 +84,9 @@ TEST(ObjectCloud, EmptyMaskAndInvalidDepthGiveAReason) {
   const ObjectCloudResult too_near = objectCloud(near, part);
   EXPECT_EQ(too_near.status, ObjectCloudStatus::kTooFewPoints);
   EXPECT_EQ(too_near.region_without_depth, 20 * 23);
+  ASSERT_EQ(too_near.depthless_pixels.size(), 20u * 23u);
+  EXPECT_EQ(too_near.depthless_pixels.front(), 14 * kW + 20);
+  EXPECT_EQ(too_near.depthless_pixels.back(), 33 * kW + 42);
   EXPECT_NE(too_near.reason.find("460 of the object's 480 pixels have no depth (nearer than 0.50 m"), std::string::npos)
       << too_near.reason;
   ObjectMask wrong = square(0, 0, 4, 4);

@@ -178,37 +178,54 @@ TEST(Registration, RecoversLatentAndPoseOfFullViews) { expectRates(false); }
 
 TEST(Registration, RecoversLatentAndPoseOfHalfViews) { expectRates(true); }
 
-// The free-space pull: a view of the lower half of a can says nothing of its top, and the fit
-// slides the shape down into the table, its top far below the truth; a pull that moves every
-// model point below the table or above the true top back onto them (as the camera's view of the
-// table and of the empty space above the can would) brings the top most of the way back.
-constexpr double kTopWithoutPull = 0.015;  // m: without the pull, at least this far from the truth
+// A view of the lower half of a can says nothing of its top, and the fit slides the shape down
+// into the table, its top far below the truth.
+constexpr double kTopWithoutPull = 0.015;  // m: without the evidence, at least this far from the truth
 constexpr double kPulledErrorShare = 0.5;  // with it, at most this share of that error left
-constexpr double kMinPulledRate = 0.8;
-constexpr double kPullWeight = 1.0;       // registration.free_space_weight     // of the seeds (measured: 17/20; the rest improve less)
+constexpr double kMinPulledRate = 0.8;     // of the seeds (measured: free space 17/20, unseen 20/20)
+constexpr double kPullWeight = 1.0;        // registration.free_space_weight and unseen_weight
+
+struct HalfView {
+  Eigen::MatrixXd view;        // the observed lower part, base frame
+  Eigen::MatrixXd true_shape;  // the whole true shape, base frame
+  Eigen::MatrixXd unseen;      // true surface points of the upper part, base frame
+  Eigen::Isometry3d T_true;
+  double top = 0.0, bottom = 0.0;
+};
+
+HalfView halfView(const ShapeSpaceModel& model, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector2d x_true(-2.5, 0.5 * u(rng));
+  HalfView h;
+  h.T_true = tablePose(0.3 * u(rng));
+  const Eigen::MatrixXd local = model.field(x_true).warpPoints(surfaceSamples(400, rng));
+  h.true_shape = transformed(h.T_true, model.field(x_true).warpPoints(model.canonical));
+  h.top = h.true_shape.col(2).maxCoeff();
+  h.bottom = h.true_shape.col(2).minCoeff();
+  std::vector<Eigen::Index> keep, hidden;
+  for (Eigen::Index i = 0; i < local.rows(); ++i) (local(i, 2) < 0.1 ? keep : hidden).push_back(i);
+  const Eigen::MatrixXd all = transformed(h.T_true, local);
+  h.view.resize(static_cast<Eigen::Index>(keep.size()), 3);
+  for (size_t k = 0; k < keep.size(); ++k)
+    h.view.row(static_cast<Eigen::Index>(k)) = all.row(keep[k]) + 0.001 * Eigen::RowVector3d(n01(rng), n01(rng), n01(rng));
+  h.unseen.resize(static_cast<Eigen::Index>(hidden.size()), 3);
+  for (size_t k = 0; k < hidden.size(); ++k) h.unseen.row(static_cast<Eigen::Index>(k)) = all.row(hidden[k]);
+  return h;
+}
 
 struct TopError {
   double without_pull, with_pull;
 };
 
-TopError topErrors(const ShapeSpaceModel& model, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n01(0.0, 1.0);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const Eigen::Vector2d x_true(-2.5, 0.5 * u(rng));
-  const Eigen::Isometry3d T_true = tablePose(0.3 * u(rng));
-  const Eigen::MatrixXd local = model.field(x_true).warpPoints(surfaceSamples(400, rng));
-  const Eigen::MatrixXd true_shape = transformed(T_true, model.field(x_true).warpPoints(model.canonical));
-  const double top = true_shape.col(2).maxCoeff(), bottom = true_shape.col(2).minCoeff();
-  std::vector<Eigen::Index> keep;
-  for (Eigen::Index i = 0; i < local.rows(); ++i)
-    if (local(i, 2) < 0.1) keep.push_back(i);
-  const Eigen::MatrixXd all = transformed(T_true, local);
-  Eigen::MatrixXd view(static_cast<Eigen::Index>(keep.size()), 3);
-  for (size_t k = 0; k < keep.size(); ++k)
-    view.row(static_cast<Eigen::Index>(k)) = all.row(keep[k]) + 0.001 * Eigen::RowVector3d(n01(rng), n01(rng), n01(rng));
+// (a) The free-space pull: every model point below the table or above the true top moved back
+// onto them (as the camera's view of the table and of the empty space above the can would).
+TopError freeSpaceTopErrors(const ShapeSpaceModel& model, unsigned seed) {
+  const HalfView h = halfView(model, seed);
   FreeSpacePull pull;
-  pull.targets = [top, bottom](const Eigen::MatrixXd& points, Eigen::MatrixXd& targets, std::vector<char>& seen) {
+  pull.targets = [top = h.top, bottom = h.bottom](const Eigen::MatrixXd& points, Eigen::MatrixXd& targets,
+                                                 std::vector<char>& seen) {
     for (Eigen::Index m = 0; m < points.rows(); ++m)
       if (points(m, 2) > top || points(m, 2) < bottom) {
         targets(m, 2) = std::clamp(points(m, 2), bottom, top);
@@ -217,22 +234,56 @@ TopError topErrors(const ShapeSpaceModel& model, unsigned seed) {
   };
   RegistrationOptions o;
   o.free_space_weight = kPullWeight;
-  const RegistrationResult plain = registerView(model, view, T_true, o);
-  const RegistrationResult pulled = registerView(model, view, T_true, o, pull);
+  const RegistrationResult plain = registerView(model, h.view, h.T_true, o);
+  const RegistrationResult pulled = registerView(model, h.view, h.T_true, o, ViewEvidence{pull, {}});
   EXPECT_TRUE(plain.ok() && pulled.ok());
-  return {plain.shape_base.col(2).maxCoeff() - top, pulled.shape_base.col(2).maxCoeff() - top};
+  return {plain.shape_base.col(2).maxCoeff() - h.top, pulled.shape_base.col(2).maxCoeff() - h.top};
 }
 
-TEST(Registration, FreeSpacePullKeepsTheUnseenTopOutOfEmptySpace) {
+// (b) Unseen sight lines: a camera level with the can's top, its rays through the upper part's
+// surface (the pixels the depth image left empty), running on past it. (From above, the lines
+// alone would not bound the top: a taller shape touches them all too; the free-space pull does.)
+TopError unseenTopErrors(const ShapeSpaceModel& model, unsigned seed) {
+  const HalfView h = halfView(model, seed);
+  UnseenRays rays;
+  rays.origin_base = Eigen::Vector3d(h.T_true.translation().x() - 0.6, h.T_true.translation().y() + 0.05, h.top);
+  rays.ends_base = ((h.unseen.rowwise() - rays.origin_base.transpose()) * 3.0).rowwise() + rays.origin_base.transpose();
+  RegistrationOptions o;
+  o.unseen_weight = kPullWeight;
+  const RegistrationResult plain = registerView(model, h.view, h.T_true, o);
+  const RegistrationResult pulled = registerView(model, h.view, h.T_true, o, ViewEvidence{{}, rays});
+  EXPECT_TRUE(plain.ok() && pulled.ok());
+  EXPECT_GT(pulled.unseen_pulled, 0);
+  return {plain.shape_base.col(2).maxCoeff() - h.top, pulled.shape_base.col(2).maxCoeff() - h.top};
+}
+
+void expectTopRecovered(TopError (*errors)(const ShapeSpaceModel&, unsigned)) {
   const ShapeSpaceModel model = syntheticModel();
   int without = 0, with = 0;
   for (int s = 1; s <= kSeeds; ++s) {
-    const TopError e = topErrors(model, static_cast<unsigned>(s));
+    const TopError e = errors(model, static_cast<unsigned>(s));
     without += std::abs(e.without_pull) > kTopWithoutPull;
     with += std::abs(e.with_pull) < kPulledErrorShare * std::abs(e.without_pull);
   }
   EXPECT_GE(without, kMinSuccessRate * kSeeds);
   EXPECT_GE(with, kMinPulledRate * kSeeds);
+}
+
+TEST(Registration, FreeSpacePullKeepsTheUnseenTopOutOfEmptySpace) { expectTopRecovered(freeSpaceTopErrors); }
+
+TEST(Registration, UnseenSightLinesPutTheUnseenTopWhereTheyRun) { expectTopRecovered(unseenTopErrors); }
+
+TEST(Registration, UnseenSightLinesNeedFiniteRows) {
+  const ShapeSpaceModel model = syntheticModel();
+  const Eigen::MatrixXd view = transformed(tablePose(0.0), model.canonical);
+  UnseenRays rays;
+  rays.ends_base = Eigen::MatrixXd::Constant(2, 3, std::nan(""));
+  RegistrationOptions o;
+  o.unseen_weight = 1.0;
+  EXPECT_NE(registerView(model, view, tablePose(0.0), o, ViewEvidence{{}, rays}).reason.find("unseen"), std::string::npos);
+  o.unseen_weight = -1.0;
+  rays.ends_base.setZero();
+  EXPECT_NE(registerView(model, view, tablePose(0.0), o, ViewEvidence{{}, rays}).reason.find("unseen_weight"), std::string::npos);
 }
 
 TEST(Registration, NoPullAtWeightZero) {
@@ -247,12 +298,12 @@ TEST(Registration, NoPullAtWeightZero) {
   };
   RegistrationOptions o;
   o.free_space_weight = 0.0;
-  const RegistrationResult off = registerView(model, view, tablePose(0.0), o, pull);
+  const RegistrationResult off = registerView(model, view, tablePose(0.0), o, ViewEvidence{pull, {}});
   const RegistrationResult none = registerView(model, view, tablePose(0.0), o);
   EXPECT_EQ(off.seen_through, 0);
   EXPECT_TRUE(off.shape_base.isApprox(none.shape_base));
   o.free_space_weight = -1.0;
-  EXPECT_NE(registerView(model, view, tablePose(0.0), o, pull).reason.find("free_space_weight"), std::string::npos);
+  EXPECT_NE(registerView(model, view, tablePose(0.0), o, ViewEvidence{pull, {}}).reason.find("free_space_weight"), std::string::npos);
 }
 
 TEST(Registration, BadInputNamesIt) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "dualpick/core/shape/registration.h"
 #include "dualpick/robot/rgbd_frame.h"
@@ -43,5 +44,16 @@ struct FreeSpacePullOptions {
 // std::invalid_argument for a frame whose depth does not match its intrinsics, or options out
 // of range (margin >= 0, bin > 0, max_pull > 0).
 shape::FreeSpacePull freeSpacePull(const robot::RgbdFrame& frame, const FreeSpacePullOptions& options = {});
+
+struct UnseenRayOptions {
+  int max_rays = 150;  // evenly subsampled (deterministic) when there are more pixels
+};
+
+// The registration's unseen sight lines (shape::UnseenRays) through the given pixels (row-major
+// indices, e.g. ObjectCloudResult::depthless_pixels): from the camera to the ray's point at the
+// frame's min_depth. Throws std::invalid_argument for a pixel outside the image, a frame whose
+// depth does not match its intrinsics, or max_rays < 1.
+shape::UnseenRays unseenRays(const robot::RgbdFrame& frame, const std::vector<int>& pixels,
+                             const UnseenRayOptions& options = {});
 
 }  // namespace dualpick::perception

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "dualpick/core/perception/dominant_object.h"
 #include "dualpick/robot/rgbd_frame.h"
@@ -38,6 +39,7 @@ struct ObjectCloudResult {
   // Pixels of the object's region (before the mask's erosion) without depth: a surface nearer
   // than the camera's min_depth returns none, so a large share says the object is too near to see.
   int region_without_depth = 0;
+  std::vector<int> depthless_pixels;  // those pixels, row-major indices (v * width + u)
   // Height (along up_base, base frame) of the plane round the object; NaN when the ring shows none.
   double support_height = std::numeric_limits<double>::quiet_NaN();
   bool ok() const { return status == ObjectCloudStatus::kOk; }

@@ -45,6 +45,9 @@ struct Detection {
   // classes: distractors, other categories); obstacles for the arms. Empty for the tabletop
   // detector, which knows no classes and keeps its largest cluster only.
   Eigen::MatrixXd obstacle_points_base = Eigen::MatrixXd(0, 3);
+  // The object's pixels (row-major indices) without depth: a surface nearer than the camera's
+  // minimum depth (perception::unseenRays). Empty for the tabletop detector, which sees depth only.
+  std::vector<int> depthless_pixels;
   // Translation: the object's origin on the table; rotation: a yaw about base z (the table
   // normal) along the points' principal axis (the pick loop chooses the yaw again on the
   // category's shape, perception/template_yaw.h, so its sign may be either).

@@ -68,6 +68,10 @@ struct PickOptions {
   // Why: the Kinect returns nothing nearer than 0.5 m, so over most of the table region a can's
   // top handle is out of the depth image, and the field alone places it 2-7 cm off.
   perception::FreeSpacePullOptions free_space_pull_options;
+  // With registration.unseen_weight > 0, registration pulls the model onto the sight lines of the
+  // object's pixels without depth (perception::unseenRays): the same top handle, where the
+  // colour image shows it.
+  perception::UnseenRayOptions unseen_rays;
   // Grasp poses to 1 mm / 5 mrad, not the solver's default 0.1 mm / 1 mrad: the transferred
   // poses are good to a few mm and the guarded approach stops on contact anyway, while the tight
   // default refuses reachable cans that it gets within only a few tenths of a millimetre.

@@ -23,6 +23,12 @@
 // M-step, towards the nearest place the sensor did not show empty. A part outside the view (a
 // can's top handle nearer than the Kinect's 0.5 m) then stays inside the object's silhouette
 // instead of wherever the field's smooth extrapolation puts it.
+//
+// Unseen surface (optional, UnseenRays): the object's pixels without depth say where it is
+// although the sensor gave no point there: on each such pixel's sight line, nearer than the
+// camera's minimum depth. The model point nearest each sight line is pulled onto it in the
+// M-step, so the part the depth image misses (the same top handle) goes where the colour image
+// shows it.
 // Ownership and threads: pure function of its arguments; thread-safe.
 #pragma once
 
@@ -75,6 +81,12 @@ struct RegistrationOptions {
   // the table region (52 -> 57 of 72 picks) but lowered the test cans' picks
   // (docs/experiments/placements.md).
   double free_space_weight = 0.0;
+  // The pull of each unseen sight line on its nearest model point, in units of the mean observed
+  // point's posterior mass (a sight line weighs like a point seen there); 0: off. Acts only where
+  // registerView is given UnseenRays. A model point farther than unseen_max_pull from the
+  // sight line is left alone.
+  double unseen_weight = 0.0;
+  double unseen_max_pull = 0.10;  // m
 };
 
 // For model points placed in the base frame (M x 3), sets row m of `targets` (base frame) and
@@ -84,6 +96,21 @@ struct FreeSpacePull {
   std::function<void(const Eigen::MatrixXd& points_base, Eigen::MatrixXd& targets_base, std::vector<char>& seen_through)>
       targets;
   explicit operator bool() const { return static_cast<bool>(targets); }
+};
+
+// Sight lines (base frame) on which the object has a surface the camera measured no depth for:
+// each the segment from the camera to the point of its pixel's ray at the camera's minimum
+// depth. Built from a frame and the object's region by perception::unseenRays.
+struct UnseenRays {
+  Eigen::Vector3d origin_base = Eigen::Vector3d::Zero();
+  Eigen::MatrixXd ends_base = Eigen::MatrixXd(0, 3);  // R x 3
+  bool empty() const { return ends_base.rows() == 0; }
+};
+
+// What the depth frame says beyond the observed points; either part may be empty.
+struct ViewEvidence {
+  FreeSpacePull free_space;
+  UnseenRays unseen;
 };
 
 enum class RegistrationStatus { kConverged, kMaxIterations, kInvalidInput };
@@ -107,14 +134,15 @@ struct RegistrationResult {
   int iterations = 0;          // of the winning start
   int best_start = 0;          // index into yaw_starts
   int seen_through = 0;        // model points the free-space pull acted on at the last iteration
+  int unseen_pulled = 0;       // sight lines that pulled a model point at the last iteration
   double seconds = 0.0;
 };
 
 // observed_base: N x 3 points of the object in the base frame; T_base_object_initial: the pose
-// estimate (object frame as in the category's canonical frame); free_space: empty, or the view's
-// free space (see above).
+// estimate (object frame as in the category's canonical frame); evidence: the view's free space
+// and unseen sight lines (see above), each acting where its weight is > 0.
 RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::MatrixXd& observed_base,
                                 const Eigen::Isometry3d& T_base_object_initial, const RegistrationOptions& options = {},
-                                const FreeSpacePull& free_space = {});
+                                const ViewEvidence& evidence = {});
 
 }  // namespace dualpick::shape
