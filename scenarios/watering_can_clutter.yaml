@@ -14,3 +14,9 @@ seed: 1
 pick:
   detector: network
   torso_yaws: [0.2, -0.2, 0.4, -0.4]
+  # The Kinect sees nothing nearer than 0.5 m, so over most of the region the top handle has no
+  # depth: registration puts the shape on the sight lines of the can's pixels without depth and
+  # keeps it out of the space the camera saw empty (training cans, seeds 2-4: 52 -> 59 of 72;
+  # docs/experiments/placements.md).
+  unseen_weight: 1
+  free_space_weight: 1
