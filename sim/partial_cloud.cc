@@ -2,10 +2,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
+#include "dualpick/core/objects/ray_cast.h"
 #include "dualpick/sim/mujoco_robot.h"
 #include "dualpick/sim/object_mjcf.h"
 
@@ -108,6 +110,35 @@ PartialCloud partialCloud(const objects::ObjectInstance& instance, const Partial
       if (options.sim.table.enabled && (T_world_camera * p_camera).z() < min_z_world) continue;
       result.points_object.push_back(p_object);
       result.points_camera.push_back(p_camera);
+    }
+  }
+  // The object's pixels without depth, inside the image box of its bounding box's corners.
+  int u0 = f.intrinsics.width, v0 = f.intrinsics.height, u1 = -1, v1 = -1;
+  const Eigen::Isometry3d T_camera_object = T_object_camera.inverse();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3d p = T_camera_object * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner));
+    if (!(p.z() > 1e-3)) {  // the box reaches behind the camera: search the whole image
+      u0 = v0 = 0;
+      u1 = f.intrinsics.width - 1;
+      v1 = f.intrinsics.height - 1;
+      break;
+    }
+    const Eigen::Vector2d uv = f.intrinsics.project(p);
+    u0 = std::min(u0, static_cast<int>(std::floor(uv.x())));
+    v0 = std::min(v0, static_cast<int>(std::floor(uv.y())));
+    u1 = std::max(u1, static_cast<int>(std::ceil(uv.x())));
+    v1 = std::max(v1, static_cast<int>(std::ceil(uv.y())));
+  }
+  u0 = std::max(u0, 0);
+  v0 = std::max(v0, 0);
+  u1 = std::min(u1, f.intrinsics.width - 1);
+  v1 = std::min(v1, f.intrinsics.height - 1);
+  const objects::MeshRayCaster caster(instance.surface);
+  for (int v = v0; v <= v1; ++v) {
+    for (int u = u0; u <= u1; ++u) {
+      if (f.depthAt(u, v) > 0.0f) continue;
+      const Eigen::Vector3d direction = T_object_camera.linear() * f.intrinsics.backProject(u, v, 1.0);
+      if (caster.intersect(T_object_camera.translation(), direction)) result.depthless_pixels.push_back(v * f.intrinsics.width + u);
     }
   }
   return result;

@@ -196,7 +196,9 @@ Observation observe(const objects::ObjectInstance& o, const Eigen::MatrixXd& ful
   obs.T_base_object = view.T_base_object;
   obs.full_base = transformed(view.T_base_object, full_object);
   obs.partial_base = transformed(view.T_base_object, toMatrix(view.points_object));
-  obs.evidence.free_space = perception::freeSpacePull(view.frame);  // acts where --free-space-weight > 0
+  // As the pick registers a view; each acts where its weight (--free-space-weight, --unseen-weight) is > 0.
+  obs.evidence.free_space = perception::freeSpacePull(view.frame);
+  obs.evidence.unseen = perception::unseenRays(view.frame, view.depthless_pixels);
   return obs;
 }
 
@@ -409,6 +411,9 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
   app.add_option("--free-space-weight", a->registration.free_space_weight,
                  "Pull of the partial views' seen-through model points towards what the Kinect did not show empty (0: off)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--unseen-weight", a->registration.unseen_weight,
+                 "Pull of the partial views' model onto the sight lines of the object's pixels without depth (0: off)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--train-count", a->train_count, "Training instances of the family (default: the category's, as train shape-space)")
       ->check(CLI::Range(3, 1000));
   app.add_option("--variance-fraction", a->variance_fraction, "Share of the variance the latent space keeps")
@@ -547,6 +552,8 @@ Runner setupBenchGraspTransfer(CLI::App& app) {
                         {"grasp_rotation_error_about_palm_xyz_rad", {c.rotation_axes.x(), c.rotation_axes.y(), c.rotation_axes.z()}}, {"object_pose_error_m", c.object_error_m},
                         {"object_pose_error_rad", c.object_error_rad}});
       writeResult(a->json, {{"category", a->category}, {"scenario", a->scenario}, {"yaw_noise_rad", a->yaw_noise}, {"seed", a->seed},
+                          {"free_space_weight", a->registration.free_space_weight},
+                          {"unseen_weight", a->registration.unseen_weight},
                           {"training", training}, {"summary", summary}, {"cases", list},
                           {"real_meshes", {{"summary", real_summary}, {"cases", real_list}}}});
     }

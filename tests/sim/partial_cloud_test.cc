@@ -80,6 +80,36 @@ TEST(PartialCloud, WateringCanOnTheTableGivesANoisySingleView) {
   RecordProperty("points", static_cast<int>(cloud.points_object.size()));
 }
 
+// Near the robot the can's top is nearer than the Kinect's 0.5 m: its pixels there have no depth,
+// and the cloud lists them; farther off it is seen whole.
+constexpr int kMinNearDepthless = 200;          // px, the top handle and rim at x 0.80
+constexpr double kFarDepthlessShare = 0.2;      // at x 1.10, at most this share of that count
+constexpr double kDepthlessTooNear = 0.95;  // of the listed pixels: the surface is nearer than min_depth
+
+TEST(PartialCloud, TheObjectsPixelsWithoutDepthAreListed) {
+  const auto& can = instance("watering_can");
+  PartialCloudOptions o;
+  o.position_world = {0.80, 0.0, 0.80};
+  const PartialCloud near = partialCloud(can, o);
+  ASSERT_EQ(near.status, PartialCloudStatus::kOk) << near.reason;
+  ASSERT_GE(static_cast<int>(near.depthless_pixels.size()), kMinNearDepthless);
+  const robot::CameraIntrinsics& k = near.frame.intrinsics;
+  const Eigen::Isometry3d T_object_camera = near.T_base_object.inverse() * near.T_base_camera;
+  const objects::MeshRayCaster caster(can.surface);
+  int too_near = 0;
+  for (const int i : near.depthless_pixels) {
+    EXPECT_EQ(near.frame.depth[static_cast<std::size_t>(i)], 0.0f);
+    const Eigen::Vector3d ray = k.backProject(i % k.width, i / k.width, 1.0);  // z = 1: distance = depth * |ray|
+    const auto hit = caster.intersect(T_object_camera.translation(), T_object_camera.linear() * ray);
+    too_near += hit && hit->distance / ray.norm() < k.min_depth;
+  }
+  EXPECT_GE(too_near, kDepthlessTooNear * static_cast<double>(near.depthless_pixels.size()));
+  o.position_world = {1.10, 0.0, 0.80};
+  const PartialCloud far = partialCloud(can, o);
+  ASSERT_EQ(far.status, PartialCloudStatus::kOk) << far.reason;
+  EXPECT_LE(static_cast<double>(far.depthless_pixels.size()), kFarDepthlessShare * static_cast<double>(near.depthless_pixels.size()));
+}
+
 TEST(PartialCloud, YawedDrillAndDeterminismPerNoiseSeed) {
   const auto& drill = instance("drill");
   PartialCloudOptions o;

@@ -44,6 +44,10 @@ struct PartialCloud {
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();
   int valid_pixels = 0;  // valid depth pixels in the whole frame
   robot::RgbdFrame frame;  // the captured frame, depth only (what the camera saw empty)
+  // The object's pixels without depth (row-major indices; nearer than the Kinect's minimum depth,
+  // or no return): those whose sight line meets the object's surface, as a segmentation would
+  // label them.
+  std::vector<int> depthless_pixels;
 };
 
 // Builds a MujocoRobot with the object (sim::objectMjcf) at position_world rotated by yaw,
