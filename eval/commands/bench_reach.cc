@@ -148,9 +148,7 @@ Runner setupBenchReach(CLI::App& app) {
       CellResult& c = cells[static_cast<std::size_t>(k)];
       for (const auto& o : instances) {
         TrialWorld w = makeTrialWorld(worlds, o, c.placement, s.seed + static_cast<unsigned>(k));
-        const pipeline::GraspTargets targets =
-            pipeline::pressed(trueGraspTargets(o, w.T_base_object, w.pick.nominal_bar_radius), w.pick.press);
-        const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, w.robot->robotPositions(), w.pick);
+        const pipeline::GraspConfigurations ik = trueGraspIk(model, w, o);
         ++c.n;
         if (!ik.failure.empty()) {
           ++c.failures[failureKind(ik.failure)];

@@ -250,9 +250,7 @@ void checkGraspReach(const Scenario& s, const sim::SimOptions& so, const kinemat
   auto reached = [&](const Placement& place) {
     for (std::size_t i = 0; i < tried; ++i) {
       TrialWorld w = makeTrialWorld(worlds, instances[i], place, s.seed);
-      const pipeline::GraspTargets targets =
-          pipeline::pressed(trueGraspTargets(instances[i], w.T_base_object, w.pick.nominal_bar_radius), w.pick.press);
-      const pipeline::GraspConfigurations ik = pipeline::solveGraspIk(model, targets, w.robot->robotPositions(), w.pick);
+      const pipeline::GraspConfigurations ik = trueGraspIk(model, w, instances[i]);
       if (ik.failure.empty()) return true;
       last_failure = instances[i].name + ": " + ik.failure;
     }
@@ -284,6 +282,13 @@ pipeline::GraspTargets trueGraspTargets(const objects::ObjectInstance& o, const 
   t.bar_axis_point = {o.left.palm_contact + nominal_bar_radius * Eigen::Vector3d::UnitX(),
                       o.right.palm_contact + nominal_bar_radius * Eigen::Vector3d::UnitX()};
   return t;
+}
+
+pipeline::GraspConfigurations trueGraspIk(const kinematics::RobotModel& model, const TrialWorld& world,
+                                          const objects::ObjectInstance& instance) {
+  const pipeline::GraspTargets targets =
+      pipeline::pressed(trueGraspTargets(instance, world.T_base_object, world.pick.nominal_bar_radius), world.pick.press);
+  return pipeline::solveGraspIk(model, targets, world.robot->robotPositions(), world.pick);
 }
 
 }  // namespace dualpick::eval

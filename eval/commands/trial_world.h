@@ -122,5 +122,9 @@ shape::ControlPoses trueControlPoses(const objects::ObjectInstance& instance, co
 // nominal_bar_radius, as for a registration that did not fit the bars.
 pipeline::GraspTargets trueGraspTargets(const objects::ObjectInstance& instance, const Eigen::Isometry3d& T_base_object,
                                         double nominal_bar_radius);
+// The loop's IK stage on the instance's true grasps in the trial's world (pressed as the pick
+// presses them), from the robot's current configuration.
+pipeline::GraspConfigurations trueGraspIk(const kinematics::RobotModel& model, const TrialWorld& world,
+                                          const objects::ObjectInstance& instance);
 
 }  // namespace dualpick::eval
