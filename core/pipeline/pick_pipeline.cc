@@ -654,10 +654,10 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
   const Eigen::VectorXd q_now = fullConfiguration(model, state);
   const Eigen::Isometry3d T_root_base = rootToBase(model, o, q_now);
   const shape::RegistrationOptions registration = forCategory(o.registration, request.category);
-  shape::ViewEvidence free_space;
-  if (registration.free_space_weight > 0.0) free_space.free_space = perception::freeSpacePull(frame.frame, o.free_space_pull_options);
-  if (registration.unseen_weight > 0.0) free_space.unseen = perception::unseenRays(frame.frame, d.depthless_pixels, o.unseen_rays);
-  r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration, free_space);
+  shape::ViewEvidence evidence;
+  if (registration.free_space_weight > 0.0) evidence.free_space = perception::freeSpacePull(frame.frame, o.free_space_pull_options);
+  if (registration.unseen_weight > 0.0) evidence.unseen = perception::unseenRays(frame.frame, d.depthless_pixels, o.unseen_rays);
+  r.registration = shape::registerView(shape_model, d.points_base, T_initial, registration, evidence);
   // The other of the two poses (the one turned half round, or the first when the turned one was
   // kept): the pick may fall back on it below.
   std::optional<shape::RegistrationResult> other_pose;
@@ -666,7 +666,7 @@ PickResult runPick(robot::RobotInterface& robot, const PickModels& models, const
     // saw through its reconstruction clearly less.
     Eigen::Isometry3d T_turned = T_initial;
     T_turned.linear() = T_initial.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    shape::RegistrationResult turned = shape::registerView(shape_model, d.points_base, T_turned, registration, free_space);
+    shape::RegistrationResult turned = shape::registerView(shape_model, d.points_base, T_turned, registration, evidence);
     r.free_space[0] = perception::freeSpaceViolations(r.registration.shape_base, frame.frame, o.free_space).fraction();
     if (turned.ok()) {
       r.free_space[1] = perception::freeSpaceViolations(turned.shape_base, frame.frame, o.free_space).fraction();

@@ -135,7 +135,7 @@ Start initialStart(const LinearShape& shape, double yaw0, double scale2, const R
 // Runs EM iterations on `s` until it converges or has done `until` iterations in all.
 // The view's evidence (registerView's), with the initial pose that maps the registration's
 // object frame into the base frame, and the unseen sight lines in that object frame.
-struct FreeSpaceView {
+struct EvidenceView {
   const FreeSpacePull* pull = nullptr;
   Eigen::Isometry3d T_base_object = Eigen::Isometry3d::Identity();
   Eigen::Vector3d unseen_origin = Eigen::Vector3d::Zero();
@@ -143,7 +143,7 @@ struct FreeSpaceView {
 };
 
 // Adds the free-space pull to the M-step's masses and (unnormalised) targets, object frame.
-int addFreeSpacePull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, double weight, Eigen::VectorXd& mass,
+int addFreeSpacePull(const EvidenceView& view, const Eigen::MatrixXd& placed, double weight, Eigen::VectorXd& mass,
                      Eigen::MatrixXd& targets) {
   const Eigen::Isometry3d& T = view.T_base_object;
   const Eigen::MatrixXd base = (placed * T.linear().transpose()).rowwise() + T.translation().transpose();
@@ -162,7 +162,7 @@ int addFreeSpacePull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, d
 }
 
 // Adds each unseen sight line's pull on its nearest model point (object frame) to the M-step.
-int addUnseenPull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, double weight, double max_pull,
+int addUnseenPull(const EvidenceView& view, const Eigen::MatrixXd& placed, double weight, double max_pull,
                   Eigen::VectorXd& mass, Eigen::MatrixXd& targets) {
   const Eigen::RowVector3d a = view.unseen_origin.transpose();
   const Eigen::MatrixXd rel = placed.rowwise() - a;
@@ -183,7 +183,7 @@ int addUnseenPull(const FreeSpaceView& view, const Eigen::MatrixXd& placed, doub
 }
 
 void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixXd& O, const Eigen::VectorXd& inv_var,
-             double scale2, const RegistrationOptions& o, const FreeSpaceView& free_space) {
+             double scale2, const RegistrationOptions& o, const EvidenceView& evidence) {
   const int q = static_cast<int>(shape.B.size());
   const int nr = o.yaw_only ? 1 : 3;
   const int dim = nr + 3 + q;
@@ -205,10 +205,10 @@ void iterate(Start& s, int until, const LinearShape& shape, const Eigen::MatrixX
     Eigen::MatrixXd targets = P.transpose() * O;           // M x 3, unnormalised
     const double Np = mass.sum();
     if (!(Np > 1e-12)) break;  // nothing explained: keep the last iterate
-    if (free_space.pull && o.free_space_weight > 0.0)
-      s.seen_through = addFreeSpacePull(free_space, placed(Y), o.free_space_weight * Np / static_cast<double>(M), mass, targets);
-    if (free_space.unseen_ends.rows() > 0 && o.unseen_weight > 0.0)
-      s.unseen_pulled = addUnseenPull(free_space, placed(Y), o.unseen_weight * Np / static_cast<double>(O.rows()),
+    if (evidence.pull && o.free_space_weight > 0.0)
+      s.seen_through = addFreeSpacePull(evidence, placed(Y), o.free_space_weight * Np / static_cast<double>(M), mass, targets);
+    if (evidence.unseen_ends.rows() > 0 && o.unseen_weight > 0.0)
+      s.unseen_pulled = addUnseenPull(evidence, placed(Y), o.unseen_weight * Np / static_cast<double>(O.rows()),
                                       o.unseen_max_pull, mass, targets);
     for (Eigen::Index m = 0; m < M; ++m) weight3.segment<3>(3 * m).setConstant(mass[m]);
     for (int step = 0; step < o.gauss_newton_steps; ++step) {
@@ -318,7 +318,7 @@ RegistrationResult registerView(const ShapeSpaceModel& model, const Eigen::Matri
   const LinearShape shape = linearShape(model);
   Eigen::VectorXd inv_var = model.latent_variances.cwiseMax(1e-12).cwiseInverse();
   const double scale2 = model.normalisation.scale * model.normalisation.scale;
-  FreeSpaceView view{evidence.free_space ? &evidence.free_space : nullptr, T_base_object_initial};
+  EvidenceView view{evidence.free_space ? &evidence.free_space : nullptr, T_base_object_initial};
   if (!evidence.unseen.empty()) {
     if (evidence.unseen.ends_base.cols() != 3 || !evidence.unseen.ends_base.allFinite() ||
         !evidence.unseen.origin_base.allFinite()) {

@@ -182,7 +182,7 @@ TEST(Registration, RecoversLatentAndPoseOfHalfViews) { expectRates(true); }
 // into the table, its top far below the truth.
 constexpr double kTopWithoutPull = 0.015;  // m: without the evidence, at least this far from the truth
 constexpr double kPulledErrorShare = 0.5;  // with it, at most this share of that error left
-constexpr double kMinPulledRate = 0.8;     // of the seeds (measured: free space 17/20, unseen 20/20)
+constexpr double kMinPulledRate = 0.8;     // of the seeds (measured: free space 17/20, unseen 18/20)
 constexpr double kPullWeight = 1.0;        // registration.free_space_weight and unseen_weight
 
 struct HalfView {

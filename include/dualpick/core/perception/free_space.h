@@ -51,7 +51,7 @@ struct UnseenRayOptions {
 
 // The registration's unseen sight lines (shape::UnseenRays) through the given pixels (row-major
 // indices, e.g. ObjectCloudResult::depthless_pixels): from the camera to the ray's point at the
-// frame's min_depth. Throws std::invalid_argument for a pixel outside the image, a frame whose
+// frame's max_depth (a pixel without depth may be nearer than min_depth or a dropout farther off). Throws std::invalid_argument for a pixel outside the image, a frame whose
 // depth does not match its intrinsics, or max_rays < 1.
 shape::UnseenRays unseenRays(const robot::RgbdFrame& frame, const std::vector<int>& pixels,
                              const UnseenRayOptions& options = {});

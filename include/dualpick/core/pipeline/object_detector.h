@@ -46,7 +46,7 @@ struct Detection {
   // detector, which knows no classes and keeps its largest cluster only.
   Eigen::MatrixXd obstacle_points_base = Eigen::MatrixXd(0, 3);
   // The object's pixels (row-major indices) without depth: a surface nearer than the camera's
-  // minimum depth (perception::unseenRays). Empty for the tabletop detector, which sees depth only.
+  // minimum depth, or no return (perception::unseenRays). Empty for the tabletop detector, which sees depth only.
   std::vector<int> depthless_pixels;
   // Translation: the object's origin on the table; rotation: a yaw about base z (the table
   // normal) along the points' principal axis (the pick loop chooses the yaw again on the

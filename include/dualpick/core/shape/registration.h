@@ -25,8 +25,7 @@
 // instead of wherever the field's smooth extrapolation puts it.
 //
 // Unseen surface (optional, UnseenRays): the object's pixels without depth say where it is
-// although the sensor gave no point there: on each such pixel's sight line, nearer than the
-// camera's minimum depth. The model point nearest each sight line is pulled onto it in the
+// although the sensor gave no point there: somewhere on each such pixel's sight line. The model point nearest each sight line is pulled onto it in the
 // M-step, so the part the depth image misses (the same top handle) goes where the colour image
 // shows it.
 // Ownership and threads: pure function of its arguments; thread-safe.
@@ -99,7 +98,7 @@ struct FreeSpacePull {
 };
 
 // Sight lines (base frame) on which the object has a surface the camera measured no depth for:
-// each the segment from the camera to the point of its pixel's ray at the camera's minimum
+// each the segment from the camera to the point of its pixel's ray at the camera's maximum
 // depth. Built from a frame and the object's region by perception::unseenRays.
 struct UnseenRays {
   Eigen::Vector3d origin_base = Eigen::Vector3d::Zero();
