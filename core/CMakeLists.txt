@@ -70,6 +70,7 @@ target_sources(dualpick_core PRIVATE
   shape/pca_em.cc
   shape/shape_space.cc
   shape/registration.cc
+  shape/frame_search.cc
   shape/bar_refinement.cc
   shape/shape_training.cc
   shape/shape_space_io.cc

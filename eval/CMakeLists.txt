@@ -48,6 +48,8 @@ add_executable(dualpick
   commands/bench_grasp_transfer.cc
   commands/model.cc
   commands/objects.cc
+  commands/auto_frame.cc
+  commands/register.cc
   commands/train.cc
   commands/common.cc
   commands/run.cc

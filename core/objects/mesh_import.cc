@@ -105,7 +105,11 @@ Eigen::Matrix3d canonicalRotation(const std::string& up_axis, const std::string&
 }
 
 TriangleMesh importMesh(const std::string& path, const MeshImportOptions& options) {
-  const Eigen::Matrix3d R = canonicalRotation(options.up_axis, options.forward_axis);
+  const Eigen::Matrix3d R =
+      options.rotation ? *options.rotation : canonicalRotation(options.up_axis, options.forward_axis);
+  if (options.rotation && (!R.allFinite() || !(R.transpose() * R).isIdentity(1e-6) || R.determinant() < 0.0)) {
+    throw std::invalid_argument("mesh import option rotation is not a proper rotation matrix (for " + path + ")");
+  }
   if (!(options.scale > 0.0) || !std::isfinite(options.scale)) {
     throw std::invalid_argument("mesh import option scale must be a positive number, got " +
                                 std::to_string(options.scale) + " (for " + path + ")");

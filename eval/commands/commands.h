@@ -29,6 +29,7 @@ Runner setupMerge(CLI::App& app);
 Runner setupRegress(CLI::App& app);
 Runner setupPerception(CLI::App& app);
 Runner setupReport(CLI::App& app);
+Runner setupRegister(CLI::App& app);
 
 // The registry: names come from here, nowhere else.
 inline const std::vector<Command>& commands() {
@@ -44,6 +45,8 @@ inline const std::vector<Command>& commands() {
       {"merge", "Merge the shard directories of a batch (run --shard I/N) into one result directory", &setupMerge},
       {"regress", "Compare two summary.json: one-sided test for a success-rate drop (exit 1 on a drop)",
        &setupRegress},
+      {"register", "Register one point cloud of an object: its latent shape, pose, reconstruction and control poses",
+       &setupRegister},
       {"perception", "Perception data: synthetic labelled scenes for the segmentation network", &setupPerception},
       {"report", "The READMEs' results tables, made from the committed result files (results/)", &setupReport},
   };

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "commands/auto_frame.h"
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "dualpick/core/objects/categories.h"
@@ -15,6 +16,7 @@
 #include "dualpick/sim/mujoco_handles.h"
 #include "dualpick/sim/object_mjcf.h"
 #include "dualpick/sim/partial_cloud.h"
+#include "dualpick/sim/sim_options.h"
 
 namespace dualpick::eval {
 namespace {
@@ -53,7 +55,9 @@ Runner setupObjects(CLI::App& app) {
                                               "sphere, voxel grid) and single Kinect views on the table (PCD)");
 
   struct Args {
-    std::string category, split = "train", out, file, name, up = "z", forward = "x";
+    std::string category, split = "train", out, file, name, up = "z", forward = "x", shape_space;
+    bool auto_frame = false;
+    std::vector<double> scale_range;
     objects::GenerateOptions generate;
     int count = -1;
     double scale = 1.0, density = 0.0, mass = 0.0;
@@ -81,6 +85,19 @@ Runner setupObjects(CLI::App& app) {
   imp->add_option("--scale", a->scale, "Metres per file unit (0.001 for millimetres)")->check(CLI::PositiveNumber);
   imp->add_option("--up", a->up, "The file's up axis (x, y, z, -x, -y, -z)");
   imp->add_option("--forward", a->forward, "The file's axis that becomes +x (towards the spout or chuck)");
+  auto* up = imp->get_option("--up");
+  auto* forward = imp->get_option("--forward");
+  auto* auto_frame = imp->add_flag("--auto-frame", a->auto_frame,
+                                   "Find the up and forward axes (and with --scale-range the scale) by registering the "
+                                   "mesh against the category's shape space")
+                         ->excludes(up)
+                         ->excludes(forward);
+  imp->add_option("--scale-range", a->scale_range, "MIN MAX: metres per file unit searched by --auto-frame")
+      ->expected(2)
+      ->needs(auto_frame)
+      ->excludes("--scale");
+  imp->add_option("--shape-space", a->shape_space, "The category's model for --auto-frame (default: models/shape_spaces/CATEGORY.json)")
+      ->needs(auto_frame);
   imp->add_option("--density", a->density, "kg/m^3 of the solid (exclusive with --mass)")->check(CLI::PositiveNumber);
   imp->add_option("--mass", a->mass, "kg (exclusive with --density)")->check(CLI::PositiveNumber);
   imp->add_option("--max-parts", a->decomposition.max_parts, "Convex parts at most")->check(CLI::PositiveNumber);
@@ -146,6 +163,26 @@ Runner setupObjects(CLI::App& app) {
       io.scale = a->scale;
       io.up_axis = a->up;
       io.forward_axis = a->forward;
+      nlohmann::json frame;
+      if (a->auto_frame) {
+        std::array<double, 2> range = {a->scale, a->scale};
+        if (!a->scale_range.empty()) range = {a->scale_range[0], a->scale_range[1]};
+        if (!(range[0] > 0.0) || !(range[1] >= range[0]))
+          throw std::runtime_error("objects import: --scale-range " + std::to_string(range[0]) + " " +
+                                   std::to_string(range[1]) + ": must be 0 < MIN <= MAX");
+        const std::string model_path =
+            a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
+        const MeshFrame found = findMeshFrame(a->file, shape::loadShapeSpace(model_path), range);
+        spdlog::info("{}: {}", a->file, describe(found.search));
+        for (std::size_t k = 0; k < found.search.coarse.size() && k < 8; ++k) {
+          const auto& h = found.search.coarse[k];
+          spdlog::info("  coarse {}: up {:>2}, forward {:>2}, scale {:.4g}: fit {:.1f} mm", k + 1, h.up, h.forward, h.scale,
+                       1e3 * h.fit_error);
+        }
+        if (!found.search.ok()) throw std::runtime_error("objects import --auto-frame: '" + a->file + "': " + found.search.reason);
+        io = found.import;
+        frame = toJson(found.search);
+      }
       const objects::ObjectInstance o =
           importedInstance(a->file, a->name.empty() ? std::filesystem::path(a->file).stem().string() : a->name,
                            category.name, io, a->decomposition, a->density, a->mass);
@@ -153,6 +190,7 @@ Runner setupObjects(CLI::App& app) {
       const double coverage = objects::coverageDistance(o.surface, o.collision, 4000, 1);
       nlohmann::json s = summary(o);
       s["coverage_distance_m"] = coverage;
+      if (!frame.is_null()) s["auto_frame"] = frame;
       writeJson(a->out + "/" + o.name + "_import.json", s);
       spdlog::info("{}: {:.3f} kg, {} convex parts, surface-to-collision distance {:.4f} m", o.name, o.mass,
                    o.collision.size(), coverage);

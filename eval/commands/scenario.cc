@@ -73,7 +73,7 @@ Scenario loadScenario(const std::string& path) {
     if (!list.IsSequence()) r.fail("meshes", "must be a list");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string where = "meshes[" + std::to_string(i) + "]";
-      r.checkKeys(list[i], where, {"file", "name", "scale", "up", "forward", "mass"});
+      r.checkKeys(list[i], where, {"file", "name", "scale", "up", "forward", "mass", "auto_frame", "scale_range"});
       ScenarioMesh m;
       r.get(list[i], "file", where, m.file);
       r.get(list[i], "name", where, m.name);
@@ -81,6 +81,18 @@ Scenario loadScenario(const std::string& path) {
       r.get(list[i], "up", where, m.up);
       r.get(list[i], "forward", where, m.forward);
       r.get(list[i], "mass", where, m.mass);
+      r.get(list[i], "auto_frame", where, m.auto_frame);
+      if (list[i]["scale_range"]) {
+        std::vector<double> range;
+        r.get(list[i], "scale_range", where, range);
+        if (range.size() != 2 || !(range[0] > 0.0) || !(range[1] >= range[0]))
+          r.fail(where + ".scale_range", "must be [min, max] with 0 < min <= max");
+        if (!m.auto_frame) r.fail(where + ".scale_range", "needs auto_frame: true");
+        if (list[i]["scale"]) r.fail(where + ".scale_range", "cannot be given with 'scale'");
+        m.scale_range = {range[0], range[1]};
+      }
+      if (m.auto_frame && (list[i]["up"] || list[i]["forward"]))
+        r.fail(where + ".auto_frame", "finds 'up' and 'forward': give either auto_frame or the axes");
       if (m.file.empty()) r.fail(where + ".file", "is missing");
       if (std::filesystem::path(m.file).is_relative()) m.file = (folder / m.file).lexically_normal().string();
       if (m.name.empty()) m.name = std::filesystem::path(m.file).stem().string();

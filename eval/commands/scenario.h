@@ -29,6 +29,10 @@ struct ScenarioMesh {
   std::string name;         // default: the file's stem
   double scale = 1.0;       // file units -> metres
   std::string up = "z", forward = "x";
+  // Find up and forward (and, with scale_range, the scale) by registering the mesh against the
+  // category's shape space (shape::findFrame) instead of `up` and `forward`.
+  bool auto_frame = false;
+  std::array<double, 2> scale_range = {0.0, 0.0};  // m per unit; {0, 0}: `scale` as given
   double mass = 0.0;        // kg, > 0 (meshes say nothing about their material)
 };
 

@@ -1,12 +1,16 @@
 #include "commands/trial_world.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
+#include "commands/auto_frame.h"
 #include "commands/common.h"
 #include "dualpick/core/kinematics/inverse_kinematics.h"
 #include "dualpick/core/kinematics/reach.h"
@@ -24,6 +28,7 @@ std::string shapeSpacePath(const Scenario& s) {
 std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const std::string& path) {
   const auto& category = objects::category(s.category);
   std::vector<objects::ObjectInstance> out;
+  std::optional<shape::ShapeSpaceModel> model;  // loaded for the first auto_frame mesh
   for (std::size_t i = 0; i < s.meshes.size(); ++i) {
     const ScenarioMesh& m = s.meshes[i];
     if (!std::filesystem::exists(m.file))
@@ -34,6 +39,14 @@ std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const 
     io.up_axis = m.up;
     io.forward_axis = m.forward;
     try {
+      if (m.auto_frame) {
+        if (!model) model = shape::loadShapeSpace(shapeSpacePath(s));
+        const MeshFrame found =
+            findMeshFrame(m.file, *model, m.scale_range[0] > 0.0 ? m.scale_range : std::array<double, 2>{m.scale, m.scale});
+        if (!found.search.ok()) throw std::runtime_error("auto_frame: " + found.search.reason);
+        spdlog::info("{}: auto_frame: {}", m.name, describe(found.search));
+        io = found.import;
+      }
       out.push_back(importedInstance(m.file, m.name, category.name, io, {}, 0.0, m.mass));
     } catch (const std::exception& e) {
       throw std::runtime_error("scenario '" + path + "': 'meshes[" + std::to_string(i) + "]': " + e.what());

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# dualpick objects list|generate|import|clouds end to end: files appear, generation is
-# byte-identical for the same seed, bad input gives a named error and a non-zero exit.
+# dualpick objects list|generate|import|clouds and dualpick register end to end: files appear,
+# generation is byte-identical for the same seed, --auto-frame finds a turned file's axes, bad
+# input gives a named error and a non-zero exit.
 # Usage: objects_test.sh DUALPICK ASSETS_DIR
 set -u
 bin="$1"
@@ -39,6 +40,35 @@ printf 'not a mesh\n' > "$tmp/junk.stl"
 expect_error "unreadable mesh" "$tmp/junk.stl" "$bin" objects import "$tmp/junk.stl" --category drill --mass 1.5 --out "$tmp/x"
 echo '{"name": 3}' > "$tmp/bad.json"
 expect_error "malformed instance" "$tmp/bad.json" "$bin" objects clouds "$tmp/bad.json" --out "$tmp/x"
+
+# --auto-frame: a generated drill written as a file would be, in millimetres with its up along -y
+# and its chuck along +z, comes back with those axes; as a watering can it is refused.
+awk '/^v /{printf "v %.5f %.5f %.5f\n", -1000*$3, -1000*$4, 1000*$2; next} {print}' "$tmp/a/drill_test_00.obj" > "$tmp/turned.obj"
+"$bin" objects import "$tmp/turned.obj" --category drill --auto-frame --scale 0.001 --mass 1.6 --out "$tmp/auto" >"$tmp/auto.log" 2>&1 \
+  || fail "import --auto-frame: $(tail -1 "$tmp/auto.log")"
+grep -q "up -y, forward z, scale 0.001,.*confidence" "$tmp/auto.log" || fail "auto-frame did not find up -y, forward z"
+grep -q '"auto_frame"' "$tmp/auto/turned_import.json" 2>/dev/null || fail "the import summary lacks the auto-frame choice"
+expect_error "auto-frame of another category" "frame search" \
+  "$bin" objects import "$tmp/turned.obj" --category watering_can --auto-frame --scale 0.001 --mass 1.6 --out "$tmp/x"
+[ -e "$tmp/x/turned.json" ] && fail "a refused auto-frame import wrote the instance"
+expect_error "auto-frame with axes" "--up" "$bin" objects import "$tmp/turned.obj" --category drill --auto-frame --up y --mass 1.6 --out "$tmp/x"
+expect_error "scale range upside down" "--scale-range" \
+  "$bin" objects import "$tmp/turned.obj" --category drill --auto-frame --scale-range 1 0.1 --mass 1.6 --out "$tmp/x"
+
+# register: the full cloud of the drill (object frame) in, its pose, control poses and shape out.
+"$bin" register "$tmp/clouds/drill_test_00_full.pcd" --category drill --whole --json "$tmp/reg.json" --ply "$tmp/reg.ply" \
+  >"$tmp/reg.log" 2>&1 || fail "register: $(tail -1 "$tmp/reg.log")"
+for key in '"latent"' '"pose"' '"right_grasp"' '"left_pregrasp"' '"grasp_variant"' '"provenance"'; do
+  grep -q "$key" "$tmp/reg.json" 2>/dev/null || fail "register's JSON lacks $key"
+done
+head -c 200 "$tmp/reg.ply" 2>/dev/null | grep -q "element vertex" || fail "register did not write the PLY shape"
+"$bin" register "$tmp/clouds/drill_test_00_full.pcd" --category drill --any-orientation --json "$tmp/reg_any.json" \
+  >"$tmp/reg_any.log" 2>&1 || fail "register --any-orientation: $(tail -1 "$tmp/reg_any.log")"
+grep -q "up z, forward x" "$tmp/reg_any.log" || fail "register --any-orientation did not keep up z, forward x"
+expect_error "register with a zero up" "--up" "$bin" register "$tmp/clouds/drill_test_00_full.pcd" --category drill --up 0,0,0
+expect_error "register of a missing cloud" "none.pcd" "$bin" register "$tmp/none.pcd" --category drill
+printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n' > "$tmp/two.pcd"
+expect_error "register of two points" "at least 20" "$bin" register "$tmp/two.pcd" --category drill
 
 mesh="$assets/objects/drill/ycb_035_power_drill.obj"
 if [ -f "$mesh" ]; then

@@ -219,6 +219,31 @@ TEST_F(MeshImportErrorTest, AxesScaleAndBottomOriginAreApplied) {
       << raw.bounds().min().transpose();
 }
 
+TEST_F(MeshImportErrorTest, AGivenRotationReplacesTheAxesAndMustBeProper) {
+  MeshImportOptions o;
+  o.scale = 0.001;
+  o.up_axis = "x";
+  o.forward_axis = "-z";
+  const TriangleMesh by_axes = importMesh(cubeObj(), o);
+  MeshImportOptions r;
+  r.scale = 0.001;
+  r.up_axis = "not used";
+  r.rotation = canonicalRotation("x", "-z");
+  const TriangleMesh by_rotation = importMesh(cubeObj(), r);
+  ASSERT_EQ(by_rotation.vertices.size(), by_axes.vertices.size());
+  for (std::size_t i = 0; i < by_axes.vertices.size(); ++i)
+    EXPECT_TRUE(by_rotation.vertices[i].isApprox(by_axes.vertices[i], 1e-12));
+  // A turn about the up axis that is not a quarter turn: the box's footprint grows.
+  r.rotation = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const TriangleMesh yawed = importMesh(cubeObj(), r);
+  EXPECT_GT(yawed.bounds().sizes().x(), 0.0011);
+  EXPECT_NEAR(yawed.bounds().sizes().z(), 0.002, 1e-12);
+  r.rotation = Eigen::Matrix3d(Eigen::Vector3d(1.0, 1.0, -1.0).asDiagonal());  // a mirror
+  expectThrowMentioning<std::invalid_argument>([&] { importMesh(cubeObj(), r); }, "rotation");
+  r.rotation = 2.0 * Eigen::Matrix3d::Identity();
+  expectThrowMentioning<std::invalid_argument>([&] { importMesh(cubeObj(), r); }, "rotation");
+}
+
 TEST_F(MeshImportErrorTest, PlyAndStlGiveTheSameSolidAsObj) {
   const TriangleMesh from_obj = importMesh(cubeObj());
   std::string ply = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"

@@ -3,6 +3,7 @@
 // call owns its importer).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "dualpick/core/objects/triangle_mesh.h"
@@ -13,6 +14,9 @@ struct MeshImportOptions {
   double scale = 1.0;              // metres per file unit (0.001 for a file in millimetres); > 0
   std::string up_axis = "z";       // the file's up direction ("x","y","z","-x","-y","-z"), becomes +z
   std::string forward_axis = "x";  // the file's direction that becomes +x; orthogonal to up_axis
+  // File -> canonical rotation (a proper rotation matrix); when set it replaces up_axis and
+  // forward_axis (shape::findFrame's, refined off the axes).
+  std::optional<Eigen::Matrix3d> rotation;
   // Moves the origin to the bottom face of the bounding box, below the area centroid of the
   // surface (canonical frame: z up, origin on the resting plane). Otherwise the file's origin stays.
   bool centre_on_bottom = true;
