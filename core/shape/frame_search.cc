@@ -22,6 +22,14 @@ double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return std::acos(std::clamp(0.5 * ((a.transpose() * b).trace() - 1.0), -1.0, 1.0));
 }
 
+// Every k-th row, k the smallest that leaves at most n (deterministic).
+Eigen::MatrixXd evenSubsample(const Eigen::MatrixXd& p, int n) {
+  const Eigen::Index stride = (p.rows() + n - 1) / n;
+  Eigen::MatrixXd out((p.rows() + stride - 1) / stride, 3);
+  for (Eigen::Index i = 0; i < out.rows(); ++i) out.row(i) = p.row(i * stride);
+  return out;
+}
+
 double rmsRadius(const Eigen::MatrixXd& p) {
   return std::sqrt((p.rowwise() - p.colwise().mean()).rowwise().squaredNorm().mean());
 }
@@ -142,6 +150,7 @@ std::string checkOptions(const FrameSearchOptions& o, const Eigen::MatrixXd& poi
   if (o.refine_candidates < 1) return "refine_candidates: must be >= 1";
   if (o.scale_refine_steps < 0) return "scale_refine_steps: must be >= 0";
   if (o.max_points < 50) return "max_points: must be >= 50";
+  if (o.max_fit_points < 50) return "max_fit_points: must be >= 50";
   if (o.coarse_iterations < 1) return "coarse_iterations: must be >= 1";
   if (!(o.distinct_angle > 0.0)) return "distinct_angle: must be positive";
   if (!(o.axis_snap_angle >= 0.0)) return "axis_snap_angle: must be >= 0";
@@ -191,11 +200,10 @@ FrameSearchResult findFrame(const ShapeSpaceModel& model, const Eigen::MatrixXd&
     result.reason = "frame search: " + bad;
     return result;
   }
-  const Eigen::Index stride = (points.rows() + options.max_points - 1) / options.max_points;
-  Eigen::MatrixXd sub((points.rows() + stride - 1) / stride, 3);
-  for (Eigen::Index i = 0; i < sub.rows(); ++i) sub.row(i) = points.row(i * stride);
+  const Eigen::MatrixXd sub = evenSubsample(points, options.max_points);
+  const Eigen::MatrixXd surface = evenSubsample(points, options.max_fit_points);
   const Eigen::MatrixXd mean_shape = model.shape(Eigen::VectorXd::Zero(model.latentDimension()));
-  const Problem pb{model, sub, points, mean_shape.colwise().mean().transpose(), mean_shape.col(2).minCoeff()};
+  const Problem pb{model, sub, surface, mean_shape.colwise().mean().transpose(), mean_shape.col(2).minCoeff()};
 
   // Coarse: every axis-aligned rotation at every coarse scale.
   const auto& range = options.scale_range;

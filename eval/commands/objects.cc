@@ -134,7 +134,11 @@ Runner setupObjects(CLI::App& app) {
           const auto points = a->full.voxel > 0 ? objects::voxelDownsample(view.points_object, a->full.voxel)
                                                 : view.points_object;
           objects::writePcd(a->out + "/" + file, points);
-          entry["views"].push_back({{"file", file}, {"yaw", po.yaw}, {"points", points.size()}});
+          const Eigen::Vector3d camera = (view.T_base_object.inverse() * view.T_base_camera).translation();
+          entry["views"].push_back({{"file", file},
+                                    {"yaw", po.yaw},
+                                    {"points", points.size()},
+                                    {"camera_object", {camera.x(), camera.y(), camera.z()}}});
         }
         spdlog::info("{}: full cloud {} points, {} Kinect views", o.name, full.size(), a->yaws.size());
         index.push_back(entry);

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/perception/pose_estimation.h"
+#include "dualpick/core/perception/template_yaw.h"
 #include "dualpick/core/pipeline/pick_pipeline.h"
 #include "dualpick/core/shape/frame_search.h"
 #include "dualpick/core/shape/registration.h"
@@ -70,6 +72,7 @@ Runner setupRegister(CLI::App& app) {
   struct Args {
     std::string cloud, category, shape_space, json, ply, up = "z";
     std::vector<double> camera;
+    double support_height = std::numeric_limits<double>::quiet_NaN();
     bool whole = false, any_orientation = false;
     std::vector<double> scale_range;
   };
@@ -86,11 +89,14 @@ Runner setupRegister(CLI::App& app) {
   auto* up = app.add_option("--up", a->up, "The up direction in the cloud's frame: x, -y, ... or a,b,c (default z)");
   auto* camera = app.add_option("--camera", a->camera, "X Y Z: where the camera was, in the cloud's frame (default: its origin)")
                      ->expected(3);
+  auto* support = app.add_option("--support-height", a->support_height,
+                                 "Height along --up of the plane the object stands on (default: its lowest points)");
   auto* whole = app.add_flag("--whole", a->whole, "The cloud covers the whole object (fused views, a mesh's samples)");
   app.add_flag("--any-orientation", a->any_orientation,
                "Search every axis-aligned up and forward direction (a whole-object cloud; implies --whole)")
       ->excludes(up)
       ->excludes(camera)
+      ->excludes(support)
       ->excludes(whole);
   app.add_option("--scale-range", a->scale_range, "MIN MAX: metres per cloud unit, searched with --any-orientation")
       ->expected(2)
@@ -130,9 +136,17 @@ Runner setupRegister(CLI::App& app) {
       R = Eigen::Quaterniond::FromTwoVectors(u, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       perception::PoseEstimationOptions po;
       po.camera_base = R * (a->camera.empty() ? Eigen::Vector3d::Zero() : Eigen::Vector3d(a->camera[0], a->camera[1], a->camera[2]));
-      const perception::PoseEstimate pose = perception::estimatePose(P * R.transpose(), category.name, po);
+      po.support_height = a->support_height;
+      const Eigen::MatrixXd Pz = P * R.transpose();
+      // As the pick loop: principal axes, then the yaw chosen on the category's whole template.
+      const perception::PoseEstimate pose = perception::estimatePose(Pz, category.name, po);
       if (!pose.ok()) throw std::runtime_error("register: '" + a->cloud + "': the initial pose: " + pose.reason);
-      T_initial = pose.T_base_object;
+      const perception::TemplateYawResult yaw = perception::fitTemplateYaw(Pz, model.canonical, pose.T_base_object);
+      if (!yaw.ok()) throw std::runtime_error("register: '" + a->cloud + "': the template yaw: " + yaw.reason);
+      T_initial = yaw.T_base_object;
+      // A cloud alone cannot show what the camera saw through (the loop's half-turn check): the
+      // pose turned half round is one more start, the lower energy wins.
+      for (const double y : std::vector<double>(options.yaw_starts)) options.yaw_starts.push_back(y + M_PI);
       if (a->whole) options.model_weight = shape::wholeObjectRegistration().model_weight;
     }
     const Eigen::MatrixXd Q = scale * P * R.transpose();

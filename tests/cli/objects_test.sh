@@ -62,9 +62,26 @@ for key in '"latent"' '"pose"' '"right_grasp"' '"left_pregrasp"' '"grasp_variant
   grep -q "$key" "$tmp/reg.json" 2>/dev/null || fail "register's JSON lacks $key"
 done
 head -c 200 "$tmp/reg.ply" 2>/dev/null | grep -q "element vertex" || fail "register did not write the PLY shape"
+# The cloud is in the drill's own frame: the registered pose is near the identity.
+near_identity() {
+  python3 - "$1" <<'PY'
+import json, sys
+pose = json.load(open(sys.argv[1]))["pose"]
+p, q = pose["position"], pose["quaternion_wxyz"]
+sys.exit(0 if max(abs(v) for v in p) < 0.01 and abs(q[0]) > 0.995 else 1)
+PY
+}
+near_identity "$tmp/reg.json" || fail "register: the pose of a cloud in the object's frame is not near the identity"
+# A Kinect view, with the camera where clouds.json says it was.
+camera="$(python3 -c "import json; print(*json.load(open('$tmp/clouds/clouds.json'))[0]['views'][0]['camera_object'])")"
+# shellcheck disable=SC2086
+"$bin" register "$tmp/clouds/drill_test_00_view0.pcd" --category drill --camera $camera --support-height 0 --json "$tmp/reg_view.json" \
+  >"$tmp/reg_view.log" 2>&1 || fail "register of a view: $(tail -1 "$tmp/reg_view.log")"
+near_identity "$tmp/reg_view.json" || fail "register: the pose of a view in the object's frame is not near the identity"
 "$bin" register "$tmp/clouds/drill_test_00_full.pcd" --category drill --any-orientation --json "$tmp/reg_any.json" \
   >"$tmp/reg_any.log" 2>&1 || fail "register --any-orientation: $(tail -1 "$tmp/reg_any.log")"
 grep -q "up z, forward x" "$tmp/reg_any.log" || fail "register --any-orientation did not keep up z, forward x"
+near_identity "$tmp/reg_any.json" || fail "register --any-orientation: the pose is not near the identity"
 expect_error "register with a zero up" "--up" "$bin" register "$tmp/clouds/drill_test_00_full.pcd" --category drill --up 0,0,0
 expect_error "register of a missing cloud" "none.pcd" "$bin" register "$tmp/none.pcd" --category drill
 printf '# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0 0 0\n1 1 1\n' > "$tmp/two.pcd"

@@ -48,7 +48,8 @@ struct FrameSearchOptions {
   int threads = 0;  // 0: the hardware's
   int refine_candidates = 3;   // distinct rotations refined after the coarse pass
   int scale_refine_steps = 6;  // golden-section steps on log(scale) per refined candidate
-  int max_points = 400;        // registered: evenly subsampled (deterministic) to at most this; the fit uses all
+  int max_points = 400;        // registered: evenly subsampled (deterministic) to at most this
+  int max_fit_points = 4000;   // the fit's points, subsampled the same way
   double distinct_angle = 0.785;  // rad: hypotheses this far apart count as another frame
   double min_confidence = 0.15;
   double max_fit_error = 0.012;   // m, of the best hypothesis
