@@ -5,6 +5,8 @@
 // axis-aligned frame instead (a whole-object cloud, shape::findFrame).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +19,7 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/mesh_import.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/perception/pose_estimation.h"
 #include "dualpick/core/perception/template_yaw.h"
@@ -42,6 +45,17 @@ Eigen::Vector3d parseUp(const std::string& text) {
       v.norm() < 1e-9)
     throw std::runtime_error("register: --up '" + text + "': give an axis (x, -y, ...) or a non-zero vector a,b,c");
   return v.normalized();
+}
+
+// PCD, or the vertices of a PLY (a point cloud, or a mesh's); non-finite points dropped.
+std::vector<Eigen::Vector3d> readCloud(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".ply") return objects::readPcd(path);
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& v : objects::readPly(path).vertices)
+    if (v.allFinite()) points.push_back(v);
+  return points;
 }
 
 nlohmann::json poseJson(const Eigen::Isometry3d& T) {
@@ -79,7 +93,7 @@ Runner setupRegister(CLI::App& app) {
   auto a = std::make_shared<Args>();
   std::string names;
   for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
-  app.add_option("cloud", a->cloud, "The object's points (PCD: ascii, binary or binary_compressed), metres")
+  app.add_option("cloud", a->cloud, "The object's points: PCD (ascii, binary, binary_compressed) or PLY (its vertices)")
       ->required()
       ->check(CLI::ExistingFile);
   app.add_option("--category", a->category, names)->required();
@@ -107,7 +121,7 @@ Runner setupRegister(CLI::App& app) {
     const std::string model_path =
         a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
     const shape::ShapeSpaceModel model = shape::loadShapeSpace(model_path);
-    const std::vector<Eigen::Vector3d> points = objects::readPcd(a->cloud);
+    const std::vector<Eigen::Vector3d> points = readCloud(a->cloud);
     if (points.size() < 20)
       throw std::runtime_error("register: '" + a->cloud + "' has " + std::to_string(points.size()) +
                                " finite points, at least 20 are needed");

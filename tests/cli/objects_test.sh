@@ -72,6 +72,10 @@ sys.exit(0 if max(abs(v) for v in p) < 0.01 and abs(q[0]) > 0.995 else 1)
 PY
 }
 near_identity "$tmp/reg.json" || fail "register: the pose of a cloud in the object's frame is not near the identity"
+# Its own PLY output read back as the cloud (the vertices of a PLY).
+"$bin" register "$tmp/reg.ply" --category drill --whole --json "$tmp/reg_ply.json" >"$tmp/reg_ply.log" 2>&1 \
+  || fail "register of a PLY cloud: $(tail -1 "$tmp/reg_ply.log")"
+near_identity "$tmp/reg_ply.json" || fail "register of a PLY cloud: the pose is not near the identity"
 # A Kinect view, with the camera where clouds.json says it was.
 camera="$(python3 -c "import json; print(*json.load(open('$tmp/clouds/clouds.json'))[0]['views'][0]['camera_object'])")"
 # shellcheck disable=SC2086
