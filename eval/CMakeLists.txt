@@ -49,6 +49,7 @@ add_executable(dualpick
   commands/model.cc
   commands/objects.cc
   commands/auto_frame.cc
+  commands/bench_auto_frame.cc
   commands/register.cc
   commands/train.cc
   commands/common.cc

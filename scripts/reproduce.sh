@@ -72,7 +72,7 @@ else
   sim=(); ik=(); col=(); trajopt=(); transfer=(); perception=(); perception_region=(); trials=(); sampling=(); learning=(); ral=(); reach=()
 fi
 
-mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,grasp_learning,perception,picks,reach,reference}
+mkdir -p "$out"/{foundation,collision,trajopt,grasp_transfer,grasp_learning,perception,picks,reach,reference,auto_frame}
 [ "$out" = results ] || cp "$root/results/reference/seed_papers.json" "$out/reference/"
 
 step bench_sim "$bin" bench sim "${sim[@]}" --json "$out/foundation/bench_sim.json"
@@ -111,6 +111,11 @@ step bench_perception "$bin" bench perception "${perception[@]}" --json "$out/pe
 for scenario in watering_can_table drill_table; do  # perception where the table scenarios pick
   step "bench_perception_$scenario" "$bin" bench perception --scenario "scenarios/$scenario.yaml" \
     "${perception_region[@]}" --real-frames 0 --json "$out/perception/$scenario.json"
+done
+for category in watering_can drill; do  # a mesh file's frame found against the shape space
+  step "bench_auto_frame_$category" "$bin" bench auto-frame --category "$category" --json "$out/auto_frame/$category.json"
+  step "bench_auto_frame_${category}_unit" "$bin" bench auto-frame --category "$category" --scale-range 0.0001 1 \
+    --json "$out/auto_frame/${category}_unit_searched.json"
 done
 step demo "$bin" demo --no-video --out build/reproduce-demo
 cp build/reproduce-demo/summary.json "$out/foundation/demo_summary.json"

@@ -15,6 +15,7 @@ Runner setupBenchCollision(CLI::App& app);
 Runner setupBenchGraspSampling(CLI::App& app);
 Runner setupBenchRalTable1(CLI::App& app);
 Runner setupBenchReach(CLI::App& app);
+Runner setupBenchAutoFrame(CLI::App& app);
 
 namespace {
 
@@ -49,6 +50,9 @@ const std::vector<Benchmark>& benchmarks() {
       {"reach", "Where on the table the robot can work: collision-free IK of the true grasps over a grid of placements "
                 "(x, y, yaw), with and without turns about the bars; optionally executed",
        &setupBenchReach},
+      {"auto-frame", "A mesh's up and forward axes (and unit) found against the shape space, on each instance turned to a "
+                     "seeded axis-aligned frame; vs the same search with the rigid mean shape",
+       &setupBenchAutoFrame},
   };
   return list;
 }
