@@ -61,6 +61,8 @@ expect_error "unknown robot backend" "nope not in {sim,ros}" "$bin" demo --backe
 
 printf '<mujoco><worldbody><geom type="nonsense"/></worldbody></mujoco>\n' > "$tmp/bad.xml"
 expect_error "malformed MJCF" "$tmp/bad.xml" "$bin" bench sim --steps 10 --frames 1 --repeats 1 --reference "$tmp/bad.xml"
+expect_error "auto-frame of an unknown category" "teapot" "$bin" bench auto-frame --category teapot
+expect_error "auto-frame scale range upside down" "--scale-range" "$bin" bench auto-frame --category drill --scale-range 1 0.1
 
 if [ "$(cat "$tmp/keep.xml")" != "previous output" ]; then
   echo "FAIL an existing output file was overwritten by a failed run"; failures=$((failures + 1))
