@@ -1,5 +1,6 @@
 #include "commands/auto_frame.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -11,6 +12,7 @@ namespace dualpick::eval {
 namespace {
 
 constexpr int kSurfaceSamples = 4000;
+constexpr double kSameFrameAngle = 0.5;  // rad: a frame found this close to the given one agrees
 
 nlohmann::json hypothesisJson(const shape::FrameHypothesis& h) {
   const Eigen::Quaterniond q(h.rotation);
@@ -38,6 +40,21 @@ MeshFrame findMeshFrame(const std::string& file, const shape::ShapeSpaceModel& m
   out.import.rotation = out.search.best.rotation;
   out.import.scale = out.search.best.scale;
   return out;
+}
+
+shape::FrameSearchResult checkGivenFrame(const std::string& file, const shape::ShapeSpaceModel& model,
+                                         const objects::MeshImportOptions& given, unsigned seed) {
+  const MeshFrame found = findMeshFrame(file, model, {given.scale, given.scale}, seed);
+  const shape::FrameSearchResult& r = found.search;
+  const Eigen::Matrix3d R = objects::canonicalRotation(given.up_axis, given.forward_axis);
+  const Eigen::Matrix3d d = R * r.best.rotation.transpose();
+  const double angle = std::acos(std::clamp(0.5 * (d.trace() - 1.0), -1.0, 1.0));
+  if (r.ok() && angle > kSameFrameAngle)
+    throw std::runtime_error("mesh '" + file + "': up " + given.up_axis + ", forward " + given.forward_axis +
+                             " is not the frame the category's shape space finds (" + describe(r) +
+                             "): give those axes, use auto_frame (--auto-frame), or turn the check off "
+                             "(frame_check: false, --no-frame-check) to import it as given");
+  return r;
 }
 
 nlohmann::json toJson(const shape::FrameSearchResult& r, int alternatives) {

@@ -21,6 +21,13 @@ struct MeshFrame {
 MeshFrame findMeshFrame(const std::string& file, const shape::ShapeSpaceModel& model,
                         const std::array<double, 2>& scale_range, unsigned seed = 1);
 
+// A wrong guess of a file's axes fails nowhere near the import (in the pick): checks the given
+// axes against the search at the given scale. Throws std::runtime_error naming the file, the
+// given and the found frame when the search is sure of another frame; returns the search (the
+// caller logs it) otherwise, also when it is not sure.
+shape::FrameSearchResult checkGivenFrame(const std::string& file, const shape::ShapeSpaceModel& model,
+                                         const objects::MeshImportOptions& given, unsigned seed = 1);
+
 // The choice, its confidence and the runners-up, for the log and the import summary.
 nlohmann::json toJson(const shape::FrameSearchResult& r, int alternatives = 12);
 // One line: up, forward, scale, fit, confidence.

@@ -56,7 +56,7 @@ Runner setupObjects(CLI::App& app) {
 
   struct Args {
     std::string category, split = "train", out, file, name, up = "z", forward = "x", shape_space;
-    bool auto_frame = false;
+    bool auto_frame = false, no_frame_check = false;
     std::vector<double> scale_range;
     objects::GenerateOptions generate;
     int count = -1;
@@ -96,8 +96,11 @@ Runner setupObjects(CLI::App& app) {
       ->expected(2)
       ->needs(auto_frame)
       ->excludes("--scale");
-  imp->add_option("--shape-space", a->shape_space, "The category's model for --auto-frame (default: models/shape_spaces/CATEGORY.json)")
-      ->needs(auto_frame);
+  imp->add_flag("--no-frame-check", a->no_frame_check,
+                "Import with the given axes even when the shape space is sure of another frame")
+      ->excludes(auto_frame);
+  imp->add_option("--shape-space", a->shape_space,
+                  "The category's model for --auto-frame and the frame check (default: models/shape_spaces/CATEGORY.json)");
   imp->add_option("--density", a->density, "kg/m^3 of the solid (exclusive with --mass)")->check(CLI::PositiveNumber);
   imp->add_option("--mass", a->mass, "kg (exclusive with --density)")->check(CLI::PositiveNumber);
   imp->add_option("--max-parts", a->decomposition.max_parts, "Convex parts at most")->check(CLI::PositiveNumber);
@@ -168,14 +171,19 @@ Runner setupObjects(CLI::App& app) {
       io.up_axis = a->up;
       io.forward_axis = a->forward;
       nlohmann::json frame;
+      const std::string model_path =
+          a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
+      if (!a->auto_frame && !a->no_frame_check) {
+        const shape::FrameSearchResult check = checkGivenFrame(a->file, shape::loadShapeSpace(model_path), io);
+        spdlog::info("{}: frame check: {} ({})", a->file, check.ok() ? "the given axes are the frame found" : "not sure, the given axes kept",
+                     describe(check));
+      }
       if (a->auto_frame) {
         std::array<double, 2> range = {a->scale, a->scale};
         if (!a->scale_range.empty()) range = {a->scale_range[0], a->scale_range[1]};
         if (!(range[0] > 0.0) || !(range[1] >= range[0]))
           throw std::runtime_error("objects import: --scale-range " + std::to_string(range[0]) + " " +
                                    std::to_string(range[1]) + ": must be 0 < MIN <= MAX");
-        const std::string model_path =
-            a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
         const MeshFrame found = findMeshFrame(a->file, shape::loadShapeSpace(model_path), range);
         spdlog::info("{}: {}", a->file, describe(found.search));
         for (std::size_t k = 0; k < found.search.coarse.size() && k < 8; ++k) {

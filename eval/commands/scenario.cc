@@ -73,7 +73,7 @@ Scenario loadScenario(const std::string& path) {
     if (!list.IsSequence()) r.fail("meshes", "must be a list");
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string where = "meshes[" + std::to_string(i) + "]";
-      r.checkKeys(list[i], where, {"file", "name", "scale", "up", "forward", "mass", "auto_frame", "scale_range"});
+      r.checkKeys(list[i], where, {"file", "name", "scale", "up", "forward", "mass", "auto_frame", "scale_range", "frame_check"});
       ScenarioMesh m;
       r.get(list[i], "file", where, m.file);
       r.get(list[i], "name", where, m.name);
@@ -82,6 +82,8 @@ Scenario loadScenario(const std::string& path) {
       r.get(list[i], "forward", where, m.forward);
       r.get(list[i], "mass", where, m.mass);
       r.get(list[i], "auto_frame", where, m.auto_frame);
+      r.get(list[i], "frame_check", where, m.frame_check);
+      if (m.auto_frame && list[i]["frame_check"]) r.fail(where + ".frame_check", "checks given axes: not with auto_frame");
       if (list[i]["scale_range"]) {
         std::vector<double> range;
         r.get(list[i], "scale_range", where, range);

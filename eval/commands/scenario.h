@@ -33,6 +33,8 @@ struct ScenarioMesh {
   // category's shape space (shape::findFrame) instead of `up` and `forward`.
   bool auto_frame = false;
   std::array<double, 2> scale_range = {0.0, 0.0};  // m per unit; {0, 0}: `scale` as given
+  // Without auto_frame: refuse `up` and `forward` when the shape space is sure of another frame.
+  bool frame_check = true;
   double mass = 0.0;        // kg, > 0 (meshes say nothing about their material)
 };
 

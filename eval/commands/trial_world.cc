@@ -46,6 +46,11 @@ std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const 
         if (!found.search.ok()) throw std::runtime_error("auto_frame: " + found.search.reason);
         spdlog::info("{}: auto_frame: {}", m.name, describe(found.search));
         io = found.import;
+      } else if (m.frame_check) {
+        if (!model) model = shape::loadShapeSpace(shapeSpacePath(s));
+        const shape::FrameSearchResult check = checkGivenFrame(m.file, *model, io);
+        spdlog::info("{}: frame check: {} ({})", m.name, check.ok() ? "the given axes are the frame found" : "not sure, the given axes kept",
+                     describe(check));
       }
       out.push_back(importedInstance(m.file, m.name, category.name, io, {}, 0.0, m.mass));
     } catch (const std::exception& e) {

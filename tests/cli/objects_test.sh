@@ -51,6 +51,10 @@ grep -q '"auto_frame"' "$tmp/auto/turned_import.json" 2>/dev/null || fail "the i
 expect_error "auto-frame of another category" "frame search" \
   "$bin" objects import "$tmp/turned.obj" --category watering_can --auto-frame --scale 0.001 --mass 1.6 --out "$tmp/x"
 [ -e "$tmp/x/turned.json" ] && fail "a refused auto-frame import wrote the instance"
+expect_error "axes the shape space contradicts" "up -y, forward z" \
+  "$bin" objects import "$tmp/turned.obj" --category drill --up z --forward x --scale 0.001 --mass 1.6 --out "$tmp/x"
+"$bin" objects import "$tmp/turned.obj" --category drill --up z --forward x --scale 0.001 --mass 1.6 --no-frame-check \
+  --out "$tmp/unchecked" >/dev/null 2>&1 || fail "import --no-frame-check"
 expect_error "auto-frame with axes" "--up" "$bin" objects import "$tmp/turned.obj" --category drill --auto-frame --up y --mass 1.6 --out "$tmp/x"
 expect_error "scale range upside down" "--scale-range" \
   "$bin" objects import "$tmp/turned.obj" --category drill --auto-frame --scale-range 1 0.1 --mass 1.6 --out "$tmp/x"

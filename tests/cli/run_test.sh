@@ -64,6 +64,7 @@ bad_scenario "unknown protocol" "plan.protocol" 'task: plan\nplan:\n  protocol: 
 bad_scenario "missing mesh" "meshes\[0\].file" 'category: drill\nmeshes:\n  - {file: no_such_mesh.stl, mass: 1.5}\n'
 bad_scenario "mesh without a mass" "meshes\[0\].mass" 'category: drill\nmeshes:\n  - {file: x.stl}\n'
 bad_scenario "auto frame and axes" "meshes\[0\].auto_frame" 'category: drill\nmeshes:\n  - {file: x.stl, mass: 1, auto_frame: true, up: y}\n'
+bad_scenario "frame check with auto frame" "meshes\[0\].frame_check" 'category: drill\nmeshes:\n  - {file: x.stl, mass: 1, auto_frame: true, frame_check: false}\n'
 bad_scenario "scale range without auto frame" "meshes\[0\].scale_range" 'category: drill\nmeshes:\n  - {file: x.stl, mass: 1, scale_range: [0.001, 1]}\n'
 bad_scenario "placement and yaws" "cannot be given with 'placement'" \
   'category: drill\nprotocol: trials\ntrials: 2\nyaws: [0.0]\nplacement: {x: [0.8, 0.9], y: [0, 0], yaw: [0, 1]}\n'
