@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -89,17 +91,30 @@ double fitError(const Eigen::MatrixXd& model_points, const Eigen::MatrixXd& surf
   return 0.5 * (a + b / static_cast<double>(surface.rows()));
 }
 
-// work(0..n-1) on up to `threads` threads (0: the hardware's).
+// work(0..n-1) on up to `threads` threads (0: the hardware's); the first exception a worker
+// throws stops the others from taking new items and is rethrown here.
 void runOn(int threads, int n, const std::function<void(int)>& work) {
   const int t = std::max(1, std::min(n, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
   std::atomic<int> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto loop = [&] {
+    for (int k = next++; k < n && !failed; k = next++) {
+      try {
+        work(k);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+      }
+    }
+  };
   std::vector<std::thread> pool;
-  for (int i = 1; i < t; ++i)
-    pool.emplace_back([&] {
-      for (int k = next++; k < n; k = next++) work(k);
-    });
-  for (int k = next++; k < n; k = next++) work(k);
+  for (int i = 1; i < t; ++i) pool.emplace_back(loop);
+  loop();
   for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
 }
 
 Eigen::Vector3d axisVector(const std::string& name) {
