@@ -245,8 +245,8 @@ FrameSearchResult findFrame(const ShapeSpaceModel& model, const Eigen::MatrixXd&
   std::stable_sort(result.coarse.begin(), result.coarse.end(),
                    [](const FrameHypothesis& a, const FrameHypothesis& b) { return a.fit_error < b.fit_error; });
 
-  // Refine the best few distinct rotations: the scale by golden section on its logarithm, then
-  // all three rotation axes free.
+  // Refine the best few distinct rotations: the scale by golden section on its logarithm (the
+  // registration turning the object about its up axis only), then a common unit.
   std::vector<const FrameHypothesis*> candidates;
   for (const FrameHypothesis& c : result.coarse) {
     if (static_cast<int>(candidates.size()) >= options.refine_candidates || !std::isfinite(c.fit_error)) break;
@@ -317,7 +317,7 @@ FrameSearchResult findFrame(const ShapeSpaceModel& model, const Eigen::MatrixXd&
     result.status = FrameSearchStatus::kNotConfident;
     result.reason = buf;
   } else if (result.confidence < options.min_confidence) {
-    std::snprintf(buf, sizeof buf, "frame search: confidence %.2f (at least %.2f): the best frame (up %s, forward %s) fits "
+    std::snprintf(buf, sizeof buf, "frame search: confidence %.3f (at least %.3f): the best frame (up %s, forward %s) fits "
                   "within %.1f mm, another one within %.1f mm",
                   result.confidence, options.min_confidence, result.best.up.c_str(), result.best.forward.c_str(),
                   1e3 * result.best.fit_error, 1e3 * alternative);

@@ -75,7 +75,7 @@ nlohmann::json toJson(const shape::FrameSearchResult& r, int alternatives) {
 std::string describe(const shape::FrameSearchResult& r) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "up %s, forward %s, scale %.5g, fit %.1f mm (next other frame %.1f mm), confidence %.2f, %.3f rad off "
+                "up %s, forward %s, scale %.5g, fit %.1f mm (next other frame %.1f mm), confidence %.3f, %.3f rad off "
                 "the axes (%s), %.1f s",
                 r.best.up.c_str(), r.best.forward.c_str(), r.best.scale, 1e3 * r.best.fit_error,
                 1e3 * r.alternative_fit_error, r.confidence, r.best.off_axis_angle,

@@ -61,7 +61,8 @@ struct FrameSearchOptions {
 struct FrameHypothesis {
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   double scale = 1.0;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // m, canonical
+  // m, canonical: the registered frame's (a starting translation once the rotation is snapped)
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
   // The axis-aligned rotation it started from, as the points' axes ("x", "-y", ...) that become
   // canonical +z (up) and +x (forward).
   std::string up, forward;
