@@ -2,7 +2,7 @@
 # (never copied into the project; the scenario fails naming the file when they are absent). The
 # files are in metres; their up and forward axes are found against the drill shape space
 # (auto_frame), except the costar drill's: it fits its own frame within 9.3 mm and a frame turned
-# 90 degrees within 10.9 mm, confidence 0.147 below the search's 0.15, so it is refused and its
+# 90 degrees within 10.9 mm, confidence 0.149 below the search's 0.15, so it is refused and its
 # axes are given. All three are pistol
 # drills: the registration chooses the grasp variant from the shape. Real meshes carry no
 # ground-truth grasps or functional regions, so the grasps are the transferred ones only and

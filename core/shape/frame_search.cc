@@ -19,6 +19,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Coarse scales closer than this ratio are one candidate.
 constexpr double kSameScaleRatio = 1.01;
 constexpr int kNormalNeighbours = 10;
+// The golden-section search of a refined candidate's scale spans its coarse scale times or over
+// this, about half the coarse factors' spacing.
+constexpr double kScaleRefineRatio = 1.12;
 
 double rotationAngle(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return std::acos(std::clamp(0.5 * ((a.transpose() * b).trace() - 1.0), -1.0, 1.0));
@@ -255,7 +258,7 @@ FrameSearchResult findFrame(const ShapeSpaceModel& model, const Eigen::MatrixXd&
         }))
       candidates.push_back(&c);
   }
-  const double step = scales.size() > 1 ? 1.12 : 1.0;
+  const double step = scales.size() > 1 ? kScaleRefineRatio : 1.0;
   std::vector<FrameHypothesis> refined(candidates.size());
   runOn(options.threads, static_cast<int>(candidates.size()), [&](int i) {
     const FrameHypothesis& c = *candidates[i];

@@ -60,8 +60,7 @@ Runner setupBenchAutoFrame(CLI::App& app) {
 
   return [a]() {
     const objects::Category& category = objects::category(a->category);
-    const std::string model_path =
-        a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
+    const std::string model_path = shapeSpaceFile(category.name, a->shape_space);
     const shape::ShapeSpaceModel model = shape::loadShapeSpace(model_path);
     std::array<double, 2> range = {a->unit, a->unit};
     if (!a->scale_range.empty()) {

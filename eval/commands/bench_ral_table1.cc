@@ -76,7 +76,7 @@ Runner setupBenchRalTable1(CLI::App& app) {
     if (a->instances % 2) throw std::runtime_error("--instances " + std::to_string(a->instances) + ": leave-two-out needs an even count");
     const objects::Category& category = objects::category(a->category);
     const RalRow ral = ralTable(a->category);
-    const std::string model_path = sim::resolveModelPath("shape_spaces/" + a->category + ".json");
+    const std::string model_path = shapeSpaceFile(a->category);
     const std::string grasps_path = sim::resolveModelPath("grasps/" + a->category + ".yaml");
     const shape::ShapeSpaceModel full_model = shape::loadShapeSpace(model_path);
     const shape::CanonicalGrasps grasps = shape::loadCanonicalGrasps(grasps_path);

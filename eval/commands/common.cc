@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "dualpick/core/objects/categories.h"
+
 namespace dualpick::eval {
 
 sim::SimOptions simOptionsFrom(const std::string& path) {
@@ -55,6 +57,16 @@ shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen
   t.right_anchor = objects::graspAnchor(o.right);
   t.grasp_variant = o.left.region + "+" + o.right.region;
   return t;
+}
+
+std::string categoryNames() {
+  std::string names;
+  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  return names;
+}
+
+std::string shapeSpaceFile(const std::string& category, const std::string& given) {
+  return given.empty() ? sim::resolveModelPath("shape_spaces/" + category + ".json") : given;
 }
 
 objects::ObjectInstance importedInstance(const std::string& file, const std::string& name, const std::string& category,

@@ -14,6 +14,11 @@
 
 namespace dualpick::eval {
 
+// The categories' names joined by '|' (CLI help), from the registry.
+std::string categoryNames();
+// `given`, or the category's committed shape space (models/shape_spaces/CATEGORY.json) when empty.
+std::string shapeSpaceFile(const std::string& category, const std::string& given = "");
+
 // Defaults, or the YAML file at `path` when it is not empty.
 sim::SimOptions simOptionsFrom(const std::string& path);
 // Writes JSON atomically (temp file + rename); throws naming the path on failure.

@@ -68,8 +68,7 @@ Runner setupObjects(CLI::App& app) {
     unsigned long long noise_seed = 42;
   };
   auto a = std::make_shared<Args>();
-  std::string names;
-  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  const std::string names = categoryNames();
 
   gen->add_option("--category", a->category, names)->required();
   gen->add_option("--split", a->split, "train|test")->check(CLI::IsMember({"train", "test"}));
@@ -171,8 +170,7 @@ Runner setupObjects(CLI::App& app) {
       io.up_axis = a->up;
       io.forward_axis = a->forward;
       nlohmann::json frame;
-      const std::string model_path =
-          a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
+      const std::string model_path = shapeSpaceFile(category.name, a->shape_space);
       if (!a->auto_frame && !a->no_frame_check) {
         const shape::FrameSearchResult check = checkGivenFrame(a->file, shape::loadShapeSpace(model_path), io);
         spdlog::info("{}: frame check: {} ({})", a->file, check.ok() ? "the given axes are the frame found" : "not sure, the given axes kept",

@@ -91,8 +91,7 @@ Runner setupRegister(CLI::App& app) {
     std::vector<double> scale_range;
   };
   auto a = std::make_shared<Args>();
-  std::string names;
-  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  const std::string names = categoryNames();
   app.add_option("cloud", a->cloud, "The object's points: PCD (ascii, binary, binary_compressed) or PLY (its vertices)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -118,8 +117,7 @@ Runner setupRegister(CLI::App& app) {
 
   return [a]() {
     const objects::Category& category = objects::category(a->category);  // throws listing the names
-    const std::string model_path =
-        a->shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + category.name + ".json" : a->shape_space;
+    const std::string model_path = shapeSpaceFile(category.name, a->shape_space);
     const shape::ShapeSpaceModel model = shape::loadShapeSpace(model_path);
     const std::vector<Eigen::Vector3d> points = readCloud(a->cloud);
     if (points.size() < 20)

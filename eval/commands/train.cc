@@ -32,8 +32,7 @@ Runner setupShapeSpace(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   a->generate.train_count = 0;  // 0: the category's shape_space_instances
-  std::string names;
-  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  const std::string names = categoryNames();
   app.add_option("--category", a->category, names)->required();
   app.add_option("--out", a->out, "Model file to write (JSON, e.g. models/shape_spaces/NAME.json)")->required();
   app.add_option("--seed", a->generate.seed, "The family's seed of the training instances (as objects generate)");

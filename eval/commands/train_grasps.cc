@@ -72,8 +72,7 @@ Runner setupTrainGrasps(CLI::App& app) {
     std::string select = "nearest";
   };
   auto a = std::make_shared<Args>();
-  std::string names;
-  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  const std::string names = categoryNames();
   app.add_option("--category", a->category, names)->required();
   app.add_option("--grasps", a->grasps, "Canonical motion file (default: models/grasps/CATEGORY.yaml)");
   app.add_option("--model", a->model, "Shape-space model read for the fields and written with the learned grasps "
@@ -97,7 +96,7 @@ Runner setupTrainGrasps(CLI::App& app) {
     const Clock::time_point start = Clock::now();
     const objects::Category& category = objects::category(a->category);
     if (a->grasps.empty()) a->grasps = sim::resolveModelPath("grasps/" + a->category + ".yaml");
-    if (a->model.empty()) a->model = sim::resolveModelPath("shape_spaces/" + a->category + ".json");
+    a->model = shapeSpaceFile(a->category, a->model);
     if (a->out.empty()) a->out = "build/learning/" + a->category;
     const shape::ShapeSpaceModel model = shape::loadShapeSpace(a->model);
     objects::GenerateOptions generate;

@@ -22,7 +22,7 @@
 namespace dualpick::eval {
 
 std::string shapeSpacePath(const Scenario& s) {
-  return s.shape_space.empty() ? sim::modelsDirectory() + "/shape_spaces/" + s.category + ".json" : s.shape_space;
+  return shapeSpaceFile(s.category, s.shape_space);
 }
 
 std::vector<objects::ObjectInstance> scenarioInstances(const Scenario& s, const std::string& path) {
