@@ -1,4 +1,5 @@
 add_library(dualpick_core
+  model_paths.cc
   planning/problem.cc
   planning/costs.cc
   planning/planner.cc

@@ -52,6 +52,7 @@ add_executable(dualpick
   commands/bench_auto_frame.cc
   commands/register.cc
   commands/train.cc
+  commands/shape_space_from_files.cc
   commands/common.cc
   commands/run.cc
   commands/trial_world.cc

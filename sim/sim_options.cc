@@ -142,14 +142,4 @@ SimOptions loadSimOptions(const std::string& path) {
   return o;
 }
 
-std::string modelsDirectory() {
-  if (const char* env = std::getenv("DUALPICK_MODELS")) return env;
-  return DUALPICK_MODELS_DIR;
-}
-
-std::string resolveModelPath(const std::string& path) {
-  if (!path.empty() && path.front() == '/') return path;
-  return modelsDirectory() + "/" + path;
-}
-
 }  // namespace dualpick::sim

@@ -48,6 +48,7 @@ dualpick_test(generated_objects_test sim/generated_objects_test.cc dualpick::sim
 add_test(NAME cli_objects COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/objects_test.sh $<TARGET_FILE:dualpick> ${DUALPICK_ASSETS_DIR})
 set_tests_properties(cli_objects PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 add_test(NAME cli_train_grasps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_grasps_test.sh $<TARGET_FILE:dualpick> ${DUALPICK_MODELS_DIR})
+add_test(NAME cli_user_category COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/user_category_test.sh $<TARGET_FILE:dualpick> ${DUALPICK_MODELS_DIR})
 set_tests_properties(cli_train_grasps PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")
 add_test(NAME cli_bench_reach COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_reach_test.sh $<TARGET_FILE:dualpick>)
 set_tests_properties(cli_bench_reach PROPERTIES ENVIRONMENT "MUJOCO_GL=osmesa")

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "dualpick/core/objects/categories.h"
+
 namespace dualpick::perception {
 
 const char* toString(PoseStatus status) {
@@ -27,16 +29,10 @@ double quantile(std::vector<double> v, double q) {
   return v[k];
 }
 
-const CategoryPosePrior& prior(const PoseEstimationOptions& o, const std::string& category) {
-  if (category == "watering_can") return o.watering_can;
-  if (category == "drill") return o.drill;
-  throw std::invalid_argument("estimatePose: no pose prior for category '" + category + "' (known: watering_can, drill)");
-}
-
 }  // namespace
 
 PoseEstimate estimatePose(const Eigen::MatrixXd& points, const std::string& category, const PoseEstimationOptions& o) {
-  const CategoryPosePrior& p = prior(o, category);
+  const objects::PosePrior& p = objects::category(category).pose_prior;  // throws naming the category
   PoseEstimate r;
   if (points.cols() != 3 || !points.allFinite()) {
     r.status = PoseStatus::kBadInput;

@@ -184,20 +184,29 @@ std::string canonicalGraspsYaml(const CanonicalGrasps& g, const std::string& hea
   return y.str();
 }
 
+void checkAnchors(const CanonicalGrasps& g, const std::vector<Eigen::Vector3d>& points, const std::string& instance,
+                  const std::string& source, double margin) {
+  if (points.empty()) throw std::runtime_error(source + ": instance '" + instance + "' has no points");
+  Eigen::Vector3d lo = points.front(), hi = lo;
+  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  for (const auto& v : g.variants)
+    for (const auto* h : {&v.left, &v.right})
+      if ((h->anchor.array() < lo.array() - margin).any() || (h->anchor.array() > hi.array() + margin).any())
+        throw std::runtime_error(source + ": variant '" + v.name + "', " + (h == &v.left ? "left" : "right") +
+                                 " hand: anchor outside '" + instance + "''s bounding box (grown by " + num(margin) + " m)");
+}
+
 void checkAgainst(const CanonicalGrasps& g, const objects::ObjectInstance& o, const std::string& source, double margin) {
   if (o.surface.vertices.empty()) throw std::runtime_error(source + ": instance '" + o.name + "' has no surface");
-  Eigen::Vector3d lo = o.surface.vertices.front(), hi = lo;
-  for (const auto& p : o.surface.vertices) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  checkAnchors(g, o.surface.vertices, o.name, source, margin);
   for (const auto& v : g.variants)
     for (const auto* h : {&v.left, &v.right}) {
-      const std::string where = source + ": variant '" + v.name + "', " + (h == &v.left ? "left" : "right") + " hand";
-      if ((h->anchor.array() < lo.array() - margin).any() || (h->anchor.array() > hi.array() + margin).any())
-        throw std::runtime_error(where + ": anchor outside '" + o.name + "''s bounding box (grown by " + num(margin) + " m)");
-      if (h->function == GraspFunction::kRegion) {
-        bool found = false;
-        for (const auto& f : o.functional) found = found || f.name == h->region;
-        if (!found) throw std::runtime_error(where + ": '" + o.name + "' has no functional region '" + h->region + "'");
-      }
+      if (h->function != GraspFunction::kRegion) continue;
+      bool found = false;
+      for (const auto& f : o.functional) found = found || f.name == h->region;
+      if (!found)
+        throw std::runtime_error(source + ": variant '" + v.name + "', " + (h == &v.left ? "left" : "right") + " hand: '" +
+                                 o.name + "' has no functional region '" + h->region + "'");
     }
 }
 

@@ -51,7 +51,7 @@ Runner setupBenchGraspSampling(CLI::App& app) {
     std::map<std::string, std::array<int, sim::kGraspOutcomeCount>> totals;
     std::map<std::string, int> instances_held, instances_functional;
     for (int i = 0; i < count; ++i) {
-      const objects::ObjectInstance o = category.generate(generate, split, i);
+      const objects::ObjectInstance o = objects::generateInstance(category, generate, split, i);
       for (const bool right : {false, true}) {
         const std::string hand = right ? "right" : "left";
         if (a->hand != "both" && a->hand != hand) continue;

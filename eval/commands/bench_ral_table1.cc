@@ -77,7 +77,7 @@ Runner setupBenchRalTable1(CLI::App& app) {
     const objects::Category& category = objects::category(a->category);
     const RalRow ral = ralTable(a->category);
     const std::string model_path = shapeSpaceFile(a->category);
-    const std::string grasps_path = sim::resolveModelPath("grasps/" + a->category + ".yaml");
+    const std::string grasps_path = category.graspFile();
     const shape::ShapeSpaceModel full_model = shape::loadShapeSpace(model_path);
     const shape::CanonicalGrasps grasps = shape::loadCanonicalGrasps(grasps_path);
     objects::GenerateOptions generate;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include <thread>
 
 #include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/training_clouds.h"
 
 namespace dualpick::eval {
 
@@ -59,14 +61,24 @@ shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen
   return t;
 }
 
+std::vector<Eigen::Vector3d> readCloud(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".ply") return objects::readPcd(path);
+  std::vector<Eigen::Vector3d> points;
+  for (const Eigen::Vector3d& v : objects::readPly(path).vertices)
+    if (v.allFinite()) points.push_back(v);
+  return points;
+}
+
 std::string categoryNames() {
   std::string names;
-  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + std::string(c.name);
+  for (const auto& c : objects::categories()) names += (names.empty() ? "" : "|") + c.name;
   return names;
 }
 
 std::string shapeSpaceFile(const std::string& category, const std::string& given) {
-  return given.empty() ? sim::resolveModelPath("shape_spaces/" + category + ".json") : given;
+  return given.empty() ? objects::category(category).shapeSpaceFile() : given;
 }
 
 objects::ObjectInstance importedInstance(const std::string& file, const std::string& name, const std::string& category,

@@ -16,7 +16,8 @@ namespace dualpick::eval {
 
 // The categories' names joined by '|' (CLI help), from the registry.
 std::string categoryNames();
-// `given`, or the category's committed shape space (models/shape_spaces/CATEGORY.json) when empty.
+// `given`, or the category's shape space (models/shape_spaces/CATEGORY.json, or its folder's for a
+// category trained from files) when empty; throws naming the category when it is unknown.
 std::string shapeSpaceFile(const std::string& category, const std::string& given = "");
 
 // Defaults, or the YAML file at `path` when it is not empty.
@@ -33,6 +34,9 @@ void runParallel(const std::vector<int>& items, int jobs, const std::function<vo
 // The p-quantile (0..1) of v, linear between order statistics; NaN when v is empty.
 double percentile(std::vector<double> v, double p);
 
+// A PCD file's points, or a PLY's vertices (a point cloud's or a mesh's); non-finite points
+// dropped. Throws std::runtime_error naming the file when it is missing or malformed.
+std::vector<Eigen::Vector3d> readCloud(const std::string& path);
 // Points as the rows of an N x 3 matrix.
 Eigen::MatrixXd toMatrix(const std::vector<Eigen::Vector3d>& points);
 // The rows of P (N x 3 points) mapped by T.

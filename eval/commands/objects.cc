@@ -115,7 +115,7 @@ Runner setupObjects(CLI::App& app) {
 
   return [a, list, gen, imp, clouds]() {
     if (list->parsed()) {
-      for (const auto& c : objects::categories()) std::printf("%-14s %s\n", c.name, c.description);
+      for (const auto& c : objects::categories()) std::printf("%-14s %s\n", c.name.c_str(), c.description.c_str());
       return 0;
     }
     if (clouds->parsed()) {

@@ -47,17 +47,6 @@ Eigen::Vector3d parseUp(const std::string& text) {
   return v.normalized();
 }
 
-// PCD, or the vertices of a PLY (a point cloud, or a mesh's); non-finite points dropped.
-std::vector<Eigen::Vector3d> readCloud(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".ply") return objects::readPcd(path);
-  std::vector<Eigen::Vector3d> points;
-  for (const Eigen::Vector3d& v : objects::readPly(path).vertices)
-    if (v.allFinite()) points.push_back(v);
-  return points;
-}
-
 nlohmann::json poseJson(const Eigen::Isometry3d& T) {
   const Eigen::Quaterniond q(T.linear());
   const Eigen::Vector3d p = T.translation();

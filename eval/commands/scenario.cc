@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -11,6 +12,7 @@
 
 #include "commands/trajopt_protocols.h"
 #include "dualpick/core/objects/categories.h"
+#include "dualpick/core/perception/labels.h"
 #include "dualpick/core/planning/planners.h"
 
 namespace dualpick::eval {
@@ -145,7 +147,8 @@ Scenario loadScenario(const std::string& path) {
     for (const std::string& kind : o.kinds) {
       if (kind == "box" || kind == "cylinder") continue;
       try {
-        (void)objects::category(kind);
+        if (!objects::category(kind).generated())
+          r.fail("distractors.kinds", "'" + kind + "' is a category trained from files: distractors are generated instances");
       } catch (const std::invalid_argument& e) {
         r.fail("distractors.kinds", "'" + kind + "' is neither 'box', 'cylinder' nor a category: " + e.what());
       }
@@ -252,7 +255,12 @@ Scenario loadScenario(const std::string& path) {
   }
   if (s.task == "pick") {
     try {
-      (void)objects::category(s.category);
+      const objects::Category& c = objects::category(s.category);
+      if (!c.generated() && s.meshes.empty())
+        r.fail("meshes", "category '" + s.category + "' is trained from files and has no generator: list its instances as meshes");
+      const auto& classes = perception::classNames();
+      if (s.pick.detector == "network" && std::find(classes.begin(), classes.end(), s.category) == classes.end())
+        r.fail("pick.detector", "the network segments no class '" + s.category + "': use the tabletop detector");
     } catch (const std::invalid_argument& e) {
       r.fail("category", e.what());
     }

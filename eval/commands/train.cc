@@ -1,8 +1,10 @@
-// dualpick train shape-space: trains a category's shape space (RA-L 2018, shape_space.h) on the
-// category's generated training split and writes the versioned model file.
-// Training data: objects::generateSplit(category, {seed}, kTrain), each instance's surface ray
-// cast into a full cloud (objects::fullCloud, default options: 42 views, 5 mm voxels), its
+// dualpick train shape-space: trains a category's shape space (RA-L 2018, shape_space.h) and
+// writes the versioned model file.
+// A generated family: objects::generateSplit(category, {seed}, kTrain), each instance's surface
+// ray cast into a full cloud (objects::fullCloud, default options: 42 views, 5 mm voxels), its
 // control poses from the instance's HandGrasp (object frame).
+// A category from the user's files (--meshes DIR | --clouds PATTERN, --grasps FILE): see
+// shape_space_from_files.h.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -13,9 +15,11 @@
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "dualpick/core/model_paths.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
 #include "dualpick/core/shape/shape_space.h"
+#include "commands/shape_space_from_files.h"
 #include "commands/shape_space_training.h"
 
 namespace dualpick::eval {
@@ -29,14 +33,15 @@ Runner setupShapeSpace(CLI::App& app) {
     objects::GenerateOptions generate;
     shape::ShapeSpaceOptions options;
     std::string canonical_choice;  // empty: the category's
+    FileTrainingOptions files;
   };
   auto a = std::make_shared<Args>();
   a->generate.train_count = 0;  // 0: the category's shape_space_instances
   const std::string names = categoryNames();
-  app.add_option("--category", a->category, names)->required();
+  app.add_option("--category", a->category, names + ", or a new category's name with --meshes/--clouds")->required();
   app.add_option("--out", a->out, "Model file to write (JSON, e.g. models/shape_spaces/NAME.json)")->required();
-  app.add_option("--seed", a->generate.seed, "The family's seed of the training instances (as objects generate)");
-  app.add_option("--canonical-choice", a->canonical_choice,
+  auto* seed = app.add_option("--seed", a->generate.seed, "The family's seed of the training instances (as objects generate)");
+  auto* choice = app.add_option("--canonical-choice", a->canonical_choice,
                  "How the canonical instance is chosen: symmetric_chamfer (medoid) | coverage (covers the others best); "
                  "default: the category's")
       ->check(CLI::IsMember({"symmetric_chamfer", "coverage"}));
@@ -47,17 +52,52 @@ Runner setupShapeSpace(CLI::App& app) {
   app.add_option("--regression-ridge", a->options.regression_ridge,
                  "Ridge on the grasp regression's slopes, as a fraction of trace(X^T X) / q")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--train-count", a->generate.train_count, "Training instances of the family to train on (default: the category's)")
+  auto* count = app.add_option("--train-count", a->generate.train_count, "Training instances of the family to train on (default: the category's)")
       ->check(CLI::Range(3, 1000));
+  auto* meshes = app.add_option("--meshes", a->files.meshes, "A new category from a folder of meshes (OBJ, STL, PLY, DAE)");
+  auto* clouds = app.add_option("--clouds", a->files.clouds, "... or from full point clouds: 'DIR/*.pcd' (PCD or PLY files)");
+  meshes->excludes(clouds);
+  for (CLI::Option* family : {seed, choice, count}) {  // a category from files: its inputs, its grasp file's canonical
+    family->excludes(meshes);
+    family->excludes(clouds);
+  }
+  app.add_option("--grasps", a->files.grasps, "The new category's canonical motion file (models/grasps/NAME.yaml format)");
+  app.add_option("--canonical", a->files.canonical, "The canonical instance's file (default: the grasp file's canonical_instance)");
+  app.add_option("--scale", a->files.import.scale, "Metres per file unit of the files (0.001 for millimetres)")->check(CLI::PositiveNumber);
+  app.add_option("--up", a->files.import.up_axis, "The files' up axis (x, y, z, -x, -y, -z)");
+  app.add_option("--forward", a->files.import.forward_axis, "The files' axis that becomes +x");
+  app.add_flag("--keep-origin", a->files.keep_origin,
+               "Keep the files' origin (on the resting plane) instead of centring each on its bottom");
+  app.add_option("--voxel", a->files.cloud_voxel, "m, voxel leaf the given clouds are down-sampled to")->check(CLI::PositiveNumber);
 
   return [a]() {
-    const objects::Category& category = objects::category(a->category);  // throws listing the names
-    if (a->generate.train_count == 0) a->generate.train_count = category.shape_space_instances;
-    a->options.canonical_choice = shape::canonicalChoiceFromString(
-        a->canonical_choice.empty() ? category.shape_space_canonical : a->canonical_choice);
-    const std::vector<objects::ObjectInstance> split =
-        objects::generateSplit(category, a->generate, objects::Split::kTrain);
-    const TrainedShapeSpace t = trainShapeSpaceOn(category, split, a->options);
+    TrainedShapeSpace t;
+    namespace fs = std::filesystem;
+    std::string category_name = a->category;
+    const bool from_files = !a->files.meshes.empty() || !a->files.clouds.empty();
+    if (from_files) {
+      // The category is found from its file's name (objects::categoriesFromFiles).
+      if (fs::path(a->out).stem().string() != a->category || fs::path(a->out).extension() != ".json")
+        throw std::runtime_error("--out '" + a->out + "': a category trained from files is found as shape_spaces/" +
+                                 a->category + ".json");
+      a->files.category = a->category;
+      a->files.shape = a->options;
+      FileTraining f = trainShapeSpaceFromFiles(a->files);
+      t = std::move(f.trained);
+    } else {
+      if (!a->files.grasps.empty() || !a->files.canonical.empty())
+        throw std::runtime_error("train shape-space: --grasps and --canonical go with --meshes or --clouds");
+      const objects::Category& category = objects::category(a->category);  // throws listing the names
+      if (!category.generated())
+        throw std::runtime_error("train shape-space: category '" + a->category + "' is " + category.description +
+                                 ": give its files again with --meshes or --clouds");
+      if (a->generate.train_count == 0) a->generate.train_count = category.shape_space_instances;
+      a->options.canonical_choice = shape::canonicalChoiceFromString(
+          a->canonical_choice.empty() ? category.shape_space_canonical : a->canonical_choice);
+      const std::vector<objects::ObjectInstance> split =
+          objects::generateSplit(category, a->generate, objects::Split::kTrain);
+      t = trainShapeSpaceOn(category, split, a->options);
+    }
     const std::vector<shape::TrainingInstance>& data = t.data;
     const shape::TrainResult& r = t.result;
     const double data_seconds = t.data_seconds;
@@ -80,7 +120,7 @@ Runner setupShapeSpace(CLI::App& app) {
     }
     std::string ratios;
     for (int k = 0; k < m.latentDimension(); ++k) ratios += fmt::format("{}{:.3f}", k ? " " : "", m.explained_ratio[k]);
-    spdlog::info("{}: {} training instances, canonical {} ({} points, beta {:.4f} m)", category.name, data.size(),
+    spdlog::info("{}: {} training instances, canonical {} ({} points, beta {:.4f} m)", category_name, data.size(),
                  m.canonical_instance, m.canonical.rows(), m.beta);
     spdlog::info("latent dimension {}, explained variance {:.4f} (per component: {})", m.latentDimension(),
                  m.explained_ratio.sum(), ratios);
@@ -97,6 +137,22 @@ Runner setupShapeSpace(CLI::App& app) {
                    g.bar_fraction[1], per_instance);
     }
     spdlog::info("wrote {} ({} bytes)", a->out, std::filesystem::file_size(a->out));
+    if (from_files) {
+      const fs::path folder = fs::absolute(a->out).parent_path();
+      bool found = false;
+      for (const std::string& dir : categoryDirectories()) {
+        std::error_code ec;
+        found = found || fs::equivalent(folder, fs::path(dir) / "shape_spaces", ec);
+      }
+      if (found)
+        spdlog::info("category '{}' is found from it (dualpick objects list)", a->category);
+      else if (folder.filename() == "shape_spaces")
+        spdlog::warn("category '{}' is found with DUALPICK_CATEGORIES={} (':'-separated folders)", a->category,
+                     folder.parent_path().string());
+      else
+        spdlog::warn("category '{}' is found once {} lies in FOLDER/shape_spaces/ with FOLDER in $DUALPICK_CATEGORIES",
+                     a->category, a->out);
+    }
     return 0;
   };
 }

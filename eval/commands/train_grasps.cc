@@ -95,7 +95,7 @@ Runner setupTrainGrasps(CLI::App& app) {
   return [a]() {
     const Clock::time_point start = Clock::now();
     const objects::Category& category = objects::category(a->category);
-    if (a->grasps.empty()) a->grasps = sim::resolveModelPath("grasps/" + a->category + ".yaml");
+    if (a->grasps.empty()) a->grasps = category.graspFile();
     a->model = shapeSpaceFile(a->category, a->model);
     if (a->out.empty()) a->out = "build/learning/" + a->category;
     const shape::ShapeSpaceModel model = shape::loadShapeSpace(a->model);

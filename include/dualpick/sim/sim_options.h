@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dualpick/core/model_paths.h"
 #include "dualpick/robot/rgbd_frame.h"
 #include "dualpick/sim/kinect_noise.h"
 
@@ -137,8 +138,7 @@ struct SimOptions {
 // Reads YAML; fields not given keep their defaults. Throws std::runtime_error naming the file
 // and the offending key (unknown keys are errors, so typos never pass silently).
 SimOptions loadSimOptions(const std::string& path);
-// The models directory used for relative paths: $DUALPICK_MODELS or the source tree's models/.
-std::string modelsDirectory();
-std::string resolveModelPath(const std::string& path);
+using dualpick::modelsDirectory;  // dualpick/core/model_paths.h
+using dualpick::resolveModelPath;
 
 }  // namespace dualpick::sim

@@ -187,7 +187,7 @@ INSTANTIATE_TEST_SUITE_P(Families, CategoryTest,
 
 TEST(Categories, RegistryNamesAndErrors) {
   ASSERT_EQ(categories().size(), 3u);
-  EXPECT_STREQ(category("drill").name, "drill");
+  EXPECT_EQ(category("drill").name, "drill");
   try {
     category("teapot");
     FAIL();
@@ -231,6 +231,58 @@ TEST(ObjectIo, MalformedFileNamesTheField) {
     EXPECT_NE(std::string(e.what()).find("mass"), std::string::npos) << e.what();
   }
   std::filesystem::remove(path);
+}
+
+
+// Categories trained from files: one per DIR/shape_spaces/NAME.json, the first folder's where a
+// name is in several, never a built-in family's; no generator.
+class CategoriesFromFilesTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = std::filesystem::temp_directory_path() /
+            ("dualpick_user_categories_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    for (const char* dir : {"a/shape_spaces", "b/shape_spaces"}) std::filesystem::create_directories(root_ / dir);
+    for (const char* file : {"a/shape_spaces/mug.json", "a/shape_spaces/notes.txt", "b/shape_spaces/mug.json",
+                             "b/shape_spaces/watering_can.json", "b/shape_spaces/jug.json"})
+      std::ofstream(root_ / file) << "{}";
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+  std::string dir(const char* name) const { return (root_ / name).string(); }
+  std::filesystem::path root_;
+};
+
+TEST_F(CategoriesFromFilesTest, FoundByFileNameFirstFolderFirst) {
+  const std::vector<Category> found = categoriesFromFiles({dir("missing"), dir("a"), dir("b")});
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(found[0].name, "mug");
+  EXPECT_EQ(found[0].models_directory, dir("a"));
+  EXPECT_EQ(found[0].shapeSpaceFile(), dir("a") + "/shape_spaces/mug.json");
+  EXPECT_EQ(found[0].graspFile(), dir("a") + "/grasps/mug.yaml");
+  EXPECT_EQ(found[1].name, "jug");  // watering_can.json is the built-in family's name: not a new category
+  for (const Category& c : found) EXPECT_FALSE(c.generated()) << c.name;
+}
+
+TEST_F(CategoriesFromFilesTest, NoGeneratorIsANamedError) {
+  const std::vector<Category> found = categoriesFromFiles({dir("a")});
+  ASSERT_EQ(found.size(), 1u);
+  try {
+    generateSplit(found[0], GenerateOptions{}, Split::kTest);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'mug'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("meshes"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Categories, BuiltInFamiliesHaveGeneratorsAndTheirModelFiles) {
+  for (const char* name : {"watering_can", "drill", "spray_bottle"}) {
+    const Category& c = category(name);
+    EXPECT_TRUE(c.generated()) << name;
+    EXPECT_TRUE(c.models_directory.empty()) << name;
+    EXPECT_TRUE(std::filesystem::exists(c.shapeSpaceFile())) << c.shapeSpaceFile();
+    EXPECT_TRUE(std::filesystem::exists(c.graspFile())) << c.graspFile();
+  }
 }
 
 }  // namespace

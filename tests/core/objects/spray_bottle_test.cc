@@ -63,9 +63,9 @@ Eigen::Vector2d neckAxis(const ObjectInstance& o) { return meanPoint(partNamed(o
 
 TEST(SprayBottle, IsRegisteredWithTwelveTrainAndSixTestInstances) {
   const Category& c = category("spray_bottle");
-  EXPECT_STREQ(c.name, "spray_bottle");
+  EXPECT_EQ(c.name, "spray_bottle");
   EXPECT_EQ(c.shape_space_instances, 12);
-  EXPECT_STREQ(c.shape_space_canonical, "symmetric_chamfer");
+  EXPECT_EQ(c.shape_space_canonical, "symmetric_chamfer");
   ASSERT_EQ(instances(Split::kTrain).size(), 12u);
   ASSERT_EQ(instances(Split::kTest).size(), 6u);
   EXPECT_EQ(instances(Split::kTrain)[3].name, "spray_bottle_train_03");

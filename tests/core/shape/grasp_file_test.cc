@@ -111,6 +111,17 @@ TEST_F(GraspFileTest, AnchorsMustLieOnTheInstance) {
   g = example();
   g.variants[0].left.region = "spout";
   EXPECT_THROW(checkAgainst(g, can, "example"), std::runtime_error);
+  // Given as points (a category trained from files): the bounding box only, no regions.
+  EXPECT_NO_THROW(checkAnchors(g, can.surface.vertices, can.name, "example"));
+  g.variants[0].left.anchor.z() = 2.0;
+  try {
+    checkAnchors(g, can.surface.vertices, can.name, "example");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("left hand"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(can.name), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(checkAnchors(g, {}, "empty", "example"), std::runtime_error);
 }
 
 // Every committed grasp file loads, names its shape space's canonical instance and has a

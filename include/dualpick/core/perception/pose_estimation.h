@@ -9,24 +9,6 @@
 
 namespace dualpick::perception {
 
-// What the category's canonical frame looks like from its lowest points (both categories have
-// their origin under the bulk of their lowest part: a can's body, a drill's battery).
-struct CategoryPosePrior {
-  double slice_height = 0.04;  // m: points this far above the bottom give the horizontal centre
-  // The camera sees only the near side of that slice: its centre is moved this far (m) away from
-  // the camera, horizontally (measured on training scenes with bench perception).
-  double view_offset = 0.04;
-  // > 0: +x points from the centre to the mean of this fraction of the points farthest from it
-  // horizontally (a can's spout tip reaches farthest); 0: the principal axis of all points, its
-  // sign towards the longer side (a drill's chuck).
-  double farthest_fraction = 0.0;
-  // The principal axis from the points in this top fraction of the height range only (a drill's
-  // motor body and chuck: the battery's big vertical faces would otherwise dominate), its sign
-  // towards where the top part lies ahead of the bottom slice; 1: all points, the sign towards
-  // the longer side.
-  double axis_top_fraction = 1.0;
-};
-
 struct PoseEstimationOptions {
   // Table normal (up) in the base frame; the object's z axis is put along it.
   Eigen::Vector3d up_base = Eigen::Vector3d::UnitZ();
@@ -35,8 +17,6 @@ struct PoseEstimationOptions {
   // Sign of the principal axis: the side whose extent (this quantile) from the centre is longer
   // (a can's spout reaches farther than its handle, a drill's chuck farther than its back).
   double extent_quantile = 0.02;
-  CategoryPosePrior watering_can{0.04, 0.065, 0.03, 1.0};
-  CategoryPosePrior drill{0.04, 0.043, 0.0, 0.35};
   // The camera position in the base frame (for the view direction); NaN: the base origin (the
   // camera is on the robot's chest, above it, within a few centimetres horizontally).
   Eigen::Vector3d camera_base = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
@@ -61,7 +41,8 @@ struct PoseEstimate {
   bool ok() const { return status == PoseStatus::kOk; }
 };
 
-// Throws std::invalid_argument for a category without a prior (naming the known ones).
+// The category's objects::Category::pose_prior; throws std::invalid_argument for an unknown
+// category (naming the known ones).
 PoseEstimate estimatePose(const Eigen::MatrixXd& points_base, const std::string& category,
                           const PoseEstimationOptions& options = {});
 

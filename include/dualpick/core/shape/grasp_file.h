@@ -57,5 +57,9 @@ std::string canonicalGraspsYaml(const CanonicalGrasps& grasps, const std::string
 // `instance`'s bounding box grown by `margin`, or whose region the instance lacks (kRegion).
 void checkAgainst(const CanonicalGrasps& grasps, const objects::ObjectInstance& instance, const std::string& source,
                   double margin = 0.02);
+// The bounding-box part of checkAgainst, for an instance given as points (a mesh's vertices or a
+// cloud; a category trained from files has no functional regions to check).
+void checkAnchors(const CanonicalGrasps& grasps, const std::vector<Eigen::Vector3d>& points, const std::string& instance,
+                  const std::string& source, double margin = 0.02);
 
 }  // namespace dualpick::shape

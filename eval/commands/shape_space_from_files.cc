@@ -1,0 +1,179 @@
+#include "commands/shape_space_from_files.h"
+
+#include <fnmatch.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+#include "commands/common.h"
+
+namespace dualpick::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string lowerExtension(const fs::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+std::vector<std::string> sortedFiles(const fs::path& dir, const std::string& option,
+                                     const std::function<bool(const fs::path&)>& take) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw std::runtime_error(option + ": '" + dir.string() + "' is not a folder");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    if (e.is_regular_file(ec) && take(e.path())) files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());  // directory order is the file system's
+  return files;
+}
+
+std::vector<std::string> inputFiles(const FileTrainingOptions& o) {
+  if (o.meshes.empty() == o.clouds.empty()) throw std::runtime_error("train shape-space: give exactly one of --meshes and --clouds");
+  if (!o.meshes.empty())
+    return sortedFiles(o.meshes, "--meshes '" + o.meshes + "'", [](const fs::path& p) {
+      const std::string e = lowerExtension(p);
+      return e == ".obj" || e == ".stl" || e == ".ply" || e == ".dae";
+    });
+  const fs::path pattern(o.clouds);
+  const std::string name = pattern.filename().string();
+  const fs::path dir = pattern.has_parent_path() ? pattern.parent_path() : fs::path(".");
+  if (dir.string().find_first_of("*?[") != std::string::npos)
+    throw std::runtime_error("--clouds '" + o.clouds + "': only the file name may hold a pattern");
+  return sortedFiles(dir, "--clouds '" + o.clouds + "'", [&](const fs::path& p) {
+    const std::string e = lowerExtension(p);
+    return (e == ".pcd" || e == ".ply") && fnmatch(name.c_str(), p.filename().string().c_str(), 0) == 0;
+  });
+}
+
+// A given cloud into the canonical frame as importMesh puts a mesh: rotated, scaled, the origin
+// at the bottom below the points' centroid.
+std::vector<Eigen::Vector3d> cloudInstance(const std::string& file, const FileTrainingOptions& o) {
+  const Eigen::Matrix3d R = o.import.rotation ? *o.import.rotation : objects::canonicalRotation(o.import.up_axis, o.import.forward_axis);
+  std::vector<Eigen::Vector3d> points = readCloud(file);
+  if (points.empty()) throw std::runtime_error("cloud '" + file + "': no finite points");
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  double bottom = std::numeric_limits<double>::infinity();
+  for (Eigen::Vector3d& p : points) {
+    p = o.import.scale * (R * p);
+    centroid += p;
+    bottom = std::min(bottom, p.z());
+  }
+  centroid /= static_cast<double>(points.size());
+  if (!o.keep_origin) {
+    const Eigen::Vector3d origin(centroid.x(), centroid.y(), bottom);
+    for (Eigen::Vector3d& p : points) p -= origin;
+  }
+  return objects::voxelDownsample(points, o.cloud_voxel);
+}
+
+}  // namespace
+
+FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
+  const Clock::time_point start = Clock::now();
+  const bool valid_name = !o.category.empty() && std::all_of(o.category.begin(), o.category.end(), [](unsigned char c) {
+    return std::islower(c) || std::isdigit(c) || c == '_';
+  });
+  if (!valid_name)
+    throw std::runtime_error("--category '" + o.category + "': a category trained from files is named with lower-case letters, digits and '_'");
+  for (const auto& c : objects::categories())
+    if (c.name == o.category && c.generated())
+      throw std::runtime_error("--category '" + o.category + "' is a generated family: train it from its generator (no --meshes/--clouds)");
+  if (o.grasps.empty()) throw std::runtime_error("train shape-space: --meshes/--clouds need --grasps (the canonical motion file)");
+  if (!(o.cloud_voxel > 0.0)) throw std::runtime_error("--voxel " + std::to_string(o.cloud_voxel) + ": must be positive");
+
+  FileTraining t;
+  t.grasps = shape::loadCanonicalGrasps(o.grasps);  // throws naming the file and the field
+  const std::string grasp_source = "grasp file '" + o.grasps + "'";
+  if (t.grasps.category != o.category)
+    throw std::runtime_error(grasp_source + ": 'category' is '" + t.grasps.category + "', training '" + o.category + "'");
+  if (t.grasps.variants.size() != 1)
+    throw std::runtime_error(grasp_source + ": 'variants' has " + std::to_string(t.grasps.variants.size()) +
+                             "; a category trained from files takes one grasp variant");
+
+  t.files = inputFiles(o);
+  if (!o.canonical.empty()) {
+    if (!fs::is_regular_file(o.canonical)) throw std::runtime_error("--canonical '" + o.canonical + "': no such file");
+    const std::string stem = fs::path(o.canonical).stem().string();
+    if (stem != t.grasps.canonical_instance)
+      throw std::runtime_error("--canonical '" + o.canonical + "' is '" + stem + "'; the " + grasp_source +
+                               " was designed on '" + t.grasps.canonical_instance + "'");
+    const bool listed = std::any_of(t.files.begin(), t.files.end(), [&](const std::string& f) {
+      return fs::equivalent(f, o.canonical);
+    });
+    if (!listed) t.files.push_back(o.canonical);
+  }
+  const std::string inputs = o.meshes.empty() ? "--clouds '" + o.clouds + "'" : "--meshes '" + o.meshes + "'";
+  if (t.files.size() < 3)
+    throw std::runtime_error(inputs + ": " + std::to_string(t.files.size()) + " files; a shape space needs at least 3");
+  std::map<std::string, std::string> by_name;
+  for (const std::string& f : t.files) {
+    const auto [it, fresh] = by_name.emplace(fs::path(f).stem().string(), f);
+    if (!fresh) throw std::runtime_error(inputs + ": '" + it->second + "' and '" + f + "' are both instance '" + it->first + "'");
+  }
+  if (!by_name.count(t.grasps.canonical_instance))
+    throw std::runtime_error(grasp_source + ": canonical_instance '" + t.grasps.canonical_instance + "' is none of the " +
+                             std::to_string(t.files.size()) + " inputs of " + inputs + " (add --canonical FILE)");
+
+  const shape::CanonicalVariant& v = t.grasps.variants.front();
+  const shape::AnchoredGrasp canonical_grasp = v.anchored();
+  objects::MeshImportOptions import = o.import;
+  import.centre_on_bottom = !o.keep_origin;
+  std::vector<shape::TrainingInstance> data;
+  for (const std::string& f : t.files) {
+    const Clock::time_point t0 = Clock::now();
+    shape::TrainingInstance d;
+    d.name = fs::path(f).stem().string();
+    std::vector<Eigen::Vector3d> points;
+    try {
+      points = o.meshes.empty() ? cloudInstance(f, o) : objects::fullCloud(objects::importMesh(f, import), o.full);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("'" + f + "': " + e.what());
+    }
+    if (d.name == t.grasps.canonical_instance) shape::checkAnchors(t.grasps, points, d.name, grasp_source);
+    d.cloud = toMatrix(points);
+    d.grasp = shape::handPoses(canonical_grasp);  // replaced by the transferred motion below
+    d.left_anchor = v.left.anchor;
+    d.right_anchor = v.right.anchor;
+    d.grasp_variant = v.name;
+    spdlog::info("{}: {} {} points ({:.2f} s)", d.name, o.meshes.empty() ? "cloud" : "full cloud", d.cloud.rows(),
+                 std::chrono::duration<double>(Clock::now() - t0).count());
+    data.push_back(std::move(d));
+  }
+  t.trained.data_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  shape::ShapeSpaceOptions options = o.shape;
+  options.canonical = t.grasps.canonical_instance;
+  options.progress = [&data](int i, const std::string& name, double seconds) {
+    if (seconds > 0.0)
+      spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, data.size(), name, seconds);
+    else
+      spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, data.size(), name);
+  };
+  // The fields first; then each instance's control poses are the canonical motion moved by its
+  // field, and the regression is trained on those.
+  const shape::TrainResult fields = shape::trainShapeSpace(o.category, data, options);
+  if (!fields.ok()) throw std::runtime_error("train shape-space: " + fields.reason);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const shape::ShapeSpaceModel& m = fields.model;
+    const shape::AnchoredGrasp moved = shape::warpGrasp(
+        m.field(m.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), canonical_grasp, m.rotation_radius);
+    data[i].grasp = shape::handPoses(moved);
+    data[i].left_anchor = moved.anchors.left_grasp.translation();
+    data[i].right_anchor = moved.anchors.right_grasp.translation();
+  }
+  t.trained.result = shape::trainShapeSpace(o.category, data, options);
+  if (!t.trained.result.ok()) throw std::runtime_error("train shape-space: " + t.trained.result.reason);
+  t.trained.data = std::move(data);
+  t.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return t;
+}
+
+}  // namespace dualpick::eval
