@@ -130,6 +130,9 @@ for scenario in scenarios/*.yaml; do
   step "run_$name" pick "$name" "$scenario" "${trials[@]}"
 done
 
+# A category trained from files (the cans' meshes), picked before and after learning its grasps.
+step user_category scripts/user_category.sh "$out/user_category" --jobs "$jobs" $([ "$quick" = 1 ] && echo --quick)
+
 write_timing() {  # OUT/reproduce.json: each step's seconds, with the provenance of the run
   local file="$out/reproduce.json" sep="" s
   {

@@ -2,25 +2,31 @@
 # A category trained from files, end to end, as a user with their own meshes would do it. The
 # meshes are the watering-can family's, written by `objects generate` (12 training cans, the 6
 # test cans held out); the grasp file is the family's canonical motion under another name. The
-# category `user_can` is trained from the training meshes (`train shape-space --meshes`) and picked
-# on the test meshes with the watering_can_sim protocol; the built-in family on the same meshes is
-# the baseline.
+# category `user_can` is trained from the training meshes (`train shape-space --meshes`), picked on
+# the test meshes with the watering_can_sim protocol, its grasps then learned in the floating hand
+# (`train grasps`) and picked again; the built-in family on the same meshes is the baseline.
 #
-#   scripts/user_category.sh OUT [--jobs J] [--seeds "1 2 3"]
+#   scripts/user_category.sh OUT [--jobs J] [--seeds "1 2 3"] [--quick]
 #
-# OUT gets train.log, user_can_seedK.json and watering_can_seedK.json (the runs' summaries) and
-# summary.json; the meshes, the model and the runs go to build/user_category/.
+# --quick: one seed, 3 cells per run, 6 samples per hand (a smoke run, not a measurement).
+#
+# OUT gets the runs' summaries (CASE_seedK.json: user_can_transferred, user_can_learned,
+# watering_can) and summary.json (first-attempt successes per case and mesh, the training and
+# learning times); the meshes, the model, the logs and the runs go to build/user_category/.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-[ $# -ge 1 ] || { sed -n '2,12p' "$0"; exit 2; }
+[ $# -ge 1 ] || { sed -n '2,15p' "$0"; exit 2; }
 out="$1"
 shift
 jobs="$(nproc)"
 seeds="1 2 3"
+run_args=()
+learn_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --jobs) jobs="$2"; shift ;;
     --seeds) seeds="$2"; shift ;;
+    --quick) seeds="1"; run_args=(--trials 3); learn_args=(--samples 6) ;;
     *) echo "user_category.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -36,37 +42,41 @@ for split in train test; do
 done
 sed 's/^category: watering_can$/category: user_can/' "$root/models/grasps/watering_can.yaml" > "$work/user_can.yaml"
 # The family's motion is in its instances' own frame, origin on the resting plane: --keep-origin.
+t0=$(date +%s)
 "$bin" train shape-space --category user_can --meshes "$work/meshes_train" --grasps "$work/user_can.yaml" --keep-origin \
-  --out "$work/models/shape_spaces/user_can.json" 2>&1 | tee "$out/train.log" | tail -3
+  --out "$work/models/shape_spaces/user_can.json" > "$work/train.log" 2>&1
+train_s=$(( $(date +%s) - t0 ))
 export DUALPICK_CATEGORIES="$work/models"
 
-for category in user_can watering_can; do
-  {
-    echo "# The test cans' meshes (objects generate --split test), watering_can_sim's protocol."
-    echo "category: $category"
-    echo "meshes:"
-    for m in "$work"/meshes_test/*.obj; do
-      # The built-in family's frame check would compare with its own model: not what is measured here.
-      echo "  - {file: $m, mass: 0.6$([ "$category" = watering_can ] && echo ', frame_check: false')}"
-    done
-    echo "x: 0.95"
-    echo "y: 0.0"
-    echo "yaw_offset: 1.5708"
-    echo "yaws: [0.25, 0.0, -0.25]"
-    echo "yaw_noise: 0.2"
-    echo "protocol: attempts"
-    echo "max_attempts: 4"
-  } > "$work/${category}_meshes.yaml"
-  for seed in $seeds; do
-    "$bin" run "$work/${category}_meshes.yaml" --seed "$seed" --jobs "$jobs" --out "$work/runs/${category}_seed$seed" >/dev/null
-    cp "$work/runs/${category}_seed$seed/summary.json" "$out/${category}_seed$seed.json"
+scenario() {  # scenario CATEGORY: the test meshes under watering_can_sim's protocol
+  echo "# The test cans' meshes (objects generate --split test), watering_can_sim's protocol."
+  echo "category: $1"
+  echo "meshes:"
+  for m in "$work"/meshes_test/*.obj; do
+    # The built-in family's frame check would compare with its own model: not what is measured here.
+    echo "  - {file: $m, mass: 0.6$([ "$1" = watering_can ] && echo ', frame_check: false')}"
   done
-done
-python3 - "$out" $seeds <<'PY'
+  printf 'x: 0.95\ny: 0.0\nyaw_offset: 1.5708\nyaws: [0.25, 0.0, -0.25]\nyaw_noise: 0.2\nprotocol: attempts\nmax_attempts: 4\n'
+}
+runs() {  # runs CASE CATEGORY
+  scenario "$2" > "$work/$1.yaml"
+  for seed in $seeds; do
+    "$bin" run "$work/$1.yaml" --seed "$seed" --jobs "$jobs" --out "$work/runs/$1_seed$seed" "${run_args[@]}" >/dev/null
+    cp "$work/runs/$1_seed$seed/summary.json" "$out/$1_seed$seed.json"
+  done
+}
+runs user_can_transferred user_can
+t0=$(date +%s)
+"$bin" train grasps --category user_can --mass 0.6 --jobs "$jobs" --out "$work/learning" "${learn_args[@]}" > "$work/learn.log" 2>&1
+learn_s=$(( $(date +%s) - t0 ))
+tail -1 "$work/learn.log"
+runs user_can_learned user_can
+runs watering_can watering_can
+python3 - "$out" "$train_s" "$learn_s" "$jobs" $seeds <<'PY'
 import json, sys
-out, seeds = sys.argv[1], sys.argv[2:]
-rows = {}
-for category in ("user_can", "watering_can"):
+out, train_s, learn_s, jobs, seeds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
+rows = {"train_shape_space_s": train_s, "train_grasps_s": learn_s, "jobs": jobs}
+for category in ("user_can_transferred", "user_can_learned", "watering_can"):
     cells = first = 0
     per_instance = {}
     for s in seeds:

@@ -7,10 +7,13 @@
 #include <cctype>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "commands/common.h"
+#include "run/files.h"
 
 namespace dualpick::eval {
 namespace {
@@ -75,6 +78,103 @@ std::vector<Eigen::Vector3d> cloudInstance(const std::string& file, const FileTr
 }
 
 }  // namespace
+
+std::string trainingRecordPath(const std::string& model_path) {
+  const fs::path model(model_path);
+  if (model.parent_path().filename() != "shape_spaces")
+    throw std::runtime_error("--out '" + model_path + "': a category from files is written as FOLDER/shape_spaces/NAME.json");
+  return (model.parent_path().parent_path() / "training" / model.filename()).string();
+}
+
+void writeTrainingRecord(const std::string& path, const FileTrainingOptions& o, const std::vector<std::string>& inputs) {
+  nlohmann::json files = nlohmann::json::array();
+  for (const std::string& f : inputs) files.push_back(fs::absolute(f).lexically_normal().string());
+  nlohmann::json import = {{"scale", o.import.scale}, {"up", o.import.up_axis}, {"forward", o.import.forward_axis}};
+  const nlohmann::json record = {{"format", "dualpick-category-training"},
+                                 {"version", FileTrainingRecord::kFormatVersion},
+                                 {"category", o.category},
+                                 {"inputs", o.meshes.empty() ? "clouds" : "meshes"},
+                                 {"files", files},
+                                 {"grasps", fs::absolute(o.grasps).lexically_normal().string()},
+                                 {"import", import},
+                                 {"keep_origin", o.keep_origin},
+                                 {"shape", {{"canonical_points", o.shape.canonical_points},
+                                            {"variance_fraction", o.shape.variance_fraction},
+                                            {"regression_ridge", o.shape.regression_ridge}}}};
+  makeDirectories(fs::path(path).parent_path().string());
+  writeFileAtomically(path, record.dump(1) + "\n");
+}
+
+FileTrainingRecord readTrainingRecord(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("training record '" + path + "': cannot be read (train the category with --meshes again)");
+  FileTrainingRecord r;
+  std::string field = "format";
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.at(field).get<std::string>() != "dualpick-category-training") throw std::runtime_error("not a training record");
+    field = "version";
+    if (j.at(field).get<int>() != FileTrainingRecord::kFormatVersion) throw std::runtime_error("unknown version");
+    field = "category";
+    r.category = j.at(field).get<std::string>();
+    field = "inputs";
+    const std::string inputs = j.at(field).get<std::string>();
+    if (inputs != "meshes" && inputs != "clouds") throw std::runtime_error("must be 'meshes' or 'clouds'");
+    r.from_meshes = inputs == "meshes";
+    field = "files";
+    r.files = j.at(field).get<std::vector<std::string>>();
+    field = "grasps";
+    r.grasps = j.at(field).get<std::string>();
+    field = "import";
+    r.import.scale = j.at(field).at("scale").get<double>();
+    r.import.up_axis = j.at(field).at("up").get<std::string>();
+    r.import.forward_axis = j.at(field).at("forward").get<std::string>();
+    field = "keep_origin";
+    r.keep_origin = j.at(field).get<bool>();
+    field = "shape";
+    r.shape.canonical_points = j.at(field).at("canonical_points").get<int>();
+    r.shape.variance_fraction = j.at(field).at("variance_fraction").get<double>();
+    r.shape.regression_ridge = j.at(field).at("regression_ridge").get<double>();
+  } catch (const std::exception& e) {
+    throw std::runtime_error("training record '" + path + "': '" + field + "': " + e.what());
+  }
+  r.import.centre_on_bottom = !r.keep_origin;
+  return r;
+}
+
+std::vector<objects::ObjectInstance> trainingMeshInstances(const FileTrainingRecord& r, const std::string& record_path,
+                                                           const shape::ShapeSpaceModel& model,
+                                                           const shape::CanonicalGrasps& grasps, double mass) {
+  const std::string source = "training record '" + record_path + "'";
+  if (!r.from_meshes)
+    throw std::runtime_error(source + ": category '" + r.category + "' was trained from clouds; the floating hand needs meshes");
+  if (r.files.size() != model.training_instances.size())
+    throw std::runtime_error(source + ": " + std::to_string(r.files.size()) + " files, the model has " +
+                             std::to_string(model.training_instances.size()) + " training instances (retrain it)");
+  std::vector<objects::ObjectInstance> out;
+  for (std::size_t i = 0; i < r.files.size(); ++i) {
+    const std::string name = fs::path(r.files[i]).stem().string();
+    if (name != model.training_instances[i])
+      throw std::runtime_error(source + ": file " + std::to_string(i) + " is '" + name + "', the model's instance '" +
+                               model.training_instances[i] + "' (retrain it)");
+    objects::ObjectInstance o = importedInstance(r.files[i], name, r.category, r.import, {}, 0.0, mass);
+    const shape::CanonicalVariant& v = grasps.variant(model.grasp_variants[i]);
+    const shape::AnchoredGrasp moved = shape::warpGrasp(
+        model.field(model.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), v.anchored(), model.rotation_radius);
+    o.left.region = v.left.region;
+    o.right.region = v.right.region;
+    for (const bool right : {false, true}) {
+      const std::string& region = right ? v.right.region : v.left.region;
+      const bool taken = std::any_of(o.functional.begin(), o.functional.end(), [&](const auto& f) { return f.name == region; });
+      if (!taken)
+        o.functional.push_back({region, (right ? moved.anchors.right_grasp : moved.anchors.left_grasp).translation(),
+                                kFileRegionRadius, {}});
+    }
+    spdlog::info("{}: imported, {:.3f} kg, {} convex parts", name, o.mass, o.collision.size());
+    out.push_back(std::move(o));
+  }
+  return out;
+}
 
 FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
   const Clock::time_point start = Clock::now();

@@ -39,6 +39,36 @@ struct FileTraining {
   double seconds = 0.0;            // both trainings and the clouds
 };
 
+// What a category from files was trained from, written beside its model as
+// F/training/NAME.json (F/shape_spaces/NAME.json the model): `train grasps` imports the same
+// files the same way.
+struct FileTrainingRecord {
+  static constexpr int kFormatVersion = 1;
+  std::string category;
+  bool from_meshes = true;         // else clouds
+  std::vector<std::string> files;  // absolute, training order
+  std::string grasps;              // absolute
+  objects::MeshImportOptions import;
+  bool keep_origin = false;
+  shape::ShapeSpaceOptions shape;  // canonical_points, variance_fraction, regression_ridge as trained
+};
+// F/training/NAME.json for the model path F/shape_spaces/NAME.json; throws std::runtime_error
+// naming `--out` when the model is not in a folder named shape_spaces.
+std::string trainingRecordPath(const std::string& model_path);
+void writeTrainingRecord(const std::string& path, const FileTrainingOptions& options, const std::vector<std::string>& files);
+// Throws std::runtime_error naming the file and the field when it is missing or malformed.
+FileTrainingRecord readTrainingRecord(const std::string& path);
+
+// A category from files' training meshes as object instances for the floating hand: imported as
+// training imported them, decomposed into convex parts at `mass` kg, and given for each hand a
+// functional region (a ball of kFileRegionRadius named by the grasp file) at the anchor the
+// model's field moves the canonical motion's to. Throws std::runtime_error naming the record
+// when it is of clouds or its files are not the model's training instances.
+constexpr double kFileRegionRadius = 0.03;  // m: a 1-3 cm handle's width and the fingers' span along it
+std::vector<objects::ObjectInstance> trainingMeshInstances(const FileTrainingRecord& record, const std::string& record_path,
+                                                           const shape::ShapeSpaceModel& model,
+                                                           const shape::CanonicalGrasps& grasps, double mass);
+
 // Throws std::runtime_error naming the option, file or field: no such folder, fewer than 3
 // inputs, two inputs with one stem, a grasp file of another category, with other than one
 // variant or whose canonical instance is not among the inputs, an anchor off the canonical

@@ -15,8 +15,10 @@ struct TrainedShapeSpace {
   double data_seconds = 0.0;  // s making the full clouds
 };
 
-// Throws std::runtime_error with the training's reason when it fails.
+// `variant`: every instance's grasp variant (a category from files has one); empty: each
+// instance's, from its hands' regions. Throws std::runtime_error with the training's reason when
+// it fails.
 TrainedShapeSpace trainShapeSpaceOn(const objects::Category& category, const std::vector<objects::ObjectInstance>& instances,
-                                    shape::ShapeSpaceOptions options);
+                                    shape::ShapeSpaceOptions options, const std::string& variant = "");
 
 }  // namespace dualpick::eval

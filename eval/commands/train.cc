@@ -9,12 +9,15 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <stdexcept>
 
 #include "commands/commands.h"
 #include "commands/common.h"
+#include "run/files.h"
 #include "dualpick/core/model_paths.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/objects/training_clouds.h"
@@ -75,15 +78,19 @@ Runner setupShapeSpace(CLI::App& app) {
     namespace fs = std::filesystem;
     std::string category_name = a->category;
     const bool from_files = !a->files.meshes.empty() || !a->files.clouds.empty();
+    std::string record_path;
+    std::vector<std::string> files;
     if (from_files) {
       // The category is found from its file's name (objects::categoriesFromFiles).
       if (fs::path(a->out).stem().string() != a->category || fs::path(a->out).extension() != ".json")
         throw std::runtime_error("--out '" + a->out + "': a category trained from files is found as shape_spaces/" +
                                  a->category + ".json");
+      record_path = trainingRecordPath(a->out);  // throws unless in a shape_spaces folder
       a->files.category = a->category;
       a->files.shape = a->options;
       FileTraining f = trainShapeSpaceFromFiles(a->files);
       t = std::move(f.trained);
+      files = std::move(f.files);
     } else {
       if (!a->files.grasps.empty() || !a->files.canonical.empty())
         throw std::runtime_error("train shape-space: --grasps and --canonical go with --meshes or --clouds");
@@ -106,6 +113,19 @@ Runner setupShapeSpace(CLI::App& app) {
     const std::filesystem::path parent = std::filesystem::path(a->out).parent_path();
     if (!parent.empty()) makeDirectories(parent.string());
     shape::saveShapeSpace(m, a->out);
+    if (from_files) {
+      writeTrainingRecord(record_path, a->files, files);
+      spdlog::info("wrote {} (what train grasps imports)", record_path);
+      // The category's folder holds its grasp file too (objects::Category::graspFile).
+      const fs::path grasps = fs::path(record_path).parent_path().parent_path() / "grasps" / (a->category + ".yaml");
+      std::error_code ec;
+      if (!fs::equivalent(a->files.grasps, grasps, ec)) {
+        makeDirectories(grasps.parent_path().string());
+        std::ifstream in(a->files.grasps, std::ios::binary);
+        writeFileAtomically(grasps.string(), std::string(std::istreambuf_iterator<char>(in), {}));
+        spdlog::info("wrote {}", grasps.string());
+      }
+    }
 
     double cpd_total = 0.0, cpd_max = 0.0, inverse_m = 0.0, inverse_rad = 0.0;
     int cpd_count = 0;
@@ -160,12 +180,13 @@ Runner setupShapeSpace(CLI::App& app) {
 }  // namespace
 
 TrainedShapeSpace trainShapeSpaceOn(const objects::Category& category, const std::vector<objects::ObjectInstance>& split,
-                                    shape::ShapeSpaceOptions options) {
+                                    shape::ShapeSpaceOptions options, const std::string& variant) {
   const Clock::time_point start = Clock::now();
   TrainedShapeSpace t;
   for (const auto& o : split) {
     const Clock::time_point t0 = Clock::now();
     t.data.push_back(trainingInstance(o, toMatrix(objects::fullCloud(o.surface))));
+    if (!variant.empty()) t.data.back().grasp_variant = variant;
     spdlog::info("{}: full cloud {} points ({:.2f} s)", o.name, t.data.back().cloud.rows(),
                  std::chrono::duration<double>(Clock::now() - t0).count());
   }

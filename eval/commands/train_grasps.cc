@@ -16,6 +16,7 @@
 #include "commands/commands.h"
 #include "commands/common.h"
 #include "commands/grasp_learning_run.h"
+#include "commands/shape_space_from_files.h"
 #include "commands/shape_space_training.h"
 #include "dualpick/core/objects/categories.h"
 #include "dualpick/core/shape/grasp_file.h"
@@ -70,6 +71,7 @@ Runner setupTrainGrasps(CLI::App& app) {
     bool resume = false, init = false, retrain = true;
     int instances = 0;
     std::string select = "nearest";
+    double mass = 0.0;  // kg, a category from files' instances
   };
   auto a = std::make_shared<Args>();
   const std::string names = categoryNames();
@@ -89,6 +91,8 @@ Runner setupTrainGrasps(CLI::App& app) {
   app.add_option("--instances", a->instances, "Learn on the first N training instances only (a look; needs --no-retrain)")
       ->check(CLI::PositiveNumber);
   app.add_flag("!--no-retrain", a->retrain, "Learn and report, but do not train and write the shape space");
+  app.add_option("--mass", a->mass, "kg of each instance of a category from files (its meshes carry none)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("--resume", a->resume, "Keep the instances already learned in --out (instances/NAME.json)");
   app.add_flag("--init", a->init, "Write the canonical motion file from the family's design of one instance per "
                                   "variant, and stop (refuses to overwrite)");
@@ -99,13 +103,25 @@ Runner setupTrainGrasps(CLI::App& app) {
     a->model = shapeSpaceFile(a->category, a->model);
     if (a->out.empty()) a->out = "build/learning/" + a->category;
     const shape::ShapeSpaceModel model = shape::loadShapeSpace(a->model);
-    objects::GenerateOptions generate;
-    generate.train_count = static_cast<int>(model.training_instances.size());
-    std::vector<objects::ObjectInstance> instances = objects::generateSplit(category, generate, objects::Split::kTrain);
-    for (std::size_t i = 0; i < instances.size(); ++i)
-      if (instances[i].name != model.training_instances[i])
-        throw std::runtime_error("model '" + a->model + "': training instance " + std::to_string(i) + " is '" +
-                                 model.training_instances[i] + "', the family generates '" + instances[i].name + "'");
+    std::vector<objects::ObjectInstance> instances;
+    shape::ShapeSpaceOptions retrain_options;  // a category from files: as it was trained
+    if (category.generated()) {
+      if (a->mass > 0.0) throw std::runtime_error("--mass: the family's instances have their own masses");
+      objects::GenerateOptions generate;
+      generate.train_count = static_cast<int>(model.training_instances.size());
+      instances = objects::generateSplit(category, generate, objects::Split::kTrain);
+      for (std::size_t i = 0; i < instances.size(); ++i)
+        if (instances[i].name != model.training_instances[i])
+          throw std::runtime_error("model '" + a->model + "': training instance " + std::to_string(i) + " is '" +
+                                   model.training_instances[i] + "', the family generates '" + instances[i].name + "'");
+    } else {
+      if (a->init) throw std::runtime_error("--init: category '" + a->category + "' is trained from files, whose grasp file is given");
+      if (!(a->mass > 0.0)) throw std::runtime_error("--mass: category '" + a->category + "' is trained from files: give its instances' mass");
+      const std::string record_path = trainingRecordPath(a->model);
+      const FileTrainingRecord record = readTrainingRecord(record_path);
+      instances = trainingMeshInstances(record, record_path, model, shape::loadCanonicalGrasps(a->grasps), a->mass);
+      retrain_options = record.shape;
+    }
     if (a->init) {
       if (std::filesystem::exists(a->grasps))
         throw std::runtime_error("--init: '" + a->grasps + "' exists; remove it to write it anew");
@@ -184,9 +200,14 @@ Runner setupTrainGrasps(CLI::App& app) {
     const double learning_s = std::chrono::duration<double>(Clock::now() - start).count();
 
     if (a->retrain) {
-      shape::ShapeSpaceOptions options;
+      shape::ShapeSpaceOptions options = retrain_options;
       options.canonical_choice = shape::canonicalChoiceFromString(category.shape_space_canonical);
-      const TrainedShapeSpace trained = trainShapeSpaceOn(category, instances, options);
+      std::string variant;  // a category from files: its one variant, its grasp file's canonical
+      if (!category.generated()) {
+        options.canonical = model.canonical_instance;
+        variant = grasps.variants.front().name;
+      }
+      const TrainedShapeSpace trained = trainShapeSpaceOn(category, instances, options, variant);
       if (trained.result.model.canonical_instance != model.canonical_instance)
         throw std::runtime_error("train grasps: retraining chose canonical '" + trained.result.model.canonical_instance +
                                  "', not the grasp file's '" + model.canonical_instance + "'");

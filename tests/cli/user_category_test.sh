@@ -59,6 +59,21 @@ YAML
 [ "$(wc -l < "$tmp/run/trials.jsonl" 2>/dev/null)" = 1 ] || fail "run did not write one trial"
 grep -q '"instance":"watering_can_train_07"' "$tmp/run/trials.jsonl" 2>/dev/null || fail "the trial is not of the mesh"
 
+# The grasps learned in the floating hand on the training meshes (as training imported them), the
+# model trained again on them.
+[ -s "$tmp/cats/training/my_can.json" ] || fail "train from meshes wrote no training record"
+[ -s "$tmp/cats/grasps/my_can.yaml" ] || fail "train from meshes did not copy the grasp file into the category's folder"
+cp "$tmp/cats/shape_spaces/my_can.json" "$tmp/transferred.json"
+expect_error "train grasps without the mass" "--mass" "$bin" train grasps --category my_can --samples 2 --out "$tmp/learn"
+"$bin" train grasps --category my_can --mass 0.6 --samples 2 --jobs 2 --out "$tmp/learn" >"$tmp/learn.log" 2>&1 \
+  || fail "train grasps: $(tail -1 "$tmp/learn.log")"
+grep -q "learned: left [0-9]*/4, right [0-9]*/4 instances" "$tmp/learn.log" || fail "train grasps did not learn on the 4 meshes"
+[ -s "$tmp/learn/report.md" ] || fail "train grasps wrote no report"
+cmp -s "$tmp/transferred.json" "$tmp/cats/shape_spaces/my_can.json" && grep -q "learned: left 0/4, right 0/4" "$tmp/learn.log" \
+  && echo "note: no sample functional, the model is the transferred one"
+DUALPICK_CATEGORIES="$tmp/cats2" expect_error "train grasps on a category from clouds" "clouds" \
+  "$bin" train grasps --category my_can --mass 0.6 --samples 2 --out "$tmp/learn2"
+
 # Bad input.
 printf 'category: my_can\nsplit: test\nyaws: [0.0]\n' > "$tmp/no_meshes.yaml"
 expect_error "a category from files without meshes" "meshes" "$bin" run "$tmp/no_meshes.yaml" --out "$tmp/x1"
@@ -67,22 +82,23 @@ expect_error "the network detector on a category from files" "pick.detector" "$b
 printf 'category: watering_can\nsplit: test\nyaws: [0.0]\ndistractors: {kinds: [my_can]}\n' > "$tmp/distractor.yaml"
 expect_error "a category from files as a distractor" "distractors.kinds" "$bin" run "$tmp/distractor.yaml" --out "$tmp/x3"
 expect_error "a generated family from meshes" "generated family" \
-  "$bin" train shape-space --category watering_can --meshes "$tmp/meshes" --grasps "$models/grasps/watering_can.yaml" --out "$tmp/x/watering_can.json"
+  "$bin" train shape-space --category watering_can --meshes "$tmp/meshes" --grasps "$models/grasps/watering_can.yaml" --out "$tmp/x/shape_spaces/watering_can.json"
 expect_error "a grasp file of another category" "'category' is 'watering_can'" \
-  "$bin" train shape-space --category my_can --meshes "$tmp/meshes" --grasps "$models/grasps/watering_can.yaml" --out "$tmp/x/my_can.json"
-expect_error "an output not named as the category" "--out" "${train[@]}" --meshes "$tmp/meshes" --out "$tmp/x/other.json"
-expect_error "no grasp file" "--grasps" "$bin" train shape-space --category my_can --meshes "$tmp/meshes" --out "$tmp/x/my_can.json"
-expect_error "a missing folder" "$tmp/none" "${train[@]}" --meshes "$tmp/none" --out "$tmp/x/my_can.json"
+  "$bin" train shape-space --category my_can --meshes "$tmp/meshes" --grasps "$models/grasps/watering_can.yaml" --out "$tmp/x/shape_spaces/my_can.json"
+expect_error "an output not named as the category" "--out" "${train[@]}" --meshes "$tmp/meshes" --out "$tmp/x/shape_spaces/other.json"
+expect_error "an output outside a shape_spaces folder" "shape_spaces" "${train[@]}" --meshes "$tmp/meshes" --out "$tmp/x/my_can.json"
+expect_error "no grasp file" "--grasps" "$bin" train shape-space --category my_can --meshes "$tmp/meshes" --out "$tmp/x/shape_spaces/my_can.json"
+expect_error "a missing folder" "$tmp/none" "${train[@]}" --meshes "$tmp/none" --out "$tmp/x/shape_spaces/my_can.json"
 mkdir -p "$tmp/two" "$tmp/nocanon"
 cp "$tmp/meshes/watering_can_train_0"{8,9}.obj "$tmp/two/"
-expect_error "two meshes" "at least 3" "${train[@]}" --meshes "$tmp/two" --out "$tmp/x/my_can.json"
+expect_error "two meshes" "at least 3" "${train[@]}" --meshes "$tmp/two" --out "$tmp/x/shape_spaces/my_can.json"
 cp "$tmp/meshes/watering_can_train_0"{6,7,8}.obj "$tmp/nocanon/"
-expect_error "the canonical instance absent" "watering_can_train_09" "${train[@]}" --meshes "$tmp/nocanon" --out "$tmp/x/my_can.json"
+expect_error "the canonical instance absent" "watering_can_train_09" "${train[@]}" --meshes "$tmp/nocanon" --out "$tmp/x/shape_spaces/my_can.json"
 expect_error "a canonical file of another name" "--canonical" \
-  "${train[@]}" --meshes "$tmp/nocanon" --canonical "$tmp/meshes/watering_can_train_06.obj" --out "$tmp/x/my_can.json"
-expect_error "--seed with --meshes" "--seed" "${train[@]}" --meshes "$tmp/meshes" --seed 3 --out "$tmp/x/my_can.json"
+  "${train[@]}" --meshes "$tmp/nocanon" --canonical "$tmp/meshes/watering_can_train_06.obj" --out "$tmp/x/shape_spaces/my_can.json"
+expect_error "--seed with --meshes" "--seed" "${train[@]}" --meshes "$tmp/meshes" --seed 3 --out "$tmp/x/shape_spaces/my_can.json"
 expect_error "retraining a category from files without its files" "--meshes" \
-  "$bin" train shape-space --category my_can --out "$tmp/x/my_can.json"
-[ -e "$tmp/x/my_can.json" ] && fail "a refused training wrote its model"
+  "$bin" train shape-space --category my_can --out "$tmp/x/shape_spaces/my_can.json"
+[ -e "$tmp/x/shape_spaces/my_can.json" ] && fail "a refused training wrote its model"
 [ "$failures" -eq 0 ] && echo "all user-category CLI checks passed"
 exit "$failures"
