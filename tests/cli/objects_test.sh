@@ -6,10 +6,7 @@
 set -u
 bin="$1"
 assets="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/check.sh"
 
 out="$("$bin" objects list 2>/dev/null)" || fail "list exited non-zero"
 for c in watering_can drill spray_bottle; do grep -q "^$c " <<<"$out" || fail "list does not name $c"; done
@@ -27,13 +24,6 @@ cmp -s "$tmp/a/drill_test_00.json" "$tmp/c/drill_test_00.json" && fail "another 
 "$bin" objects clouds "$tmp/a/drill_test_00.json" --out "$tmp/clouds" --voxel 0.01 >/dev/null 2>&1 || fail "clouds"
 for f in drill_test_00_full.pcd drill_test_00_view0.pcd clouds.json; do [ -s "$tmp/clouds/$f" ] || fail "clouds did not write $f"; done
 
-expect_error() {
-  local name="$1" needle="$2"; shift 2
-  local msg rc
-  msg="$("$@" 2>&1)"; rc=$?
-  if [ "$rc" -eq 0 ] || [ "$rc" -ge 128 ]; then fail "$name: exit code $rc"; return; fi
-  grep -qF -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $(tail -1 <<<"$msg")"
-}
 expect_error "unknown category" "teapot" "$bin" objects generate --category teapot --out "$tmp/x"
 expect_error "missing mesh" "$tmp/none.stl" "$bin" objects import "$tmp/none.stl" --category drill --mass 1.5 --out "$tmp/x"
 printf 'not a mesh\n' > "$tmp/junk.stl"

@@ -6,10 +6,7 @@
 set -u
 bin="$1"
 models="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/check.sh"
 learn() { "$bin" train grasps --category watering_can --instances 2 --samples 4 --no-retrain "$@"; }
 
 learn --out "$tmp/a" >"$tmp/a.log" 2>&1 || fail "train grasps exited non-zero: $(tail -1 "$tmp/a.log")"
@@ -37,13 +34,6 @@ for key in '"learned"' '"baseline"' '"grasp_rate"' '"functional_rate"' '"per_cas
 done
 grep -q "RA-L 2018" "$tmp/ral.log" || fail "ral-table1 printed no RA-L row"
 
-expect_error() {
-  local name="$1" needle="$2"; shift 2
-  local msg rc
-  msg="$("$@" 2>&1)"; rc=$?
-  if [ "$rc" -eq 0 ] || [ "$rc" -ge 128 ]; then fail "$name: exit code $rc"; return; fi
-  grep -qF -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $(tail -1 <<<"$msg")"
-}
 sed 's/^  - name: top_handle+rear_handle/  - name: top_handle+rear_handle\n    hands: 2/' "$models/grasps/watering_can.yaml" > "$tmp/unknown.yaml"
 expect_error "unknown field" "variants[0].hands" learn --grasps "$tmp/unknown.yaml" --out "$tmp/x"
 sed '/^    right:/,$d' "$models/grasps/watering_can.yaml" > "$tmp/nohand.yaml"

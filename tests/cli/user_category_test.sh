@@ -7,17 +7,7 @@
 set -u
 bin="$1"
 models="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-expect_error() {
-  local name="$1" needle="$2"; shift 2
-  local msg rc
-  msg="$("$@" 2>&1)"; rc=$?
-  if [ "$rc" -eq 0 ] || [ "$rc" -ge 128 ]; then fail "$name: exit code $rc"; return; fi
-  grep -qF -- "$needle" <<<"$msg" || fail "$name: message does not name '$needle': $(tail -1 <<<"$msg")"
-}
+source "$(dirname "$0")/check.sh"
 
 # Four training cans with the grasp file's canonical instance (watering_can_train_09) among them.
 "$bin" objects generate --category watering_can --split train --count 10 --out "$tmp/gen" >/dev/null 2>&1 || fail "generate"
