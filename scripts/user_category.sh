@@ -72,10 +72,13 @@ learn_s=$(( $(date +%s) - t0 ))
 tail -1 "$work/learn.log"
 runs user_can_learned user_can
 runs watering_can watering_can
-python3 - "$out" "$train_s" "$learn_s" "$jobs" $seeds <<'PY'
+command="scripts/user_category.sh $out --jobs $jobs$([ "$seeds" = "1 2 3" ] || echo " --seeds \"$seeds\"")"
+python3 - "$out" "$train_s" "$learn_s" "$jobs" "$command" "$("$bin" --version)" "$(date -u +%Y-%m-%dT%H:%M:%SZ)" $seeds <<'PY'
 import json, sys
-out, train_s, learn_s, jobs, seeds = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), sys.argv[5:]
-rows = {"train_shape_space_s": train_s, "train_grasps_s": learn_s, "jobs": jobs}
+out, train_s, learn_s, jobs, command, commit, date = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), *sys.argv[5:8]
+seeds = sys.argv[8:]
+rows = {"provenance": {"command": command, "commit": commit, "date": date},
+        "train_shape_space_s": train_s, "train_grasps_s": learn_s, "jobs": jobs}
 for category in ("user_can_transferred", "user_can_learned", "watering_can"):
     cells = first = 0
     per_instance = {}

@@ -397,6 +397,30 @@ std::string graspLearningTable(const std::string& results_dir) {
   return md.str() + sources.markdown();
 }
 
+// ---- user_category: a category trained from files, picked (scripts/user_category.sh) ----
+std::string userCategoryTable(const std::string& results_dir) {
+  std::ostringstream md;
+  Sources sources;
+  const ResultFile& f = sources.add(ResultFile(results_dir, "user_category/summary.json"));
+  md << "| case | first attempt | per test mesh |\n| --- | --- | --- |\n";
+  const std::pair<const char*, const char*> cases[] = {
+      {"user_can_transferred", "`user_can` from 12 meshes, the canonical motion moved by each field"},
+      {"user_can_learned", "`user_can`, its grasps learned in the floating hand (`train grasps`)"},
+      {"watering_can", "the built-in family on the same meshes"}};
+  for (const auto& [key, label] : cases) {
+    const double cells = f.number({key, "cells"});
+    std::string per_mesh;
+    for (const auto& [name, m] : f.at({key, "per_instance"}).items())
+      per_mesh += (per_mesh.empty() ? "" : ", ") + format("%.0f", f.number(m, {"first_attempt_successes"})) + "/" +
+                  format("%.0f", f.number(m, {"cells"}));
+    md << "| " << label << " | " << ofN(f.number({key, "first_attempt_successes"}) / cells, cells) << " | " << per_mesh
+       << " |\n";
+  }
+  md << "\nTraining " << format("%.0f s", f.number({"train_shape_space_s"})) << ", learning the grasps "
+     << format("%.0f s", f.number({"train_grasps_s"})) << " (" << format("%.0f", f.number({"jobs"})) << " jobs).\n";
+  return md.str() + sources.markdown();
+}
+
 // ---- reach: where on the table the arms reach the true grasps (bench reach) ----
 std::string reachTable(const std::string& results_dir) {
   std::ostringstream md;
@@ -569,6 +593,8 @@ const std::vector<ResultsTable>& resultsTables() {
        &graspLearningTable},
       {"reach", "where on the table the arms reach the true grasps, per category and yaw (results/reach/)",
        &reachTable},
+      {"user_category", "a category trained from the cans' meshes, picked on held-out meshes (results/user_category/)",
+       &userCategoryTable},
       {"foundation", "simulation, IK, collision and demo (results/foundation/, results/collision/)",
        &foundationTable},
       {"reproduce_time", "one line: how long the last scripts/reproduce.sh took (results/reproduce.json)",
