@@ -61,10 +61,14 @@ shape::TrainingInstance trainingInstance(const objects::ObjectInstance& o, Eigen
   return t;
 }
 
-std::vector<Eigen::Vector3d> readCloud(const std::string& path) {
+std::string lowerCaseExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".ply") return objects::readPcd(path);
+  return ext;
+}
+
+std::vector<Eigen::Vector3d> readCloud(const std::string& path) {
+  if (lowerCaseExtension(path) != ".ply") return objects::readPcd(path);
   std::vector<Eigen::Vector3d> points;
   for (const Eigen::Vector3d& v : objects::readPly(path).vertices)
     if (v.allFinite()) points.push_back(v);

@@ -34,6 +34,8 @@ void runParallel(const std::vector<int>& items, int jobs, const std::function<vo
 // The p-quantile (0..1) of v, linear between order statistics; NaN when v is empty.
 double percentile(std::vector<double> v, double p);
 
+// The file name's extension in lower case, with its dot ("" when none).
+std::string lowerCaseExtension(const std::string& path);
 // A PCD file's points, or a PLY's vertices (a point cloud's or a mesh's); non-finite points
 // dropped. Throws std::runtime_error naming the file when it is missing or malformed.
 std::vector<Eigen::Vector3d> readCloud(const std::string& path);

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -20,12 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-std::string lowerExtension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 std::vector<std::string> sortedFiles(const fs::path& dir, const std::string& option,
                                      const std::function<bool(const fs::path&)>& take) {
@@ -42,7 +38,7 @@ std::vector<std::string> inputFiles(const FileTrainingOptions& o) {
   if (o.meshes.empty() == o.clouds.empty()) throw std::runtime_error("train shape-space: give exactly one of --meshes and --clouds");
   if (!o.meshes.empty())
     return sortedFiles(o.meshes, "--meshes '" + o.meshes + "'", [](const fs::path& p) {
-      const std::string e = lowerExtension(p);
+      const std::string e = lowerCaseExtension(p.string());
       return e == ".obj" || e == ".stl" || e == ".ply" || e == ".dae";
     });
   const fs::path pattern(o.clouds);
@@ -51,7 +47,7 @@ std::vector<std::string> inputFiles(const FileTrainingOptions& o) {
   if (dir.string().find_first_of("*?[") != std::string::npos)
     throw std::runtime_error("--clouds '" + o.clouds + "': only the file name may hold a pattern");
   return sortedFiles(dir, "--clouds '" + o.clouds + "'", [&](const fs::path& p) {
-    const std::string e = lowerExtension(p);
+    const std::string e = lowerCaseExtension(p.string());
     return (e == ".pcd" || e == ".ply") && fnmatch(name.c_str(), p.filename().string().c_str(), 0) == 0;
   });
 }
