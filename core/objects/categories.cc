@@ -103,7 +103,10 @@ const Category& category(const std::string& name) {
     if (name == c.name) return c;
     known += (known.empty() ? "" : ", ") + c.name;
   }
-  throw std::invalid_argument("unknown category '" + name + "' (known: " + known + ")");
+  std::string folders;  // where a category trained from files would have been found
+  for (const std::string& dir : categoryDirectories()) folders += (folders.empty() ? "" : ", ") + dir + "/shape_spaces";
+  throw std::invalid_argument("unknown category '" + name + "' (known: " + known + "; categories from files are found in " +
+                              folders + ")");
 }
 
 ObjectInstance generateInstance(const Category& c, const GenerateOptions& options, Split split, int index) {

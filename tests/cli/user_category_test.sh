@@ -65,6 +65,8 @@ DUALPICK_CATEGORIES="$tmp/cats2" expect_error "train grasps on a category from c
   "$bin" train grasps --category my_can --mass 0.6 --samples 2 --out "$tmp/learn2"
 
 # Bad input.
+DUALPICK_CATEGORIES="$tmp/nowhere" expect_error "a category in no searched folder" "$tmp/nowhere/shape_spaces" \
+  "$bin" register "$tmp/clouds/watering_can_train_07_view0.pcd" --category my_can
 printf 'category: my_can\nsplit: test\nyaws: [0.0]\n' > "$tmp/no_meshes.yaml"
 expect_error "a category from files without meshes" "meshes" "$bin" run "$tmp/no_meshes.yaml" --out "$tmp/x1"
 sed 's/^seed: 1$/seed: 1\npick: {detector: network}/' "$tmp/my_can_run.yaml" > "$tmp/network.yaml"
