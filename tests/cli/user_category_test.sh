@@ -61,6 +61,10 @@ grep -q "learned: left [0-9]*/4, right [0-9]*/4 instances" "$tmp/learn.log" || f
 [ -s "$tmp/learn/report.md" ] || fail "train grasps wrote no report"
 cmp -s "$tmp/transferred.json" "$tmp/cats/shape_spaces/my_can.json" && grep -q "learned: left 0/4, right 0/4" "$tmp/learn.log" \
   && echo "note: no sample functional, the model is the transferred one"
+python3 -c "import json,sys; r=json.load(open(sys.argv[1])); del r['keep_origin']; json.dump(r, open(sys.argv[1], 'w'))" \
+  "$tmp/cats/training/my_can.json"
+expect_error "a training record without keep_origin" "'keep_origin'" \
+  "$bin" train grasps --category my_can --mass 0.6 --samples 2 --out "$tmp/learn3"
 DUALPICK_CATEGORIES="$tmp/cats2" expect_error "train grasps on a category from clouds" "clouds" \
   "$bin" train grasps --category my_can --mass 0.6 --samples 2 --out "$tmp/learn2"
 
