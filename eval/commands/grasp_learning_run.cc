@@ -1,5 +1,6 @@
 // learnInstance / applyRecord (grasp_learning_run.h).
 #include "commands/grasp_learning_run.h"
+#include "commands/shape_space_training.h"
 
 #include <spdlog/spdlog.h>
 
@@ -48,8 +49,7 @@ void setFunction(sim::GraspMotion& motion, shape::GraspFunction function, const 
 nlohmann::json learnInstance(const shape::ShapeSpaceModel& model, std::size_t i, const objects::ObjectInstance& o,
                              const shape::CanonicalGrasps& grasps, const LearnOptions& options) {
   const shape::CanonicalVariant& v = grasps.variant(model.grasp_variants[i]);
-  const shape::AnchoredGrasp moved = shape::warpGrasp(
-      model.field(model.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), v.anchored(), model.rotation_radius);
+  const shape::AnchoredGrasp moved = onTrainingInstance(model, i, v.anchored());
   const shape::ControlPoses hands = shape::handPoses(moved);
   nlohmann::json row = {{"instance", o.name}, {"variant", v.name}};
   for (const bool right : {false, true}) {

@@ -155,8 +155,7 @@ std::vector<objects::ObjectInstance> trainingMeshInstances(const FileTrainingRec
                                model.training_instances[i] + "' (retrain it)");
     objects::ObjectInstance o = importedInstance(r.files[i], name, r.category, r.import, {}, 0.0, mass);
     const shape::CanonicalVariant& v = grasps.variant(model.grasp_variants[i]);
-    const shape::AnchoredGrasp moved = shape::warpGrasp(
-        model.field(model.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), v.anchored(), model.rotation_radius);
+    const shape::AnchoredGrasp moved = onTrainingInstance(model, i, v.anchored());
     o.left.region = v.left.region;
     o.right.region = v.right.region;
     for (const bool right : {false, true}) {
@@ -186,21 +185,21 @@ FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
   if (!(o.cloud_voxel > 0.0)) throw std::runtime_error("--voxel " + std::to_string(o.cloud_voxel) + ": must be positive");
 
   FileTraining t;
-  t.grasps = shape::loadCanonicalGrasps(o.grasps);  // throws naming the file and the field
+  const shape::CanonicalGrasps grasps = shape::loadCanonicalGrasps(o.grasps);  // throws naming the file and the field
   const std::string grasp_source = "grasp file '" + o.grasps + "'";
-  if (t.grasps.category != o.category)
-    throw std::runtime_error(grasp_source + ": 'category' is '" + t.grasps.category + "', training '" + o.category + "'");
-  if (t.grasps.variants.size() != 1)
-    throw std::runtime_error(grasp_source + ": 'variants' has " + std::to_string(t.grasps.variants.size()) +
+  if (grasps.category != o.category)
+    throw std::runtime_error(grasp_source + ": 'category' is '" + grasps.category + "', training '" + o.category + "'");
+  if (grasps.variants.size() != 1)
+    throw std::runtime_error(grasp_source + ": 'variants' has " + std::to_string(grasps.variants.size()) +
                              "; a category trained from files takes one grasp variant");
 
   t.files = inputFiles(o);
   if (!o.canonical.empty()) {
     if (!fs::is_regular_file(o.canonical)) throw std::runtime_error("--canonical '" + o.canonical + "': no such file");
     const std::string stem = fs::path(o.canonical).stem().string();
-    if (stem != t.grasps.canonical_instance)
+    if (stem != grasps.canonical_instance)
       throw std::runtime_error("--canonical '" + o.canonical + "' is '" + stem + "'; the " + grasp_source +
-                               " was designed on '" + t.grasps.canonical_instance + "'");
+                               " was designed on '" + grasps.canonical_instance + "'");
     const bool listed = std::any_of(t.files.begin(), t.files.end(), [&](const std::string& f) {
       return fs::equivalent(f, o.canonical);
     });
@@ -214,11 +213,11 @@ FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
     const auto [it, fresh] = by_name.emplace(fs::path(f).stem().string(), f);
     if (!fresh) throw std::runtime_error(inputs + ": '" + it->second + "' and '" + f + "' are both instance '" + it->first + "'");
   }
-  if (!by_name.count(t.grasps.canonical_instance))
-    throw std::runtime_error(grasp_source + ": canonical_instance '" + t.grasps.canonical_instance + "' is none of the " +
+  if (!by_name.count(grasps.canonical_instance))
+    throw std::runtime_error(grasp_source + ": canonical_instance '" + grasps.canonical_instance + "' is none of the " +
                              std::to_string(t.files.size()) + " inputs of " + inputs + " (add --canonical FILE)");
 
-  const shape::CanonicalVariant& v = t.grasps.variants.front();
+  const shape::CanonicalVariant& v = grasps.variants.front();
   const shape::AnchoredGrasp canonical_grasp = v.anchored();
   objects::MeshImportOptions import = o.import;
   import.centre_on_bottom = !o.keep_origin;
@@ -233,7 +232,7 @@ FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error("'" + f + "': " + e.what());
     }
-    if (d.name == t.grasps.canonical_instance) shape::checkAnchors(t.grasps, points, d.name, grasp_source);
+    if (d.name == grasps.canonical_instance) shape::checkAnchors(grasps, points, d.name, grasp_source);
     d.cloud = toMatrix(points);
     d.grasp = shape::handPoses(canonical_grasp);  // replaced by the transferred motion below
     d.left_anchor = v.left.anchor;
@@ -246,21 +245,14 @@ FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
   t.trained.data_seconds = std::chrono::duration<double>(Clock::now() - start).count();
 
   shape::ShapeSpaceOptions options = o.shape;
-  options.canonical = t.grasps.canonical_instance;
-  options.progress = [&data](int i, const std::string& name, double seconds) {
-    if (seconds > 0.0)
-      spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, data.size(), name, seconds);
-    else
-      spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, data.size(), name);
-  };
+  options.canonical = grasps.canonical_instance;
+  options.progress = cpdProgressLog(data.size());
   // The fields first; then each instance's control poses are the canonical motion moved by its
   // field, and the regression is trained on those.
   const shape::TrainResult fields = shape::trainShapeSpace(o.category, data, options);
   if (!fields.ok()) throw std::runtime_error("train shape-space: " + fields.reason);
   for (std::size_t i = 0; i < data.size(); ++i) {
-    const shape::ShapeSpaceModel& m = fields.model;
-    const shape::AnchoredGrasp moved = shape::warpGrasp(
-        m.field(m.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), canonical_grasp, m.rotation_radius);
+    const shape::AnchoredGrasp moved = onTrainingInstance(fields.model, i, canonical_grasp);
     data[i].grasp = shape::handPoses(moved);
     data[i].left_anchor = moved.anchors.left_grasp.translation();
     data[i].right_anchor = moved.anchors.right_grasp.translation();
@@ -268,7 +260,6 @@ FileTraining trainShapeSpaceFromFiles(const FileTrainingOptions& o) {
   t.trained.result = shape::trainShapeSpace(o.category, data, options);
   if (!t.trained.result.ok()) throw std::runtime_error("train shape-space: " + t.trained.result.reason);
   t.trained.data = std::move(data);
-  t.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return t;
 }
 

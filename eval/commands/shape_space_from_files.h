@@ -34,9 +34,7 @@ struct FileTrainingOptions {
 
 struct FileTraining {
   std::vector<std::string> files;  // the instances' files, in training order (names: their stems)
-  shape::CanonicalGrasps grasps;
   TrainedShapeSpace trained;       // the model on the transferred control poses
-  double seconds = 0.0;            // both trainings and the clouds
 };
 
 // What a category from files was trained from, written beside its model as

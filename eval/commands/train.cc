@@ -192,15 +192,24 @@ TrainedShapeSpace trainShapeSpaceOn(const objects::Category& category, const std
   }
   t.data_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const auto& data = t.data;
-  options.progress = [&data](int i, const std::string& name, double seconds) {
-    if (seconds > 0.0)
-      spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, data.size(), name, seconds);
-    else
-      spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, data.size(), name);
-  };
+  options.progress = cpdProgressLog(data.size());
   t.result = shape::trainShapeSpace(category.name, t.data, options);
   if (!t.result.ok()) throw std::runtime_error("train shape-space: " + t.result.reason);
   return t;
+}
+
+std::function<void(int, const std::string&, double)> cpdProgressLog(std::size_t count) {
+  return [count](int i, const std::string& name, double seconds) {
+    if (seconds > 0.0)
+      spdlog::info("[{}/{}] {}: CPD {:.2f} s", i + 1, count, name, seconds);
+    else
+      spdlog::info("[{}/{}] {}: canonical (W = 0)", i + 1, count, name);
+  };
+}
+
+shape::AnchoredGrasp onTrainingInstance(const shape::ShapeSpaceModel& model, std::size_t i, const shape::AnchoredGrasp& grasp) {
+  return shape::warpGrasp(model.field(model.training_latents.row(static_cast<Eigen::Index>(i)).transpose()), grasp,
+                          model.rotation_radius);
 }
 
 Runner setupTrainSegmentation(CLI::App& app);  // train_segmentation.cc

@@ -53,14 +53,11 @@ grep -q '"instance":"watering_can_train_07"' "$tmp/run/trials.jsonl" 2>/dev/null
 # model trained again on them.
 [ -s "$tmp/cats/training/my_can.json" ] || fail "train from meshes wrote no training record"
 [ -s "$tmp/cats/grasps/my_can.yaml" ] || fail "train from meshes did not copy the grasp file into the category's folder"
-cp "$tmp/cats/shape_spaces/my_can.json" "$tmp/transferred.json"
 expect_error "train grasps without the mass" "--mass" "$bin" train grasps --category my_can --samples 2 --out "$tmp/learn"
 "$bin" train grasps --category my_can --mass 0.6 --samples 2 --jobs 2 --out "$tmp/learn" >"$tmp/learn.log" 2>&1 \
   || fail "train grasps: $(tail -1 "$tmp/learn.log")"
 grep -q "learned: left [0-9]*/4, right [0-9]*/4 instances" "$tmp/learn.log" || fail "train grasps did not learn on the 4 meshes"
 [ -s "$tmp/learn/report.md" ] || fail "train grasps wrote no report"
-cmp -s "$tmp/transferred.json" "$tmp/cats/shape_spaces/my_can.json" && grep -q "learned: left 0/4, right 0/4" "$tmp/learn.log" \
-  && echo "note: no sample functional, the model is the transferred one"
 python3 -c "import json,sys; r=json.load(open(sys.argv[1])); del r['keep_origin']; json.dump(r, open(sys.argv[1], 'w'))" \
   "$tmp/cats/training/my_can.json"
 expect_error "a training record without keep_origin" "'keep_origin'" \
