@@ -6,6 +6,7 @@ add_library(dualpick_core
   planning/planners.cc
   planning/stomp_new.cc
   planning/stomp.cc
+  planning/time_parametrisation.cc
   planning/ompl_planners.cc
   planning/checker_distance.cc
   kinematics/robot_model.cc

@@ -11,6 +11,7 @@
 #include <ompl/base/spaces/constraint/ProjectedStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/est/BiEST.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -63,6 +64,11 @@ class SeededRRTConnect : public og::RRTConnect {
   SeededRRTConnect(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::RRTConnect(si) {
     rng_.setLocalSeed(seed);
   }
+};
+
+class SeededBiEst : public og::BiEST {
+ public:
+  SeededBiEst(const ob::SpaceInformationPtr& si, std::uint_fast32_t seed) : og::BiEST(si) { rng_.setLocalSeed(seed); }
 };
 
 class SeededSimplifier : public og::PathSimplifier {
@@ -283,11 +289,25 @@ void refineStraightSegments(std::vector<Eigen::VectorXd>& keyframes, DualArmCost
   }
 }
 
+enum class OmplAlgorithm { kRrtConnect, kBiEst };
+
+// The planner, its step set (in joint space, or along the manifold) when the options give one.
+ob::PlannerPtr makePlanner(OmplAlgorithm algorithm, const ob::SpaceInformationPtr& si, std::uint_fast32_t seed,
+                           double range) {
+  if (algorithm == OmplAlgorithm::kBiEst) {
+    auto p = std::make_shared<SeededBiEst>(si, seed);
+    if (range > 0.0) p->setRange(range);
+    return p;
+  }
+  auto p = std::make_shared<SeededRRTConnect>(si, seed);
+  if (range > 0.0) p->setRange(range);
+  return p;
+}
+
 PlanResult solveWithOmpl(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
-                         const Termination& termination, bool constrained) {
+                         const Termination& termination, bool constrained, OmplAlgorithm algorithm, const char* name) {
   quietOmpl();
   const Stopwatch clock;
-  const char* name = constrained ? "ompl_projected" : "ompl_rrtconnect";
   PlanResult result;
   auto finish = [&](PlannerStatus status, std::string reason) {
     result.status = status;
@@ -349,8 +369,8 @@ PlanResult solveWithOmpl(const DualArmProblem& problem, const PlanningOptions& c
   si->freeState(start);
   si->freeState(goal);
 
-  auto planner = std::make_shared<SeededRRTConnect>(si, streamSeed(common.seed, kStreamPlanner));
-  if (const double range = constrained ? options.manifold_range : options.range; range > 0.0) planner->setRange(range);
+  const ob::PlannerPtr planner = makePlanner(algorithm, si, streamSeed(common.seed, kStreamPlanner),
+                                             constrained ? options.manifold_range : options.range);
   planner->setProblemDefinition(pdef);
   planner->setup();
 
@@ -404,6 +424,15 @@ PlanResult solveWithOmpl(const DualArmProblem& problem, const PlanningOptions& c
 
 }  // namespace
 
+Settings settingsOf(const OmplOptions& o) {
+  return {{"range", o.range},
+          {"manifold_range", o.manifold_range},
+          {"simplify_time_s", o.simplify_time_s},
+          {"constraint_tolerance", o.constraint_tolerance},
+          {"manifold_delta", o.manifold_delta},
+          {"refine_rounds", o.refine_rounds}};
+}
+
 std::string invalidOmplOptions(const OmplOptions& o) {
   std::ostringstream s;
   if (!(o.range >= 0.0) || !std::isfinite(o.range))
@@ -423,12 +452,22 @@ std::string invalidOmplOptions(const OmplOptions& o) {
 
 PlanResult solveOmplRrtConnect(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
                                const Termination& termination) {
-  return solveWithOmpl(problem, common, options, termination, false);
+  return solveWithOmpl(problem, common, options, termination, false, OmplAlgorithm::kRrtConnect, "ompl_rrtconnect");
+}
+
+PlanResult solveOmplBiEst(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
+                          const Termination& termination) {
+  return solveWithOmpl(problem, common, options, termination, false, OmplAlgorithm::kBiEst, "ompl_biest");
+}
+
+PlanResult solveOmplProjectedBiEst(const DualArmProblem& problem, const PlanningOptions& common,
+                                   const OmplOptions& options, const Termination& termination) {
+  return solveWithOmpl(problem, common, options, termination, true, OmplAlgorithm::kBiEst, "ompl_projected_biest");
 }
 
 PlanResult solveOmplProjected(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
                               const Termination& termination) {
-  return solveWithOmpl(problem, common, options, termination, true);
+  return solveWithOmpl(problem, common, options, termination, true, OmplAlgorithm::kRrtConnect, "ompl_projected");
 }
 
 }  // namespace dualpick::planning

@@ -9,19 +9,33 @@ const std::vector<PlannerEntry>& planners() {
       {"stomp_new", "STOMP-New with the closure term (Humanoids 2018), closure projection on", true, true,
        [](const DualArmProblem& p, const PlanningOptions& c, const PlannerConfig& cfg, const Termination& t) {
          return solveStompNew(p, c, cfg.stomp_new, t);
-       }},
+       },
+       [](const PlannerConfig& cfg) { return settingsOf(cfg.stomp_new); }},
       {"stomp", "original STOMP (Kalakrishnan et al. 2011), the same cost terms", true, true,
        [](const DualArmProblem& p, const PlanningOptions& c, const PlannerConfig& cfg, const Termination& t) {
          return solveStomp(p, c, cfg.stomp, t);
-       }},
+       },
+       [](const PlannerConfig& cfg) { return settingsOf(cfg.stomp); }},
       {"ompl_rrtconnect", "OMPL RRTConnect + PathSimplifier, no closure", true, false,
        [](const DualArmProblem& p, const PlanningOptions& c, const PlannerConfig& cfg, const Termination& t) {
          return solveOmplRrtConnect(p, c, cfg.ompl, t);
-       }},
+       },
+       [](const PlannerConfig& cfg) { return settingsOf(cfg.ompl); }},
       {"ompl_projected", "OMPL ProjectedStateSpace (closure as a constraint) + RRTConnect", false, true,
        [](const DualArmProblem& p, const PlanningOptions& c, const PlannerConfig& cfg, const Termination& t) {
          return solveOmplProjected(p, c, cfg.ompl, t);
-       }},
+       },
+       [](const PlannerConfig& cfg) { return settingsOf(cfg.ompl); }},
+      {"ompl_biest", "OMPL BiEST (bidirectional EST) + PathSimplifier, no closure", true, false,
+       [](const DualArmProblem& p, const PlanningOptions& c, const PlannerConfig& cfg, const Termination& t) {
+         return solveOmplBiEst(p, c, cfg.ompl, t);
+       },
+       [](const PlannerConfig& cfg) { return settingsOf(cfg.ompl); }},
+      {"ompl_projected_biest", "OMPL ProjectedStateSpace (closure as a constraint) + BiEST", false, true,
+       [](const DualArmProblem& p, const PlanningOptions& c, const PlannerConfig& cfg, const Termination& t) {
+         return solveOmplProjectedBiEst(p, c, cfg.ompl, t);
+       },
+       [](const PlannerConfig& cfg) { return settingsOf(cfg.ompl); }},
   };
   return list;
 }

@@ -95,6 +95,17 @@ void sampleStompNoise(const Eigen::MatrixXd& factor, double stddev, std::mt19937
   }
 }
 
+Settings settingsOf(const StompOptions& o) {
+  return {{"keyframes", o.keyframes},
+          {"rollouts", o.rollouts},
+          {"reused_rollouts", o.reused_rollouts},
+          {"noise_stddev", o.noise_stddev},
+          {"noise_decay", o.noise_decay},
+          {"min_noise_stddev", o.min_noise_stddev},
+          {"sensitivity", o.sensitivity},
+          {"control_cost_weight", o.control_cost_weight}};
+}
+
 std::string invalidStompOptions(const StompOptions& o) {
   std::ostringstream s;
   if (o.keyframes < 3)

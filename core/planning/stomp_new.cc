@@ -40,6 +40,21 @@ void evaluate(DualArmCosts& costs, const PlanningOptions& common, const StompNew
 
 }  // namespace
 
+Settings settingsOf(const StompNewOptions& o) {
+  return {{"keyframes", o.keyframes},
+          {"rollouts", o.rollouts},
+          {"noise_stddev", o.noise_stddev},
+          {"closure_noise_stddev", o.closure_noise_stddev},
+          {"noise_decay", o.noise_decay},
+          {"min_noise_stddev", o.min_noise_stddev},
+          {"stall_iterations", o.stall_iterations},
+          {"sensitivity", o.sensitivity},
+          {"closure_projection", o.closure_projection ? 1.0 : 0.0},
+          {"coarse_checks_per_transition", o.coarse_checks_per_transition},
+          {"projection_iterations", o.projection_iterations},
+          {"smoothing_passes", o.smoothing_passes}};
+}
+
 std::string invalidStompNewOptions(const StompNewOptions& o) {
   if (o.keyframes < 3) return "keyframes must be >= 3";
   if (o.rollouts < 1) return "rollouts must be >= 1";

@@ -24,7 +24,9 @@ struct Row {
   bool closure = false;
   int runs = 0, valid = 0;
   double mean = 0, stddev = 0, median = 0, p95 = 0;
-  double max_t = 0, max_r = 0, path = 0, motion = 0;  // path: joint-space length; motion: timed s
+  // path: joint-space length; motion: the timed trajectory's s; rest: the same keyframes timed
+  // rest to rest at the same limits; stops: interior keyframes the trajectory rests at.
+  double max_t = 0, max_r = 0, path = 0, motion = 0, rest = 0, stops = 0;
   std::string last_failure;
 };
 
@@ -34,6 +36,10 @@ Row runPlanner(const planning::PlannerEntry& entry, const planning::DualArmProbl
   row.closure = problem.closure;
   row.runs = runs;
   std::vector<double> times;
+  Eigen::VectorXd velocity_limits(static_cast<Eigen::Index>(problem.joints.size()));
+  for (std::size_t i = 0; i < problem.joints.size(); ++i)
+    velocity_limits[static_cast<Eigen::Index>(i)] =
+        problem.model->joints()[static_cast<std::size_t>(problem.model->jointIndex(problem.joints[i]))].velocity;
   for (int run = 0; run < runs; ++run) {
     planning::PlanningOptions common;
     common.seed = static_cast<unsigned>(run + 1);
@@ -51,6 +57,10 @@ Row runPlanner(const planning::PlannerEntry& entry, const planning::DualArmProbl
     row.max_r = std::max(row.max_r, r.max_closure_rotation);
     for (size_t k = 1; k < r.keyframes.size(); ++k) row.path += (r.keyframes[k] - r.keyframes[k - 1]).norm();
     row.motion += r.trajectory.duration();
+    planning::PlanningOptions rest = common;
+    rest.timing = planning::Timing::kRestToRest;
+    row.rest += planning::timePlan(problem.joints, r.keyframes, velocity_limits, rest).duration();
+    row.stops += static_cast<double>(r.trajectory_stops);
   }
   row.mean = std::accumulate(times.begin(), times.end(), 0.0) / static_cast<double>(times.size());
   double var = 0;
@@ -61,6 +71,8 @@ Row runPlanner(const planning::PlannerEntry& entry, const planning::DualArmProbl
   if (row.valid > 0) {
     row.path /= row.valid;
     row.motion /= row.valid;
+    row.rest /= row.valid;
+    row.stops /= row.valid;
   }
   return row;
 }
@@ -107,20 +119,24 @@ Runner setupBenchTrajopt(CLI::App& app) {
     // The seed's Table I: planner, closure, success, runtime mean +- std; ours adds median, p95,
     // the densely measured closure deviation, the median's ratio to stomp_new's, and the mean
     // joint-space path length and timed duration of the valid answers.
-    std::printf("%-16s %-8s %8s %19s %10s %10s %11s %11s %9s %8s %8s\n", "planner", "closure", "success",
+    std::printf("%-16s %-8s %8s %19s %10s %10s %11s %11s %9s %8s %8s %8s %6s\n", "planner", "closure", "success",
                 "runtime s (mean±std)", "median s", "p95 s", "max t_dev m", "max o_dev", "/stomp_new", "path rad",
-                "motion s");
+                "motion s", "rest s", "stops");
     for (const auto& [problem_name, problem] : setup.problems) {
       double reference = std::nan("");
       for (const auto* entry : selected) {
         if (!entry->handles(problem)) continue;
         const Row row = runPlanner(*entry, problem, a->runs, a->time_limit);
         if (row.planner == "stomp_new") reference = row.median;
-        std::printf("%-16s %-8s %3d/%-4d %9.4f ± %-7.4f %10.4f %10.4f %11.1e %11.1e %9.2f %8.2f %8.2f\n",
+        std::printf("%-16s %-8s %3d/%-4d %9.4f ± %-7.4f %10.4f %10.4f %11.1e %11.1e %9.2f %8.2f %8.2f %8.2f %6.1f\n",
                     row.planner.c_str(), row.closure ? "yes" : "no", row.valid, row.runs, row.mean, row.stddev,
-                    row.median, row.p95, row.max_t, row.max_r, row.median / reference, row.path, row.motion);
+                    row.median, row.p95, row.max_t, row.max_r, row.median / reference, row.path, row.motion, row.rest,
+                    row.stops);
         if (row.valid < row.runs) spdlog::warn("{}: a failed run said: {}", row.planner, row.last_failure);
+        nlohmann::json settings;
+        for (const auto& [key, value] : entry->settings(planning::PlannerConfig{})) settings[key] = value;
         results.push_back({{"planner", row.planner},
+                           {"settings", settings},
                            {"closure", row.closure},
                            {"runs", row.runs},
                            {"valid", row.valid},
@@ -130,11 +146,24 @@ Runner setupBenchTrajopt(CLI::App& app) {
                            {"max_closure_translation_m", row.max_t},
                            {"max_closure_rotation_rad", row.max_r},
                            {"path_length_rad", row.path},
-                           {"motion_s", row.motion}});
+                           {"motion_s", row.motion},
+                           {"rest_to_rest_motion_s", row.rest},
+                           {"motion_ratio_to_rest_to_rest", row.rest > 0.0 ? nlohmann::json(row.motion / row.rest)
+                                                                          : nlohmann::json(nullptr)},
+                           {"trajectory_stops", row.stops}});
       }
     }
     if (!a->json.empty())
-      writeResult(a->json, {{"protocol", a->protocol}, {"runs", a->runs}, {"time_limit_s", a->time_limit}, {"results", results}});
+      writeResult(a->json, {{"protocol", a->protocol},
+                            {"runs", a->runs},
+                            {"time_limit_s", a->time_limit},
+                            {"timing", planning::toString(planning::PlanningOptions{}.timing)},
+                            {"common_settings", [] {
+                               nlohmann::json j;
+                               for (const auto& [key, value] : planning::settingsOf(planning::PlanningOptions{})) j[key] = value;
+                               return j;
+                             }()},
+                            {"results", results}});
     return 0;
   };
 }

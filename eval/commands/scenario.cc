@@ -195,7 +195,7 @@ Scenario loadScenario(const std::string& path) {
   if (const YAML::Node p = root["pick"]) {
     pipeline::PickOptions& o = s.pick;
     r.checkKeys(p, "pick", {"detector", "planner", "planning_time_limit_s", "approach_speed", "posture", "force_limit",
-                            "lift_height", "hold_time", "velocity_scale", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
+                            "lift_height", "hold_time", "velocity_scale", "timing", "object_sphere_radius", "object_spheres", "cluster_gap", "weights",
                             "ik_collision_retries", "bar_rolls", "nominal_bar_radius", "press", "torso_yaws", "half_turn_check", "half_turn_fallback_ratio",
                             "free_space_margin", "free_space_weight", "unseen_weight"});
     r.get(p, "detector", "pick", o.detector);
@@ -207,6 +207,15 @@ Scenario loadScenario(const std::string& path) {
     r.get(p, "lift_height", "pick", o.lift_height);
     r.get(p, "hold_time", "pick", o.hold_time);
     r.get(p, "velocity_scale", "pick", o.planning.velocity_scale);
+    if (p["timing"]) {
+      std::string timing = planning::toString(o.planning.timing);
+      r.get(p, "timing", "pick", timing);
+      try {
+        o.planning.timing = planning::timingFromString(timing);
+      } catch (const std::invalid_argument& e) {
+        r.fail("pick.timing", e.what());
+      }
+    }
     r.get(p, "object_sphere_radius", "pick", o.object_sphere_radius);
     r.get(p, "object_spheres", "pick", o.object_spheres);
     r.get(p, "cluster_gap", "pick", o.detection.cluster_gap);

@@ -43,13 +43,19 @@ ProtocolSetup table1Setup(const kinematics::RobotModel& model) {
   return s;
 }
 
-ProtocolSetup reachSetup(const kinematics::RobotModel& model) {
-  // The table of sim::SimOptions (top 0.80 m above the floor, x 0.55-1.35 m, y +-0.7 m) in the
-  // root (world) frame; the arms start below its surface.
-  collision::Environment env;
+// The table of sim::SimOptions (top 0.80 m above the floor, x 0.55-1.35 m, y +-0.7 m) in the
+// root (world) frame.
+constexpr double kTableTop = 0.80;
+void addTable(collision::Environment& env) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = Eigen::Vector3d(0.95, 0.0, 0.78);
+  T.translation() = Eigen::Vector3d(0.95, 0.0, kTableTop - 0.02);
   env.addBox("table_top", T, Eigen::Vector3d(0.80, 1.40, 0.04));
+}
+
+ProtocolSetup reachSetup(const kinematics::RobotModel& model) {
+  // The arms start below the table's surface.
+  collision::Environment env;
+  addTable(env);
   ProtocolSetup s;
   s.obstacles = checker(model, env);
   s.problems.push_back({"reach", baseProblem(model, simHome(), table1Start(), false, s.obstacles.get())});
@@ -64,13 +70,18 @@ Eigen::VectorXd armsOf(const kinematics::RobotModel& model, const Eigen::VectorX
   return a;
 }
 
+// The full configuration with the arms at `arms` (armJoints() order), the rest at zero.
+Eigen::VectorXd withArms(const kinematics::RobotModel& model, const Eigen::VectorXd& arms) {
+  Eigen::VectorXd q = model.zeroConfiguration();
+  for (size_t i = 0; i < armJoints().size(); ++i)
+    q[model.joints()[model.jointIndex(armJoints()[i])].q_index] = arms[static_cast<Eigen::Index>(i)];
+  return q;
+}
+
 ProtocolSetup barSetup(const kinematics::RobotModel& model) {
   // A bar lies across both wrists: the hands where table1 starts them, palms turned down and
   // fingers forward, then lifted 0.25 m keeping the relative pose and both orientations.
-  const Eigen::VectorXd q0 = model.zeroConfiguration();
-  Eigen::VectorXd q_table1 = q0;
-  for (size_t i = 0; i < armJoints().size(); ++i)
-    q_table1[model.joints()[model.jointIndex(armJoints()[i])].q_index] = table1Start()[static_cast<Eigen::Index>(i)];
+  const Eigen::VectorXd q_table1 = withArms(model, table1Start());
   const auto poses = kinematics::linkPoses(model, q_table1);
   Eigen::Matrix3d palms_down;
   palms_down.col(0) = -Eigen::Vector3d::UnitZ();  // palm normal

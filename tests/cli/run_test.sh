@@ -55,6 +55,7 @@ bad_scenario() {
 bad_scenario "unknown key" "bogus_key" 'category: drill\nbogus_key: 1\n'
 bad_scenario "bad value" "pick.force_limit" 'category: drill\npick:\n  force_limit: 3\n'
 bad_scenario "unknown planner" "nope" 'category: drill\npick:\n  planner: nope\n'
+bad_scenario "unknown timing" "pick.timing" 'category: drill\npick:\n  timing: fast\n'
 bad_scenario "press of one hand" "pick.press" 'category: drill\npick:\n  press: [0.01]\n'
 bad_scenario "negative free-space weight" "pick.free_space_weight" 'category: drill\npick:\n  free_space_weight: -1\n'
 bad_scenario "negative unseen weight" "pick.unseen_weight" 'category: drill\npick:\n  unseen_weight: -1\n'

@@ -193,6 +193,61 @@ TEST(OmplRrtConnect, SameSeedSameKeyframes) {
   EXPECT_FALSE(same) << "another seed gave the same path";
 }
 
+TEST(OmplBiEst, AvoidsASphereOnTheStraightPathFromMostSeeds) {
+  auto p = test::table1Problem(robot(), false);
+  test::PalmSphere sphere(robot(), test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04);
+  p.obstacles = &sphere;
+  int solved = 0;
+  for (int seed = 1; seed <= kRrtSeeds; ++seed) {
+    PlanningOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult r = solveOmplBiEst(p, o, {}, limit(kRrtTimeLimit));
+    if (!r.valid()) {
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << r.reason << "\n";
+      continue;
+    }
+    ++solved;
+    expectValidPath(p, r, o);
+    EXPECT_NE(r.reason.find("ompl_biest"), std::string::npos) << r.reason;
+  }
+  EXPECT_GE(solved, kMinRrtSolved);
+}
+
+TEST(OmplBiEst, SameSeedSameKeyframes) {
+  auto p = test::table1Problem(robot(), false);
+  test::PalmSphere sphere(robot(), test::palmPose(p, 0.5 * (p.start + p.goal), "left_hand_palm").translation(), 0.04);
+  p.obstacles = &sphere;
+  PlanningOptions o;
+  o.seed = 11;
+  const PlanResult a = solveOmplBiEst(p, o, {}, limit(kRrtTimeLimit));
+  const PlanResult b = solveOmplBiEst(p, o, {}, limit(kRrtTimeLimit));
+  ASSERT_TRUE(a.valid()) << a.reason;
+  ASSERT_EQ(a.keyframes.size(), b.keyframes.size());
+  for (size_t i = 0; i < a.keyframes.size(); ++i) EXPECT_EQ(a.keyframes[i], b.keyframes[i]) << "keyframe " << i;
+}
+
+TEST(OmplProjectedBiEst, Table1WithClosure) {
+  const auto p = test::table1Problem(robot(), true);
+  int solved = 0;
+  for (int seed = 1; seed <= kProjectedSeeds; ++seed) {
+    PlanningOptions o;
+    o.seed = static_cast<unsigned>(seed);
+    const PlanResult r = solveOmplProjectedBiEst(p, o, {}, limit(kProjectedTimeLimit));
+    if (!r.valid()) {
+      std::cout << "[ info ] seed " << seed << " failed (allowed below the rate): " << r.reason << "\n";
+      continue;
+    }
+    ++solved;
+    expectValidPath(p, r, o);
+    EXPECT_LT(r.max_closure_translation, o.costs.closure_t_max);
+    EXPECT_LT(r.max_closure_rotation, o.costs.closure_o_max);
+  }
+  EXPECT_GE(solved, kMinProjectedSolved);
+  // The wrong kind of problem is refused as for RRTConnect.
+  EXPECT_EQ(solveOmplProjectedBiEst(test::table1Problem(robot(), false), {}, {}).status, PlannerStatus::kInvalidProblem);
+  EXPECT_EQ(solveOmplBiEst(p, {}, {}).status, PlannerStatus::kInvalidProblem);
+}
+
 TEST(OmplPlanners, BlockedProblemTimesOutOrIsCancelled) {
   auto p = test::table1Problem(robot(), false);
   const double z0 = test::palmPose(p, p.start, "left_hand_palm").translation().z();

@@ -10,6 +10,7 @@ namespace dualpick::planning {
 namespace {
 
 constexpr double kExactTol = 1e-12;
+constexpr double kRoundingTol = 1e-6;  // relative, on timed peaks (the cubic pieces' rounding)
 
 const kinematics::RobotModel& robot() {
   static const auto model = kinematics::RobotModel::fromUrdfFile(test::kRobotUrdf);
@@ -138,9 +139,92 @@ TEST(Planner, TimedPlanRespectsVelocityAndAccelerationLimits) {
   Eigen::VectorXd q, qd, qdd;
   for (double t = 0.0; t <= tr.duration(); t += 1e-3) {
     tr.sample(t, q, qd, qdd);
-    ASSERT_LE(qdd.cwiseAbs().maxCoeff(), o.acceleration_limit * (1 + 1e-9)) << t;
-    ASSERT_TRUE((qd.array().abs() <= o.velocity_scale * costs.velocityLimits().array() * (1 + 1e-9)).all()) << t;
+    ASSERT_LE(qdd.cwiseAbs().maxCoeff(), o.acceleration_limit * (1 + kRoundingTol)) << t;
+    ASSERT_TRUE((qd.array().abs() <= o.velocity_scale * costs.velocityLimits().array() * (1 + kRoundingTol)).all()) << t;
   }
+}
+
+// Rejects configurations that put the left palm within `radius` of `centre`.
+class PalmBall : public ObstacleDistance {
+ public:
+  PalmBall(Eigen::Vector3d centre, double radius) : centre_(std::move(centre)), radius_(radius) {}
+  double minDistance(const std::vector<Eigen::Isometry3d>& T) override {
+    const auto palm = static_cast<size_t>(robot().linkIndex("left_hand_palm"));
+    return std::min(1.0, (T[palm].translation() - centre_).norm() - radius_);
+  }
+
+ private:
+  Eigen::Vector3d centre_;
+  double radius_;
+};
+
+Eigen::Vector3d leftPalm(const DualArmProblem& p, const Eigen::VectorXd& arms) {
+  Eigen::VectorXd q = p.fixed_q;
+  for (size_t i = 0; i < p.joints.size(); ++i)
+    q[robot().joints()[robot().jointIndex(p.joints[i])].q_index] = arms[static_cast<Eigen::Index>(i)];
+  return kinematics::linkPose(robot(), q, robot().linkIndex("left_hand_palm")).translation();
+}
+
+TEST(Planner, ContinuousTimingStopsOnlyWhereTheBlendFailsTheCheck) {
+  // A detour start -> up -> goal: the continuous timing cuts the corner at the top.
+  const auto p = test::table1Problem(robot(), false);
+  auto k = straightKeyframes(p, 3);
+  k[1][1] += 0.4;
+  PlanningOptions o;
+  DualArmCosts free_costs(p);
+  const PathCheck free_check = checkPath(free_costs, k, o);
+  ASSERT_TRUE(free_check.valid);
+  const TimedPath passing = timeCheckedPath(free_costs, p.joints, k, free_check, o);
+  EXPECT_TRUE(passing.check.valid);
+  EXPECT_EQ(passing.stops, 0);
+  EXPECT_FALSE(passing.rest_to_rest);
+
+  // A ball where the cut corner puts the palm, smaller than its distance from the keyframes'
+  // segments: the segments stay valid, the blend does not, so the arms stop at the top.
+  std::vector<BlendInterval> blends;
+  blendedTiming(p.joints, k, {true, false, true}, free_costs.velocityLimits() * o.velocity_scale, o.acceleration_limit,
+                {}, &blends);
+  const Eigen::VectorXd cut = passing.trajectory.positionAt(0.5 * (blends[1].begin + blends[1].end));
+  const Eigen::Vector3d centre = leftPalm(p, cut);
+  double clearance = 1e9;
+  for (size_t i = 1; i < k.size(); ++i)
+    for (int s = 0; s <= 200; ++s)
+      clearance = std::min(clearance, (leftPalm(p, k[i - 1] + (k[i] - k[i - 1]) * (s / 200.0)) - centre).norm());
+  ASSERT_GT(clearance, 0.005);
+  PalmBall ball(centre, 0.5 * clearance);
+  auto pb = p;
+  pb.obstacles = &ball;
+  DualArmCosts costs(pb);
+  const PathCheck check = checkPath(costs, k, o);
+  ASSERT_TRUE(check.valid);
+  const TimedPath stopping = timeCheckedPath(costs, p.joints, k, check, o);
+  EXPECT_TRUE(stopping.check.valid);
+  EXPECT_EQ(stopping.stops, 1);
+  EXPECT_FALSE(stopping.rest_to_rest);
+  EXPECT_GT(stopping.trajectory.duration(), passing.trajectory.duration());
+  // Still faster than resting rest to rest at every keyframe: no slowing inside a segment.
+  PlanningOptions rest = o;
+  rest.timing = Timing::kRestToRest;
+  EXPECT_LT(stopping.trajectory.duration(), timePlan(p.joints, k, costs.velocityLimits(), rest).duration());
+}
+
+TEST(Planner, PlannedTrajectoriesAreContinuousByDefault) {
+  const auto p = test::table1Problem(robot(), false);
+  DualArmCosts costs(p);
+  PlanResult r;
+  auto k = straightKeyframes(p, 3);
+  k[1][1] += 0.4;
+  const PlanningOptions o;
+  ASSERT_EQ(o.timing, Timing::kContinuous);
+  finishPlan(r, p, costs, o, k, checkPath(costs, k, o), PlannerStatus::kSolved, "");
+  ASSERT_TRUE(r.valid());
+  EXPECT_EQ(r.trajectory_stops, 0);
+  PlanResult rest;
+  PlanningOptions ro = o;
+  ro.timing = Timing::kRestToRest;
+  finishPlan(rest, p, costs, ro, k, checkPath(costs, k, ro), PlannerStatus::kSolved, "");
+  EXPECT_EQ(rest.trajectory_stops, 1);
+  EXPECT_LT(r.trajectory.duration(), 0.7 * rest.trajectory.duration());
 }
 
 }  // namespace

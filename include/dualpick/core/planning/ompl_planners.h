@@ -5,6 +5,9 @@
 // - ompl_projected: constrained planning for closed chains: a ProjectedStateSpace over the
 //   closure error (the 6-vector of DualArmCosts::closureError, its analytic Jacobian) with
 //   RRTConnect, then the same simplification and check.
+// - ompl_biest, ompl_projected_biest: the same two with OMPL's bidirectional EST (BiEST) in
+//   place of RRTConnect (a second sampling-based peer; KPIECE1 is not one because its grid's
+//   random generator cannot be seeded per run).
 // Every answer goes through planner.h's checkPath, so "valid" means the same as for STOMP-New.
 // ompl_rrtconnect's motions are checked at exactly the configurations checkPath visits on a
 // segment; ompl_projected's keyframes are its path interpolated along the manifold (about
@@ -19,9 +22,10 @@
 namespace dualpick::planning {
 
 struct OmplOptions {
-  // ompl_rrtconnect: RRTConnect's step (rad); 0: OMPL's default (0.2 of the joint box diagonal).
+  // ompl_rrtconnect, ompl_biest: the planner's step (rad); 0: OMPL's default (0.2 of the joint
+  // box diagonal).
   double range = 0.0;
-  // ompl_projected: RRTConnect's step along the manifold (rad, joint-space distance); 0: OMPL's
+  // ompl_projected, ompl_projected_biest: the step along the manifold (rad, joint-space distance); 0: OMPL's
   // default (about 3.2 here), which plans far slower on table1 with self-collision: long
   // geodesics run into limits and collisions more often.
   double manifold_range = 1.0;
@@ -36,10 +40,15 @@ struct OmplOptions {
   int refine_rounds = 6;
 };
 std::string invalidOmplOptions(const OmplOptions& o);
+Settings settingsOf(const OmplOptions& o);
 
 PlanResult solveOmplRrtConnect(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
                                const Termination& termination = {});
 PlanResult solveOmplProjected(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
                               const Termination& termination = {});
+PlanResult solveOmplBiEst(const DualArmProblem& problem, const PlanningOptions& common, const OmplOptions& options,
+                          const Termination& termination = {});
+PlanResult solveOmplProjectedBiEst(const DualArmProblem& problem, const PlanningOptions& common,
+                                   const OmplOptions& options, const Termination& termination = {});
 
 }  // namespace dualpick::planning

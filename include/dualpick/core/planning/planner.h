@@ -10,10 +10,12 @@
 #include <chrono>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dualpick/core/planning/costs.h"
 #include "dualpick/core/planning/problem.h"
+#include "dualpick/core/planning/time_parametrisation.h"
 #include "dualpick/robot/joint_trajectory.h"
 
 namespace dualpick::planning {
@@ -25,13 +27,18 @@ struct PlanningOptions {
   // more on long segments so that no joint moves more than max_check_step between two checks.
   int dense_checks_per_transition = 8;
   double max_check_step = 0.05;  // rad (<= 0: off)
-  // Time parametrisation of the result (PlanResult::trajectory).
+  // Time parametrisation of the result (PlanResult::trajectory, time_parametrisation.h).
+  Timing timing = Timing::kContinuous;
   double velocity_scale = 0.5;      // of each joint's URDF velocity limit
   double acceleration_limit = 3.0;  // rad/s^2, every planned joint (the URDF gives none)
-  double min_segment_time = 0.1;    // s
+  double min_segment_time = 0.1;    // s, between two keyframes
 };
 // Empty when fine, else the offending field and value.
 std::string invalidPlanningOptions(const PlanningOptions& o);
+
+// An options struct's numeric fields by name, for the records of a run (bench trajopt's JSON).
+using Settings = std::vector<std::pair<std::string, double>>;
+Settings settingsOf(const PlanningOptions& o);
 
 enum class PlannerStatus { kSolved, kTimeout, kIterationLimit, kInvalidStart, kInvalidGoal, kInvalidProblem, kCancelled };
 const char* toString(PlannerStatus status);
@@ -49,15 +56,18 @@ struct PlanResult {
   std::string reason;
   bool valid() const { return status == PlannerStatus::kSolved; }
   std::vector<Eigen::VectorXd> keyframes;  // waypoints over problem.joints, start and goal included
-  // Keyframes timed by timePlan: rest at every keyframe, each segment a rest-to-rest cubic along
-  // the straight joint-space segment that was checked densely, peak speed <= velocity_scale *
-  // velocity limit and peak acceleration <= acceleration_limit. Empty unless there are keyframes.
+  // The keyframes timed within velocity_scale * each joint's velocity limit and
+  // acceleration_limit. Continuous timing of a valid path: checked as densely as the path itself
+  // (timeCheckedPath), at rest only at the keyframes where passing through would fail the check.
+  // Otherwise (rest to rest, or an invalid path) timePlan's. Empty unless there are keyframes.
   robot::JointTrajectory trajectory;
+  int trajectory_stops = 0;  // interior keyframes the trajectory rests at
   double cost = 0.0;  // Eq. 1 summed over transitions
   int iterations = 0;
   double planning_time_s = 0.0;
-  // Densely measured (every checked configuration): the paper's t_dev / o_dev maxima, and the
-  // largest geodesic angle between the relative hand orientations. Zero without closure.
+  // Densely measured (every checked configuration of the timed trajectory when it was checked,
+  // else of the keyframes' straight segments): the paper's t_dev / o_dev maxima, and the largest
+  // geodesic angle between the relative hand orientations. Zero without closure.
   double max_closure_translation = 0.0, max_closure_rotation = 0.0, max_closure_angle = 0.0;
 };
 
@@ -102,9 +112,27 @@ void finishPlan(PlanResult& result, const DualArmProblem& problem, DualArmCosts&
                 std::vector<Eigen::VectorXd> keyframes, const PathCheck& check, PlannerStatus status, std::string reason,
                 PlannerStatus failure_status = PlannerStatus::kTimeout);
 
-// Rest-to-rest cubic timing of straight segments between keyframes (see PlanResult::trajectory).
+// The keyframes timed along their straight segments, whatever lies between them unchecked: a
+// rest-to-rest cubic per segment (Timing::kRestToRest), or the continuous timing at rest at every
+// keyframe (kContinuous: the same path, without slowing down inside a segment).
+// velocity_limits: the joints' own; options.velocity_scale scales them.
 robot::JointTrajectory timePlan(const std::vector<std::string>& joints, const std::vector<Eigen::VectorXd>& keyframes,
                                 const Eigen::VectorXd& velocity_limits, const PlanningOptions& options);
+
+// The continuous timing of a path that passed the dense check, through as many keyframes as it
+// can without stopping: the spline is sampled as densely as the path was checked and checked
+// with the same cost terms; at a keyframe next to a piece that fails, the arms stop (the spline
+// then keeps to the checked segments there), until it passes. When it does not pass even at rest at
+// every keyframe (its samples fall elsewhere on the same segments), the rest-to-rest timing.
+struct TimedPath {
+  robot::JointTrajectory trajectory;
+  PathCheck check;              // of the trajectory's samples; the path's own for rest to rest
+  int stops = 0;                // interior keyframes the trajectory rests at
+  bool rest_to_rest = false;    // fell back to timePlan's rest-to-rest timing
+};
+TimedPath timeCheckedPath(DualArmCosts& costs, const std::vector<std::string>& joints,
+                          const std::vector<Eigen::VectorXd>& keyframes, const PathCheck& path_check,
+                          const PlanningOptions& options);
 
 // Wall-clock since construction.
 class Stopwatch {

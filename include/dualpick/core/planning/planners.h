@@ -26,6 +26,7 @@ struct PlannerEntry {
   bool with_closure;     // solves problems with it
   PlanResult (*solve)(const DualArmProblem& problem, const PlanningOptions& common, const PlannerConfig& config,
                       const Termination& termination);
+  Settings (*settings)(const PlannerConfig& config);  // the options it reads, for the record
   bool handles(const DualArmProblem& problem) const { return problem.closure ? with_closure : without_closure; }
 };
 

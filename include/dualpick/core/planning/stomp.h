@@ -43,6 +43,7 @@ struct StompOptions {
 };
 // Empty when fine, else the offending field and value.
 std::string invalidStompOptions(const StompOptions& o);
+Settings settingsOf(const StompOptions& o);
 
 PlanResult solveStomp(const DualArmProblem& problem, const PlanningOptions& common, const StompOptions& options,
                       const Termination& termination = {});

@@ -43,6 +43,7 @@ struct StompNewOptions {
 };
 // Empty when fine, else the offending field and value.
 std::string invalidStompNewOptions(const StompNewOptions& o);
+Settings settingsOf(const StompNewOptions& o);
 
 PlanResult solveStompNew(const DualArmProblem& problem, const PlanningOptions& common, const StompNewOptions& options,
                          const Termination& termination = {});
