@@ -119,7 +119,7 @@ Runner setupBenchTrajopt(CLI::App& app) {
     // The seed's Table I: planner, closure, success, runtime mean +- std; ours adds median, p95,
     // the densely measured closure deviation, the median's ratio to stomp_new's, and the mean
     // joint-space path length and timed duration of the valid answers.
-    std::printf("%-16s %-8s %8s %19s %10s %10s %11s %11s %9s %8s %8s %8s %6s\n", "planner", "closure", "success",
+    std::printf("%-20s %-8s %8s %19s %10s %10s %11s %11s %9s %8s %8s %8s %6s\n", "planner", "closure", "success",
                 "runtime s (mean±std)", "median s", "p95 s", "max t_dev m", "max o_dev", "/stomp_new", "path rad",
                 "motion s", "rest s", "stops");
     for (const auto& [problem_name, problem] : setup.problems) {
@@ -128,7 +128,7 @@ Runner setupBenchTrajopt(CLI::App& app) {
         if (!entry->handles(problem)) continue;
         const Row row = runPlanner(*entry, problem, a->runs, a->time_limit);
         if (row.planner == "stomp_new") reference = row.median;
-        std::printf("%-16s %-8s %3d/%-4d %9.4f ± %-7.4f %10.4f %10.4f %11.1e %11.1e %9.2f %8.2f %8.2f %8.2f %6.1f\n",
+        std::printf("%-20s %-8s %3d/%-4d %9.4f ± %-7.4f %10.4f %10.4f %11.1e %11.1e %9.2f %8.2f %8.2f %8.2f %6.1f\n",
                     row.planner.c_str(), row.closure ? "yes" : "no", row.valid, row.runs, row.mean, row.stddev,
                     row.median, row.p95, row.max_t, row.max_r, row.median / reference, row.path, row.motion, row.rest,
                     row.stops);
