@@ -116,6 +116,10 @@ dualpick_test(results_tables_test eval/results/results_tables_test.cc dualpick_e
 dualpick_test(distractors_test eval/commands/distractors_test.cc dualpick::sim)
 target_sources(distractors_test PRIVATE ${PROJECT_SOURCE_DIR}/eval/commands/distractors.cc)
 target_include_directories(distractors_test PRIVATE ${PROJECT_SOURCE_DIR}/eval)
+dualpick_test(trajopt_protocols_test eval/commands/trajopt_protocols_test.cc dualpick::sim)
+target_sources(trajopt_protocols_test PRIVATE ${PROJECT_SOURCE_DIR}/eval/commands/trajopt_protocols.cc)
+target_include_directories(trajopt_protocols_test PRIVATE ${PROJECT_SOURCE_DIR}/eval)
+target_link_libraries(trajopt_protocols_test PRIVATE dualpick::pipeline)
 # The published tables are what the committed results give (no benchmark runs here).
 add_test(NAME readme_results_current COMMAND $<TARGET_FILE:dualpick> report readme --check --root ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_merge_regress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_regress_test.sh $<TARGET_FILE:dualpick>)

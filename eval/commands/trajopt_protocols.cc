@@ -8,6 +8,9 @@
 #include "dualpick/core/kinematics/forward_kinematics.h"
 #include "dualpick/core/kinematics/inverse_kinematics.h"
 #include "dualpick/core/planning/checker_distance.h"
+#include "dualpick/core/objects/categories.h"
+#include "dualpick/core/objects/training_clouds.h"
+#include "dualpick/core/pipeline/pick_pipeline.h"
 #include "dualpick/core/planning/costs.h"
 
 namespace dualpick::eval {
@@ -46,6 +49,9 @@ ProtocolSetup table1Setup(const kinematics::RobotModel& model) {
 // The table of sim::SimOptions (top 0.80 m above the floor, x 0.55-1.35 m, y +-0.7 m) in the
 // root (world) frame.
 constexpr double kTableTop = 0.80;
+// reach_cloud's can: 10 cm beyond the point between reach's goal hands (x 0.95, y 0, 0.33 m
+// above the table; nearer, they are inside it), turned a quarter so its handles face them.
+constexpr double kCanX = 1.05, kCanYaw = 1.5708;
 void addTable(collision::Environment& env) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = Eigen::Vector3d(0.95, 0.0, kTableTop - 0.02);
@@ -59,6 +65,29 @@ ProtocolSetup reachSetup(const kinematics::RobotModel& model) {
   ProtocolSetup s;
   s.obstacles = checker(model, env);
   s.problems.push_back({"reach", baseProblem(model, simHome(), table1Start(), false, s.obstacles.get())});
+  return s;
+}
+
+ProtocolSetup reachCloudSetup(const kinematics::RobotModel& model) {
+  // The pick's reach: reach's problem with a watering can standing between the hands' goals, as
+  // the pick's planner sees the object: its points as the pick's obstacle spheres (a training
+  // instance's full cloud, PickOptions' count and radius), turned so its handles face the hands.
+  const objects::ObjectInstance can =
+      objects::generateInstance(objects::category("watering_can"), {}, objects::Split::kTrain, 0);
+  const std::vector<Eigen::Vector3d> cloud = objects::fullCloud(can.surface);
+  const pipeline::PickOptions pick;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(kCanX, 0.0, kTableTop);
+  T.linear() = Eigen::AngleAxisd(kCanYaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  collision::Environment env;
+  addTable(env);
+  const int count = std::max(1, std::min<int>(pick.object_spheres, static_cast<int>(cloud.size())));
+  for (int k = 0; k < count; ++k)
+    env.addSphere("object_" + std::to_string(k), T * cloud[static_cast<std::size_t>(k) * cloud.size() / count],
+                  pick.object_sphere_radius);
+  ProtocolSetup s;
+  s.obstacles = checker(model, env);
+  s.problems.push_back({"reach_cloud", baseProblem(model, simHome(), table1Start(), false, s.obstacles.get())});
   return s;
 }
 
@@ -117,6 +146,7 @@ const std::vector<TrajoptProtocol>& trajoptProtocols() {
   static const std::vector<TrajoptProtocol> list = {
       {"table1", "lift of both hands by 0.30 m in free space, with and without closure (the seed's Fig. 5)", &table1Setup},
       {"reach", "from below the table to both hands above it (the seed's Fig. 7)", &reachSetup},
+      {"reach_cloud", "reach with a watering can's points (the pick's obstacle spheres) between the hands", &reachCloudSetup},
       {"bar", "a bar on both wrists lifted 0.25 m: closure and palms kept down (the seed's Fig. 6)", &barSetup},
   };
   return list;

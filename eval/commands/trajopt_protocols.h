@@ -1,7 +1,8 @@
 // The dual-arm trajectory-optimisation protocols of the seed, shared by `bench trajopt` and the
 // scenarios of task "plan" (dualpick run): table1 (lift of both hands with and without the
 // closure constraint, the seed's Fig. 5 and Table I), reach (from below the table, Fig. 7) and bar
-// (a bar on both wrists lifted with closure and palms kept down, Fig. 6). The registry below is
+// (a bar on both wrists lifted with closure and palms kept down, Fig. 6); reach_cloud (reach
+// round a watering can's points, as the pick's planner sees the object). The registry below is
 // the only list of their names.
 #pragma once
 
