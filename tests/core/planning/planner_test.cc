@@ -144,27 +144,6 @@ TEST(Planner, TimedPlanRespectsVelocityAndAccelerationLimits) {
   }
 }
 
-// Rejects configurations that put the left palm within `radius` of `centre`.
-class PalmBall : public ObstacleDistance {
- public:
-  PalmBall(Eigen::Vector3d centre, double radius) : centre_(std::move(centre)), radius_(radius) {}
-  double minDistance(const std::vector<Eigen::Isometry3d>& T) override {
-    const auto palm = static_cast<size_t>(robot().linkIndex("left_hand_palm"));
-    return std::min(1.0, (T[palm].translation() - centre_).norm() - radius_);
-  }
-
- private:
-  Eigen::Vector3d centre_;
-  double radius_;
-};
-
-Eigen::Vector3d leftPalm(const DualArmProblem& p, const Eigen::VectorXd& arms) {
-  Eigen::VectorXd q = p.fixed_q;
-  for (size_t i = 0; i < p.joints.size(); ++i)
-    q[robot().joints()[robot().jointIndex(p.joints[i])].q_index] = arms[static_cast<Eigen::Index>(i)];
-  return kinematics::linkPose(robot(), q, robot().linkIndex("left_hand_palm")).translation();
-}
-
 TEST(Planner, ContinuousTimingStopsOnlyWhereTheBlendFailsTheCheck) {
   // A detour start -> up -> goal: the continuous timing cuts the corner at the top.
   const auto p = test::table1Problem(robot(), false);
@@ -185,13 +164,13 @@ TEST(Planner, ContinuousTimingStopsOnlyWhereTheBlendFailsTheCheck) {
   blendedTiming(p.joints, k, {true, false, true}, free_costs.velocityLimits() * o.velocity_scale, o.acceleration_limit,
                 {}, &blends);
   const Eigen::VectorXd cut = passing.trajectory.positionAt(0.5 * (blends[1].begin + blends[1].end));
-  const Eigen::Vector3d centre = leftPalm(p, cut);
+  const Eigen::Vector3d centre = test::palmPose(p, cut).translation();
   double clearance = 1e9;
   for (size_t i = 1; i < k.size(); ++i)
     for (int s = 0; s <= 200; ++s)
-      clearance = std::min(clearance, (leftPalm(p, k[i - 1] + (k[i] - k[i - 1]) * (s / 200.0)) - centre).norm());
+      clearance = std::min(clearance, (test::palmPose(p, k[i - 1] + (k[i] - k[i - 1]) * (s / 200.0)).translation() - centre).norm());
   ASSERT_GT(clearance, 0.005);
-  PalmBall ball(centre, 0.5 * clearance);
+  test::PalmSphere ball(robot(), centre, 0.5 * clearance);
   auto pb = p;
   pb.obstacles = &ball;
   DualArmCosts costs(pb);
