@@ -1,7 +1,9 @@
 // The trajopt protocols' problems (trajopt_protocols.h).
 #include "commands/trajopt_protocols.h"
 
+#include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "commands/reference_problems.h"
 #include "dualpick/core/collision/collision_checker.h"
@@ -107,6 +109,96 @@ Eigen::VectorXd withArms(const kinematics::RobotModel& model, const Eigen::Vecto
   return q;
 }
 
+// Both hands at their poses, from `seed`, away from the joint limits; throws naming the protocol.
+Eigen::VectorXd bothHandsAt(const kinematics::RobotModel& model, const char* protocol, const std::string& what,
+                            const Eigen::Isometry3d& left, const Eigen::Isometry3d& right, const Eigen::VectorXd& seed) {
+  kinematics::IkOptions ik;
+  ik.limit_margin = 0.15;  // the joint-limit term's margin and some
+  const auto r = kinematics::solveBothArms(model, left, right, seed, ik);
+  if (!r.ok()) throw std::runtime_error(std::string("bench trajopt ") + protocol + ": no IK for the " + what + ": " + r.reason);
+  return r.q;
+}
+
+// A held object: the hands where table1 starts them (palms facing, 0.40 m apart, 0.33 m above
+// the table), the pair moved rigidly by `motion` about the point between the palms.
+struct HeldPair {
+  Eigen::Isometry3d left, right;
+};
+HeldPair table1Pair(const kinematics::RobotModel& model, const Eigen::Isometry3d& motion) {
+  const auto poses = kinematics::linkPoses(model, withArms(model, table1Start()));
+  const Eigen::Isometry3d& L = poses[model.linkIndex(kinematics::kLeftHandLink)];
+  const Eigen::Isometry3d& R = poses[model.linkIndex(kinematics::kRightHandLink)];
+  Eigen::Isometry3d about = Eigen::Isometry3d::Identity();
+  about.translation() = 0.5 * (L.translation() + R.translation());
+  const Eigen::Isometry3d M = about * motion * about.inverse();
+  return {M * L, M * R};
+}
+
+// The pair's IK along `motions` (each from the last's answer, table1Start first): the branch a
+// continuous motion reaches.
+Eigen::VectorXd followPair(const kinematics::RobotModel& model, const char* protocol,
+                           const std::vector<Eigen::Isometry3d>& motions) {
+  Eigen::VectorXd q = withArms(model, table1Start());
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    const HeldPair h = table1Pair(model, motions[i]);
+    q = bothHandsAt(model, protocol, "step " + std::to_string(i + 1) + " of " + std::to_string(motions.size()),
+                    h.left, h.right, q);
+  }
+  return q;
+}
+
+Eigen::Isometry3d yawed(double angle) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+Eigen::Isometry3d shifted(const Eigen::Vector3d& d) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = d;
+  return T;
+}
+
+ProtocolSetup turnSetup(const kinematics::RobotModel& model) {
+  // The held pair turned about the vertical through its middle from -20 to +20 degrees, closure
+  // on, torso fixed, the table below. With the torso fixed the arms turn the pair by about +-20
+  // degrees away from their limits (+-30 at 0.02 rad from them), not the 90 of a full turn.
+  constexpr double kHalf = 20.0 * M_PI / 180.0;
+  const Eigen::VectorXd q_start = followPair(model, "turn", {yawed(-0.5 * kHalf), yawed(-kHalf)});
+  const Eigen::VectorXd q_goal = followPair(model, "turn", {yawed(0.5 * kHalf), yawed(kHalf)});
+  collision::Environment env;
+  addTable(env);
+  ProtocolSetup s;
+  s.obstacles = checker(model, env);
+  s.problems.push_back({"turn", baseProblem(model, armsOf(model, q_start), armsOf(model, q_goal), true, s.obstacles.get())});
+  return s;
+}
+
+ProtocolSetup shelfSetup(const kinematics::RobotModel& model) {
+  // The held pair lifted from 0.13 m above the table into a shelf's opening: from 0.10 m nearer
+  // the robot to 0.05 m farther than table1's hands, 0.20 m up, between a board 0.10 m below the
+  // goal's palms (its front edge 0.07 m behind them) and one 0.12 m above. The straight line meets
+  // the lower board's front edge.
+  const Eigen::Vector3d start_shift(-0.10, 0.0, -0.20), goal_shift(0.05, 0.0, 0.0);
+  const Eigen::VectorXd q_start = followPair(model, "shelf", {shifted(0.5 * start_shift), shifted(start_shift)});
+  const Eigen::VectorXd q_goal = followPair(model, "shelf", {shifted(goal_shift)});
+  const HeldPair goal = table1Pair(model, shifted(goal_shift));
+  const Eigen::Vector3d palms = 0.5 * (goal.left.translation() + goal.right.translation());
+  constexpr double kBelow = 0.10, kAbove = 0.12, kInside = 0.07, kDepth = 0.35, kBoard = 0.02;
+  collision::Environment env;
+  addTable(env);
+  for (const auto& [name, top] : {std::pair<const char*, double>{"shelf_lower", palms.z() - kBelow},
+                                  std::pair<const char*, double>{"shelf_upper", palms.z() + kAbove + kBoard}}) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(palms.x() - kInside + 0.5 * kDepth, 0.0, top - 0.5 * kBoard);
+    env.addBox(name, T, Eigen::Vector3d(kDepth, 0.80, kBoard));
+  }
+  ProtocolSetup s;
+  s.obstacles = checker(model, env);
+  s.problems.push_back({"shelf", baseProblem(model, armsOf(model, q_start), armsOf(model, q_goal), true, s.obstacles.get())});
+  return s;
+}
+
 ProtocolSetup barSetup(const kinematics::RobotModel& model) {
   // A bar lies across both wrists: the hands where table1 starts them, palms turned down and
   // fingers forward, then lifted 0.25 m keeping the relative pose and both orientations.
@@ -148,6 +240,8 @@ const std::vector<TrajoptProtocol>& trajoptProtocols() {
       {"reach", "from below the table to both hands above it (the seed's Fig. 7)", &reachSetup},
       {"reach_cloud", "reach with a watering can's points (the pick's obstacle spheres) between the hands", &reachCloudSetup},
       {"bar", "a bar on both wrists lifted 0.25 m: closure and palms kept down (the seed's Fig. 6)", &barSetup},
+      {"turn", "a held object turned 40 degrees about the vertical above the table, closure on, torso fixed", &turnSetup},
+      {"shelf", "a held object lifted from above the table into a shelf's opening, closure on", &shelfSetup},
   };
   return list;
 }

@@ -1,9 +1,11 @@
 // The dual-arm trajectory-optimisation protocols of the seed, shared by `bench trajopt` and the
 // scenarios of task "plan" (dualpick run): table1 (lift of both hands with and without the
 // closure constraint, the seed's Fig. 5 and Table I), reach (from below the table, Fig. 7) and bar
-// (a bar on both wrists lifted with closure and palms kept down, Fig. 6); reach_cloud (reach
-// round a watering can's points, as the pick's planner sees the object). The registry below is
-// the only list of their names.
+// (a bar on both wrists lifted with closure and palms kept down, Fig. 6); and problems whose
+// straight line is invalid: reach_cloud (reach round a watering can's points, as the pick's
+// planner sees the object), turn (a held object turned about the vertical) and shelf (lifted into
+// a shelf's opening), the last two with closure, all with the table. The registry below is the
+// only list of their names.
 #pragma once
 
 #include <memory>

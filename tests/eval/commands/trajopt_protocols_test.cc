@@ -33,12 +33,20 @@ TEST(TrajoptProtocols, EveryProblemIsWellPosedWithValidEnds) {
   }
 }
 
-TEST(TrajoptProtocols, ReachAroundTheCanNeedsTheOptimiser) {
+TEST(TrajoptProtocols, TheNewProtocolsStraightLinesAreInvalid) {
+  const planning::PlanningOptions o;
+  for (const char* name : {"reach_cloud", "turn", "shelf"}) {
+    const ProtocolSetup setup = trajoptProtocol(name).setup(robot());
+    const planning::DualArmProblem& p = setup.problems.front().problem;
+    planning::DualArmCosts costs(p);
+    EXPECT_FALSE(planning::checkPath(costs, {p.start, p.goal}, o).valid) << name;
+  }
+}
+
+TEST(TrajoptProtocols, ReachAroundTheCanIsSolvedFromMostSeeds) {
   const ProtocolSetup setup = trajoptProtocol("reach_cloud").setup(robot());
   const planning::DualArmProblem& p = setup.problems.front().problem;
   planning::DualArmCosts costs(p);
-  const planning::PlanningOptions o;
-  EXPECT_FALSE(planning::checkPath(costs, {p.start, p.goal}, o).valid);
   int solved = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
     planning::PlanningOptions common;
@@ -53,7 +61,7 @@ TEST(TrajoptProtocols, ReachAroundTheCanNeedsTheOptimiser) {
 
 TEST(TrajoptProtocols, UnknownNamesAreRefusedWithTheKnownOnes) {
   try {
-    trajoptProtocol("shelf");
+    trajoptProtocol("carry");
     ADD_FAILURE();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("reach_cloud"), std::string::npos) << e.what();
