@@ -3,10 +3,18 @@
 #include <GL/osmesa.h>
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <string>
 
 namespace dualpick::sim {
+namespace {
+
+std::atomic<long> contexts_live{0}, contexts_made{0}, render_live{0}, render_made{0};
+
+}  // namespace
+
+GlCounts glCounts() { return {contexts_live.load(), contexts_made.load(), render_live.load(), render_made.load()}; }
 
 struct OffscreenContext::Impl {
   OSMesaContext context = nullptr;
@@ -27,12 +35,15 @@ OffscreenContext::OffscreenContext(int width, int height) : impl_(new Impl), wid
     OSMesaDestroyContext(impl_->context);
     throw;
   }
+  ++contexts_live;
+  ++contexts_made;
 }
 
 OffscreenContext::~OffscreenContext() {
   if (impl_ && impl_->context) {
     if (OSMesaGetCurrentContext() == impl_->context) OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(impl_->context);
+    --contexts_live;
   }
 }
 
@@ -82,11 +93,14 @@ RenderContext::RenderContext(const mjModel* model, int min_width, int min_height
     throw std::runtime_error("RenderContext: MuJoCo could not make a " + std::to_string(min_width) + "x" +
                              std::to_string(min_height) + " off-screen buffer (got " + got + ")");
   }
+  ++render_live;
+  ++render_made;
 }
 
 RenderContext::~RenderContext() {
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
+  --render_live;
 }
 
 }  // namespace dualpick::sim

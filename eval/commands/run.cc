@@ -32,6 +32,7 @@
 #include "dualpick/core/shape/shape_space.h"
 #include "dualpick/sim/mujoco_robot.h"
 #include "dualpick/sim/object_mjcf.h"
+#include "dualpick/sim/offscreen_context.h"
 #include "dualpick/sim/pick_check.h"
 #include "dualpick/sim/sim_kinect.h"
 
@@ -519,9 +520,11 @@ Runner setupRun(CLI::App& app) {
       const double eta = elapsed / static_cast<double>(items_done) * static_cast<double>(items.size() - items_done);
       constexpr int kWidth = 20;
       const auto filled = static_cast<int>(kWidth * items_done / items.size());
-      spdlog::info("[{}{}] {}/{} {}, {} elapsed, ETA {}", std::string(static_cast<std::size_t>(filled), '#'),
+      const sim::GlCounts gl = sim::glCounts();
+      spdlog::info("[{}{}] {}/{} {}, {} elapsed, ETA {}; GL contexts {} live ({} made), render contexts {} live ({} made)",
+                   std::string(static_cast<std::size_t>(filled), '#'),
                    std::string(static_cast<std::size_t>(kWidth - filled), '.'), items_done, items.size(), unit,
-                   clock(elapsed), clock(eta));
+                   clock(elapsed), clock(eta), gl.contexts_live, gl.contexts_made, gl.render_live, gl.render_made);
     };
     runParallel(items, a->jobs, runAndReport);
     log.close();

@@ -47,5 +47,24 @@ TEST(RenderContext, ARenderContextNeedsACurrentContextAndAModel) {
   EXPECT_EQ(ctx.bufferHeight(), 48);
 }
 
+TEST(GlCounts, ContextsAreCountedWhileTheyLiveAndWhenMade) {
+  const ModelPtr model = loadModelFromXmlString("<mujoco><worldbody><geom size=\"0.1\"/></worldbody></mujoco>", "one_sphere");
+  const GlCounts before = glCounts();
+  {
+    OffscreenContext own(8, 8);
+    const RenderContext render(model.get(), 16, 16, 100, RenderBuffer::sensor());
+    const GlCounts during = glCounts();
+    EXPECT_EQ(during.contexts_live, before.contexts_live + 1);
+    EXPECT_EQ(during.render_live, before.render_live + 1);
+  }
+  const GlCounts after = glCounts();
+  EXPECT_EQ(after.contexts_live, before.contexts_live);
+  EXPECT_EQ(after.render_live, before.render_live);
+  EXPECT_EQ(after.contexts_made, before.contexts_made + 1);
+  EXPECT_EQ(after.render_made, before.render_made + 1);
+  EXPECT_THROW(OffscreenContext(0, 4), std::invalid_argument);  // a refused one is not counted
+  EXPECT_EQ(glCounts().contexts_made, after.contexts_made);
+}
+
 }  // namespace
 }  // namespace dualpick::sim

@@ -10,6 +10,14 @@
 
 namespace dualpick::sim {
 
+// How many OSMesa contexts (OffscreenContext) and MuJoCo render contexts (RenderContext) exist
+// now and were ever made in this process: what a long batch shows to be flat (scripts/soak.sh).
+struct GlCounts {
+  long contexts_live = 0, contexts_made = 0;
+  long render_live = 0, render_made = 0;
+};
+GlCounts glCounts();
+
 // An OSMesa context (RGBA, 24-bit depth, 8-bit stencil) rendering into its own pixel buffer of
 // width x height. Made current on construction. Throws std::runtime_error when OSMesa fails and
 // std::invalid_argument for a non-positive size. MuJoCo renders into its own off-screen buffer
