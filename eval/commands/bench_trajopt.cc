@@ -36,10 +36,7 @@ Row runPlanner(const planning::PlannerEntry& entry, const planning::DualArmProbl
   row.closure = problem.closure;
   row.runs = runs;
   std::vector<double> times;
-  Eigen::VectorXd velocity_limits(static_cast<Eigen::Index>(problem.joints.size()));
-  for (std::size_t i = 0; i < problem.joints.size(); ++i)
-    velocity_limits[static_cast<Eigen::Index>(i)] =
-        problem.model->joints()[static_cast<std::size_t>(problem.model->jointIndex(problem.joints[i]))].velocity;
+  const Eigen::VectorXd velocity_limits = planning::DualArmCosts(problem).velocityLimits();  // the planners' own
   for (int run = 0; run < runs; ++run) {
     planning::PlanningOptions common;
     common.seed = static_cast<unsigned>(run + 1);

@@ -215,17 +215,13 @@ ProtocolSetup barSetup(const kinematics::RobotModel& model) {
     return T;
   };
   constexpr double kLift = 0.25;
-  kinematics::IkOptions ik;
-  ik.limit_margin = 0.15;  // start and goal away from the limits (the joint-limit term's margin)
-  const auto start = kinematics::solveBothArms(model, target(kinematics::kLeftHandLink, 0.0),
-                                               target(kinematics::kRightHandLink, 0.0), q_table1, ik);
-  if (!start.ok()) throw std::runtime_error("bench trajopt bar: no IK for the start: " + start.reason);
-  const auto goal = kinematics::solveBothArms(model, target(kinematics::kLeftHandLink, kLift),
-                                              target(kinematics::kRightHandLink, kLift), start.q, ik);
-  if (!goal.ok()) throw std::runtime_error("bench trajopt bar: no IK for the goal: " + goal.reason);
+  const Eigen::VectorXd start = bothHandsAt(model, "bar", "start", target(kinematics::kLeftHandLink, 0.0),
+                                            target(kinematics::kRightHandLink, 0.0), q_table1);
+  const Eigen::VectorXd goal = bothHandsAt(model, "bar", "goal", target(kinematics::kLeftHandLink, kLift),
+                                           target(kinematics::kRightHandLink, kLift), start);
   ProtocolSetup s;
   s.obstacles = checker(model, collision::Environment{});
-  auto p = baseProblem(model, armsOf(model, start.q), armsOf(model, goal.q), true, s.obstacles.get());
+  auto p = baseProblem(model, armsOf(model, start), armsOf(model, goal), true, s.obstacles.get());
   for (const char* link : {kinematics::kLeftHandLink, kinematics::kRightHandLink})
     p.orientation.push_back({link, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ(), 0.1});
   s.problems.push_back({"bar", p});
